@@ -1,0 +1,54 @@
+"""Build a ``LaneGraph`` from a SUMO network (``.net.xml``), junction-internal lanes included.
+
+All SUMO specifics of the map live here: sumolib reading, via-lanes through junctions, vehicle-class filtering.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import sumolib
+
+from riskplan.errors import UserError
+from riskplan.maps.lane_graph import Lane, LaneGraph
+
+
+def _successors(lane) -> list[str]:
+    """Next lanes of a SUMO lane: the junction-internal via-lane of each connection, else its target lane."""
+    out = []
+    for conn in lane.getOutgoing():
+        via = conn.getViaLaneID()
+        out.append(via if via else conn.getToLane().getID())
+    return out
+
+
+def load_sumo_net(path: str | Path, vclass: str = "passenger") -> LaneGraph:
+    """Read ``path`` with sumolib (internal lanes on) and keep the lanes ``vclass`` may use."""
+    path = Path(path)
+    if not path.is_file():
+        raise UserError(f"SUMO network not found: {path} (build it with netconvert, see the scenario's README)")
+    try:
+        net = sumolib.net.readNet(str(path), withInternal=True)
+    except Exception as exc:  # sumolib raises bare SAX/parse errors
+        raise UserError(f"could not read SUMO network {path}: {exc}") from exc
+    lanes = []
+    for edge in net.getEdges(withInternal=True):
+        for lane in edge.getLanes():
+            if not lane.allows(vclass):
+                continue
+            shape = lane.getShape()
+            if len(shape) < 2:
+                continue
+            lanes.append(
+                Lane(
+                    id=lane.getID(),
+                    centerline=shape,
+                    width=float(lane.getWidth()),
+                    speed_limit=float(lane.getSpeed()),
+                    successors=_successors(lane),
+                    is_junction=edge.getFunction() == "internal",
+                )
+            )
+    if not lanes:
+        raise UserError(f"SUMO network {path} has no lanes for vehicle class {vclass!r}")
+    return LaneGraph(lanes, name=path.stem.replace(".net", ""))
