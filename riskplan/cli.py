@@ -1,0 +1,77 @@
+"""The ``riskplan`` command line: one entry point over every stage of the pipeline.
+
+User errors (``UserError``) print one line and exit with code 2; anything else is a bug and shows a traceback.
+"""
+
+from __future__ import annotations
+
+import importlib
+import sys
+
+import typer
+from rich.console import Console
+
+from riskplan.errors import UserError
+
+app = typer.Typer(
+    help="riskplan: TRTP prediction, risk potential field and MPCC planning in SUMO traffic.",
+    no_args_is_help=True,
+    add_completion=False,
+    pretty_exceptions_enable=False,
+)
+
+# (module, attribute, command name): commands are plain functions registered here; sub-apps are typer.Typer objects.
+_COMMANDS = [
+    ("riskplan.experiments.commands", "simulate", "simulate"),
+    ("riskplan.experiments.commands", "render", "render"),
+    ("riskplan.experiments.commands", "demo", "demo"),
+    ("riskplan.prediction.trtp.commands", "train", "train"),
+    ("riskplan.experiments.prediction_eval.commands", "eval_prediction", "eval-prediction"),
+]
+_SUB_APPS = [("riskplan.data.commands", "data_app", "data")]
+
+
+def _register() -> None:
+    for module, attr, name in _COMMANDS:
+        try:
+            mod = importlib.import_module(module)
+        except ModuleNotFoundError as exc:
+            if exc.name != module:
+                raise
+            continue  # TEMPORARY while the package is assembled
+        app.command(name)(getattr(mod, attr))
+    for module, attr, name in _SUB_APPS:
+        try:
+            mod = importlib.import_module(module)
+        except ModuleNotFoundError as exc:
+            if exc.name != module:
+                raise
+            continue  # TEMPORARY while the package is assembled
+        app.add_typer(getattr(mod, attr), name=name)
+
+
+_register()
+
+
+def main() -> None:
+    """Console-script entry point."""
+    try:
+        app(standalone_mode=False)
+    except UserError as exc:
+        Console(stderr=True).print(f"[bold red]error:[/] {exc}", highlight=False)
+        sys.exit(2)
+    except typer.Exit as exc:
+        sys.exit(exc.exit_code)
+    except typer.Abort:
+        sys.exit(130)
+    except Exception as exc:  # click usage errors
+        import click
+
+        if isinstance(exc, click.ClickException):
+            exc.show()
+            sys.exit(exc.exit_code)
+        raise
+
+
+if __name__ == "__main__":
+    main()
