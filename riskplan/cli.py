@@ -36,7 +36,7 @@ def _register() -> None:
         try:
             mod = importlib.import_module(module)
         except ModuleNotFoundError as exc:
-            if exc.name != module:
+            if not module.startswith(exc.name or "?"):
                 raise
             continue  # TEMPORARY while the package is assembled
         app.command(name)(getattr(mod, attr))
@@ -44,7 +44,7 @@ def _register() -> None:
         try:
             mod = importlib.import_module(module)
         except ModuleNotFoundError as exc:
-            if exc.name != module:
+            if not module.startswith(exc.name or "?"):
                 raise
             continue  # TEMPORARY while the package is assembled
         app.add_typer(getattr(mod, attr), name=name)
