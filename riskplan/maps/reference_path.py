@@ -27,7 +27,7 @@ class ReferencePath:
 
     @classmethod
     def from_polyline(
-        cls, points: np.ndarray, spacing: float = 0.5, smoothing: float = 0.5, extension: float = 60.0
+        cls, points: np.ndarray, spacing: float = 0.5, smoothing: float = 0.1, extension: float = 60.0
     ) -> "ReferencePath":
         """Smooth ``points [P, 2]`` and tabulate every ``spacing`` metres; extend straight by ``extension`` metres
         past the end so the horizon never runs off the table."""
@@ -45,7 +45,7 @@ class ReferencePath:
         length = float(s_sm[-1])
         theta = np.arange(0.0, length + extension + spacing, spacing)
         xy_in = np.stack([np.interp(np.minimum(theta, length), s_sm, sm[:, i]) for i in range(2)], axis=1)
-        end_dir = sm[-1] - sm[-5]
+        end_dir = pts[-1] - pts[-2]  # the route's own final direction (spline ends are less reliable)
         end_dir = end_dir / np.linalg.norm(end_dir)
         beyond = theta > length
         xy_in[beyond] = sm[-1] + np.outer(theta[beyond] - length, end_dir)

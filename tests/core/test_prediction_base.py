@@ -1,0 +1,46 @@
+"""Prediction containers: pruning, ranking and time interpolation checked by hand."""
+
+import numpy as np
+import pytest
+
+from riskplan.prediction.base import AgentPrediction, AgentTrack, Scene
+from riskplan.prediction.csp import ConstantSpeedPredictor
+
+
+def make_pred(probs):
+    K = len(probs)
+    traj = np.zeros((K, 4, 3))
+    traj[:, :, 0] = np.arange(1, 5) * 1.0 + np.arange(K)[:, None] * 10.0  # mode k at x = 10k + t/dt
+    return AgentPrediction("a", traj, np.array(probs), dt=0.5)
+
+
+def test_pruned_keeps_coverage_and_renormalises():
+    p = make_pred([0.1, 0.5, 0.3, 0.1]).pruned(coverage=0.8)
+    assert np.allclose(p.probabilities, [0.5 / 0.8, 0.3 / 0.8])
+    assert p.trajectories[0, 0, 0] == pytest.approx(11.0)  # mode 1 first
+    assert make_pred([0.1, 0.5, 0.3, 0.1]).pruned(0.95, max_modes=1).num_modes == 1
+
+
+def test_at_times_interpolates_and_holds():
+    p = make_pred([1.0])
+    out = p.at_times(np.array([0.0, 0.25, 0.5, 1.75, 5.0]))
+    # x(t) = 2 t for t in [0.5, 2]; extrapolated back to t = 0 -> 0; held after the horizon.
+    assert np.allclose(out[0, :, 0], [0.0, 0.5, 1.0, 3.5, 4.0])
+
+
+def test_track_resample_oldest_first():
+    times = np.arange(0, 3.01, 0.05)
+    states = np.zeros((len(times), 6))
+    states[:, 0] = 2.0 * times
+    tr = AgentTrack("a", times, states)
+    h = tr.resample(0.5, 4)
+    assert np.allclose(h[:, 0], 2.0 * np.array([1.0, 1.5, 2.0, 2.5, 3.0]))
+
+
+def test_csp_constant_speed_along_heading():
+    states = np.array([[0.0, 0.0, np.pi / 2, 4.0, 0.0, 0.0]])
+    scene = Scene(t=0.0, agents={"ego": AgentTrack("ego", np.zeros(1), states), "b": AgentTrack("b", np.zeros(1), states)}, ego_id="ego")
+    preds = ConstantSpeedPredictor(horizon=2.0, dt=0.5).predict(scene)
+    assert list(preds) == ["b"]
+    assert np.allclose(preds["b"].trajectories[0, :, 1], [2.0, 4.0, 6.0, 8.0])
+    assert np.allclose(preds["b"].trajectories[0, :, 0], 0.0, atol=1e-12)

@@ -1,0 +1,40 @@
+"""Reference path: arc-length parameterisation, errors, and CasADi interpolants matching numpy."""
+
+import casadi as ca
+import numpy as np
+import pytest
+
+from riskplan.maps.reference_path import ReferencePath
+
+
+def test_circle_arc_length_and_heading():
+    r = 20.0
+    ang = np.linspace(0, np.pi / 2, 60)
+    pts = np.stack([r * np.sin(ang), r - r * np.cos(ang)], axis=1)  # quarter circle starting along +x, turning left
+    ref = ReferencePath.from_polyline(pts, extension=10.0)
+    assert ref.length == pytest.approx(r * np.pi / 2, rel=0.01)
+    X, Y, phi = ref.evaluate(ref.length / 2)
+    assert np.hypot(X, Y - r) == pytest.approx(r, abs=0.1)  # still on the circle
+    assert phi == pytest.approx(np.pi / 4, abs=0.03)
+    # Past the end the table continues straight along the final heading.
+    X2, Y2, phi2 = ref.evaluate(ref.length + 5.0)
+    assert phi2 == pytest.approx(np.pi / 2, abs=0.05) and X2 == pytest.approx(r, abs=0.15)
+
+
+def test_errors_sign_convention():
+    ref = ReferencePath.from_polyline(np.array([[0.0, 0.0], [100.0, 0.0]]))
+    # A point 1 m left of the path and 2 m behind the reference point theta=10.
+    ec, el = ref.errors(8.0, 1.0, 10.0)
+    assert ec == pytest.approx(1.0, abs=1e-6)  # e_c = sin(phi) dX - cos(phi) dY = -(0 - 1)
+    assert el == pytest.approx(2.0, abs=1e-6)  # e_l = cos(phi) dX + sin(phi) dY = 10 - 8
+    assert ref.project(8.0, 1.0) == pytest.approx(8.0, abs=0.5)
+
+
+def test_casadi_interpolants_match_numpy():
+    ang = np.linspace(0, np.pi, 80)
+    ref = ReferencePath.from_polyline(np.stack([30 * np.cos(ang), 30 * np.sin(ang)], axis=1))
+    fx, fy, fphi = ref.casadi_interpolants
+    th = ca.SX.sym("th")
+    f = ca.Function("f", [th], [ca.vertcat(fx(th), fy(th), fphi(th))])
+    for t in np.linspace(1.0, ref.length - 1.0, 7):
+        assert np.allclose(np.array(f(t)).ravel(), ref.evaluate(t), atol=0.02)
