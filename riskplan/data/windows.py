@@ -1,0 +1,259 @@
+"""The TRTP sample builder: turns an agent's history (+ future) on a lane graph into a ``Sample`` in its frame.
+
+``build_sample`` is the core every data source calls (SUMO/ScenarioNet recordings via ``samples_from_recording``,
+the nuScenes devkit adapter with histories from its PredictHelper, the closed loop via ``sample_from_scene``).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator, Sequence
+
+import numpy as np
+from pydantic import Field, model_validator
+
+from riskplan.config import StrictModel
+from riskplan.data.recording import Recording
+from riskplan.data.sample import Sample, world_to_frame
+from riskplan.errors import UserError
+from riskplan.maps.lane_graph import LaneGraph, wrap_angle
+from riskplan.prediction.base import AgentTrack, Scene
+from riskplan.prediction.trtp.paths import PathConfig, generate_paths, path_containing
+
+
+class SampleConfig(StrictModel):
+    """Window layout (nuScenes protocol by default), neighbour selection, target filters and path generation."""
+
+    dt: float = Field(0.5, gt=0, description="sample grid step (s): 2 Hz")
+    history_steps: int = Field(4, ge=0, description="past states before the current one (history rows = this + 1)")
+    future_steps: int = Field(12, ge=1, description="future poses after now")
+    neighbour_radius: float = Field(30.0, gt=0, description="neighbours within this distance (m) of the target now")
+    max_neighbours: int = Field(16, ge=0, description="closest neighbours kept")
+    target_kinds: list[str] = Field(default_factory=lambda: ["vehicle"], description="track kinds used as targets")
+    min_speed: float = Field(0.0, ge=0, description="skip targets slower than this now (m/s)")
+    min_moved: float = Field(1.0, ge=0, description="skip targets whose valid positions span less than this (m)")
+    min_future_steps: int = Field(1, ge=0, description="skip windows with fewer valid future poses")
+    stride: float = Field(1.0, gt=0, description="window spacing (s) in recordings; a multiple of dt")
+    drop_without_paths: bool = Field(True, description="skip targets with no candidate path (off the lane graph)")
+    paths: PathConfig = Field(default_factory=PathConfig)
+
+    @model_validator(mode="after")
+    def _consistent(self) -> "SampleConfig":
+        ratio = self.stride / self.dt
+        if abs(ratio - round(ratio)) > 1e-6:
+            raise ValueError(f"stride {self.stride} must be a multiple of dt {self.dt}")
+        if abs(self.paths.horizon - self.horizon) > 1e-6:
+            raise ValueError(f"paths.horizon {self.paths.horizon} must equal dt * future_steps = {self.horizon}")
+        return self
+
+    @property
+    def horizon(self) -> float:
+        return self.dt * self.future_steps
+
+
+def _to_frame(states: np.ndarray, origin: np.ndarray) -> np.ndarray:
+    """State rows (x, y, yaw, v, a, yaw_rate) in the frame at ``origin``: pose columns transformed, rest kept."""
+    out = np.array(states, dtype=float, copy=True)
+    out[..., :3] = world_to_frame(out[..., :3], origin)
+    return out
+
+
+def _select_neighbours(
+    origin: np.ndarray, histories: Sequence[np.ndarray], valid: Sequence[np.ndarray], cfg: SampleConfig
+) -> tuple[list[int], np.ndarray]:
+    """Indices of the closest neighbours (position at their latest valid row) within the radius, and distances."""
+    picks: list[tuple[float, int]] = []
+    for i, (h, m) in enumerate(zip(histories, valid)):
+        m = np.asarray(m, dtype=bool)
+        if not m.any():
+            continue
+        last = np.asarray(h)[np.flatnonzero(m)[-1]]
+        d = float(np.hypot(last[0] - origin[0], last[1] - origin[1]))
+        if d <= cfg.neighbour_radius:
+            picks.append((d, i))
+    picks.sort()
+    picks = picks[: cfg.max_neighbours]
+    return [i for _, i in picks], np.array([d for d, _ in picks])
+
+
+def build_sample(
+    lane_graph: LaneGraph,
+    map_id: str,
+    scene_id: str,
+    agent_id: str,
+    t0: float,
+    source: str,
+    target_history_world: np.ndarray,
+    neighbour_histories_world: Sequence[np.ndarray],
+    neighbour_valid: Sequence[np.ndarray],
+    future_world: np.ndarray | None,
+    future_valid: np.ndarray | None,
+    cfg: SampleConfig,
+    neighbour_ids: Sequence[str] | None = None,
+    apply_filters: bool = True,
+) -> Sample | None:
+    """One sample of ``agent_id`` at ``t0`` from world-frame arrays on the sample grid.
+
+    ``target_history_world [H, 6]`` oldest first (last row = now), neighbours ``[H, 6]`` each with a valid mask
+    ``[H]``, ``future_world [F, 3]`` (or None: unknown, exempt from ``min_future_steps``) with ``future_valid
+    [F]``. Returns None when the target fails the filters (``apply_filters``), or has no candidate path and
+    ``cfg.drop_without_paths`` is set. ``gt_path`` is -1 when the final future pose is invalid or lies in no path's
+    end piece."""
+    H, F = cfg.history_steps + 1, cfg.future_steps
+    hist = np.asarray(target_history_world, dtype=float)
+    if hist.shape != (H, 6):
+        raise ValueError(f"target history must be [{H}, 6], got {hist.shape}")
+    if future_world is None:
+        fut_w, fut_valid = np.zeros((F, 3)), np.zeros(F, dtype=bool)
+    else:
+        fut_w = np.asarray(future_world, dtype=float)[:, :3]
+        fut_valid = np.ones(F, dtype=bool) if future_valid is None else np.asarray(future_valid, dtype=bool)
+        if fut_w.shape != (F, 3) or fut_valid.shape != (F,):
+            raise ValueError(f"future must be [{F}, 3] with a [{F}] mask, got {fut_w.shape} / {fut_valid.shape}")
+    origin = hist[-1, :3].copy()
+    speed = float(hist[-1, 3])
+    if apply_filters:
+        if speed < cfg.min_speed or (future_world is not None and int(fut_valid.sum()) < cfg.min_future_steps):
+            return None
+        xy = np.concatenate([hist[:, :2], fut_w[fut_valid, :2]])
+        if np.ptp(xy, axis=0).max(initial=0.0) < cfg.min_moved:
+            return None
+    path_set = generate_paths(lane_graph, origin, speed, cfg.paths)
+    if len(path_set) == 0 and cfg.drop_without_paths:
+        return None
+    gt = path_containing(lane_graph, path_set, fut_w[-1], cfg.paths) if fut_valid[-1] else -1
+    picks, dists = _select_neighbours(origin, neighbour_histories_world, neighbour_valid, cfg)
+    nb = np.zeros((len(picks), H, 6))
+    nb_valid = np.zeros((len(picks), H), dtype=bool)
+    for j, i in enumerate(picks):
+        m = np.asarray(neighbour_valid[i], dtype=bool)
+        nb_valid[j] = m
+        nb[j, m] = _to_frame(np.asarray(neighbour_histories_world[i], dtype=float)[m], origin)
+    future = np.zeros((F, 3))
+    future[fut_valid] = world_to_frame(fut_w[fut_valid], origin)
+    meta = {"neighbour_distances": dists}
+    if neighbour_ids is not None:
+        meta["neighbour_ids"] = [str(neighbour_ids[i]) for i in picks]
+    return Sample(
+        scene_id=scene_id,
+        agent_id=str(agent_id),
+        t0=float(t0),
+        source=source,
+        map_id=map_id,
+        origin=origin,
+        history=_to_frame(hist, origin),
+        neighbours=nb,
+        neighbour_valid=nb_valid,
+        paths=path_set.poses,
+        path_lengths=path_set.lengths,
+        future=future,
+        future_valid=fut_valid,
+        gt_path=int(gt),
+        meta=meta,
+    )
+
+
+def _grid_ratio(recording: Recording, cfg: SampleConfig) -> int:
+    """Recording steps per sample-grid step; the grid must be a whole multiple of the recording's dt."""
+    ratio = cfg.dt / recording.dt
+    if recording.dt <= 0 or abs(ratio - round(ratio)) > 1e-6 or round(ratio) < 1:
+        raise UserError(
+            f"recording {recording.scene_id!r}: dt {recording.dt} s does not divide the sample step {cfg.dt} s; "
+            "resample the recording or change the sample dt"
+        )
+    return int(round(ratio))
+
+
+def samples_from_recording(recording: Recording, cfg: SampleConfig, map_id: str | None = None) -> Iterator[Sample]:
+    """Every window of every target track (kind in ``cfg.target_kinds``) with a full valid history, windows every
+    ``cfg.stride`` seconds on the sample grid (times that are multiples of ``cfg.dt`` from the recording's start);
+    every other track seen during the history (any kind) is a candidate neighbour."""
+    r = _grid_ratio(recording, cfg)
+    stride = int(round(cfg.stride / recording.dt))
+    H, F = cfg.history_steps + 1, cfg.future_steps
+    T = recording.num_steps
+    kinds = {k.lower() for k in cfg.target_kinds}
+    ids = list(recording.tracks)
+    states, valid = {}, {}
+    for aid, tr in recording.tracks.items():  # pad every track to the recording's length
+        n = len(tr.valid)
+        states[aid] = np.zeros((T, 6))
+        states[aid][:n] = tr.states[:n]
+        valid[aid] = np.zeros(T, dtype=bool)
+        valid[aid][:n] = np.asarray(tr.valid, dtype=bool)
+    map_key = map_id or recording.lane_graph.name
+    for i in range((H - 1) * r, T, stride):
+        hist_idx = i - r * np.arange(H - 1, -1, -1)
+        fut_idx = i + r * np.arange(1, F + 1)
+        fut_in = fut_idx < T
+        fut_clip = np.minimum(fut_idx, T - 1)
+        present = [o for o in ids if valid[o][hist_idx].any()]
+        window = {o: (states[o][hist_idx], valid[o][hist_idx]) for o in present}
+        for aid in present:
+            if recording.tracks[aid].kind.lower() not in kinds or not window[aid][1].all():
+                continue
+            others = [o for o in present if o != aid]
+            sample = build_sample(
+                recording.lane_graph, map_key, recording.scene_id, aid, i * recording.dt, recording.source,
+                window[aid][0],
+                [window[o][0] for o in others],
+                [window[o][1] for o in others],
+                states[aid][fut_clip, :3],
+                valid[aid][fut_clip] & fut_in,
+                cfg,
+                neighbour_ids=others,
+            )
+            if sample is not None:
+                yield sample
+
+
+def _grid_states(track: AgentTrack, query: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """An agent's states at grid ``query`` times (linear, yaw unwrapped, held outside its track, like
+    ``AgentTrack.resample``) and which grid times its track covers."""
+    t, st = track.times, np.array(track.states, dtype=float, copy=True)
+    st[:, 2] = np.unwrap(st[:, 2])
+    if len(t) == 1:
+        out = np.repeat(st, len(query), axis=0)
+    else:
+        i = np.clip(np.searchsorted(t, query, side="right") - 1, 0, len(t) - 2)
+        w = np.clip((query - t[i]) / np.maximum(t[i + 1] - t[i], 1e-12), 0.0, 1.0)[:, None]
+        out = st[i] + w * (st[i + 1] - st[i])
+    out[:, 2] = wrap_angle(out[:, 2])
+    return out, (query >= t[0] - 1e-6) & (query <= t[-1] + 1e-6)
+
+
+def samples_from_scene(
+    scene: Scene, cfg: SampleConfig, agent_ids: Sequence[str] | None = None, map_id: str = "scene"
+) -> dict[str, Sample]:
+    """Samples of ``agent_ids`` (default: every agent but the ego) now, for online prediction: histories on the
+    grid ending at each target's latest time, every other agent (ego included) a neighbour, no future, no filters.
+    A sample may hold zero paths (the caller falls back, e.g. to constant speed). Each agent is resampled once per
+    grid, so predicting all N agents costs O(N) interpolations."""
+    if scene.lane_graph is None:
+        raise UserError("the scene has no lane graph; TRTP needs one to build candidate paths")
+    ids = list(scene.others()) if agent_ids is None else list(agent_ids)
+    missing = [a for a in ids if a not in scene.agents]
+    if missing:
+        raise UserError(f"agent(s) {missing} are not in the scene")
+    cfg_keep = cfg.model_copy(update={"drop_without_paths": False})
+    grids: dict[float, dict[str, tuple[np.ndarray, np.ndarray]]] = {}
+    out = {}
+    for aid in ids:
+        t_now = float(scene.agents[aid].times[-1])
+        if t_now not in grids:
+            query = t_now - cfg.dt * np.arange(cfg.history_steps, -1, -1)
+            grids[t_now] = {o: _grid_states(tr, query) for o, tr in scene.agents.items()}
+        grid = grids[t_now]
+        others = [o for o in scene.agents if o != aid]
+        sample = build_sample(
+            scene.lane_graph, map_id, map_id, aid, scene.t, "scene", grid[aid][0],
+            [grid[o][0] for o in others], [grid[o][1] for o in others], None, None, cfg_keep,
+            neighbour_ids=others, apply_filters=False,
+        )
+        assert sample is not None  # no filters and paths not required
+        out[aid] = sample
+    return out
+
+
+def sample_from_scene(scene: Scene, agent_id: str, cfg: SampleConfig, map_id: str = "scene") -> Sample:
+    """The sample of one agent now (see ``samples_from_scene``, which is cheaper for many agents)."""
+    return samples_from_scene(scene, cfg, [agent_id], map_id)[agent_id]
