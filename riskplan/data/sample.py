@@ -32,8 +32,9 @@ def world_to_frame(points: np.ndarray, origin: np.ndarray) -> np.ndarray:
 
 def frame_to_world(points: np.ndarray, origin: np.ndarray) -> np.ndarray:
     """Inverse of ``world_to_frame``."""
+    points = np.asarray(points, dtype=float)  # float32 input would otherwise be rotated in float32 (1e-4 m at 1 km)
     c, s = np.cos(origin[2]), np.sin(origin[2])
-    out = np.array(points, dtype=float, copy=True)
+    out = points.copy()
     out[..., 0] = origin[0] + c * points[..., 0] - s * points[..., 1]
     out[..., 1] = origin[1] + s * points[..., 0] + c * points[..., 1]
     if points.shape[-1] > 2:

@@ -1,0 +1,157 @@
+"""MPCC solve time over consecutive warm-started steps of an unprotected left turn with 3 oncoming vehicles.
+
+The ego drives the turn closed loop with the planner (bicycle model as the plant); each oncoming vehicle really
+drives straight on at constant speed but is predicted with 4 modes (keep speed, brake to a stop, turn right, turn
+left). The recorded (state, predictions) sequence is then replayed to a baseline planner without the dual warm start
+(IPOPT default barrier start) and, with --codegen, to the generated-C solver, in the same process. Prints the
+machine, median / p95 solve times (wall, and CPU time of the whole ``plan`` call) and iterations.
+
+    OMP_NUM_THREADS=1 .venv/bin/python benchmarks/mpcc_solve_time.py [--steps 100] [--codegen]
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import platform
+import time
+from collections import Counter
+
+import numpy as np
+
+from riskplan.maps.lane_graph import arc_lengths
+from riskplan.maps.reference_path import ReferencePath
+from riskplan.planning.bicycle import rk4_step
+from riskplan.planning.mpcc import MPCCConfig, MPCCPlanner
+from riskplan.prediction.base import AgentPrediction
+
+LANE = 1.75  # lane centre offset from the road axis [m]; right-hand traffic, junction centred at the origin
+
+
+def _arc(center: tuple[float, float], radius: float, start: float, end: float) -> np.ndarray:
+    """Points on a circular arc from angle ``start`` to ``end`` (radians)."""
+    a = np.linspace(start, end, 20)
+    return np.stack([center[0] + radius * np.cos(a), center[1] + radius * np.sin(a)], axis=1)
+
+
+def left_turn_reference() -> ReferencePath:
+    """Ego route: north on x = +1.75 up to the junction, left turn, then west on y = +1.75."""
+    approach = np.stack([np.full(10, LANE), np.linspace(-60.0, -7.0, 10)], axis=1)
+    turn = _arc((-7.0, -7.0), 7.0 + LANE, 0.0, np.pi / 2)
+    leave = np.stack([np.linspace(-7.0, -60.0, 10), np.full(10, LANE)], axis=1)
+    return ReferencePath.from_polyline(np.vstack([approach, turn[1:], leave[1:]]))
+
+
+def _oncoming_paths(y0: float) -> dict[str, np.ndarray]:
+    """Polylines of a southbound car at (-1.75, y0): straight on, right turn (to the west), left turn (to the east)."""
+    entry = np.stack([np.full(10, -LANE), np.linspace(y0, 7.0, 10)], axis=1)
+    straight = np.stack([np.full(10, -LANE), np.linspace(7.0, -80.0, 10)], axis=1)
+    right = np.vstack([_arc((-7.0, 7.0), 7.0 - LANE, 0.0, -np.pi / 2), np.stack([np.linspace(-7.0, -80.0, 10), np.full(10, LANE)], 1)])
+    left = np.vstack([_arc((7.0, 7.0), 7.0 + LANE, np.pi, 3 * np.pi / 2), np.stack([np.linspace(7.0, 80.0, 10), np.full(10, -LANE)], 1)])
+    return {name: np.vstack([entry, tail[1:]]) for name, tail in (("straight", straight), ("right", right), ("left", left))}
+
+
+def _poses_along(path: np.ndarray, distance: np.ndarray) -> np.ndarray:
+    """Poses ``[T, 3]`` at arc lengths ``distance`` along ``path``."""
+    s = arc_lengths(path)
+    x, y = np.interp(distance, s, path[:, 0]), np.interp(distance, s, path[:, 1])
+    seg = np.clip(np.searchsorted(s, distance) - 1, 0, len(path) - 2)
+    d = path[seg + 1] - path[seg]
+    return np.stack([x, y, np.arctan2(d[:, 1], d[:, 0])], axis=1)
+
+
+def oncoming_prediction(agent_id: str, y: float, speed: float, dt: float = 0.5, steps: int = 12) -> AgentPrediction:
+    """Four modes for a southbound car at (-1.75, y) driving at ``speed``: keep speed, stop before the junction,
+    turn right, turn left (turns slowed to 6 m/s); once it has reached the junction only keeping speed is left."""
+    t = dt * np.arange(1, steps + 1)
+    paths = _oncoming_paths(y)
+    if y < 9.0:
+        return AgentPrediction(agent_id, _poses_along(paths["straight"], speed * t)[None], np.ones(1), dt)
+    stop_dist = max(y - 9.0, 0.5)
+    decel = speed**2 / (2 * stop_dist)
+    braking = np.minimum(speed * t - 0.5 * decel * t**2, stop_dist) if speed > 0 else np.zeros_like(t)
+    braking = np.where(t < speed / max(decel, 1e-6), braking, stop_dist)
+    turning = np.minimum(speed, 6.0) * t
+    trajectories = np.stack([
+        _poses_along(paths["straight"], speed * t),
+        _poses_along(paths["straight"], braking),
+        _poses_along(paths["right"], turning),
+        _poses_along(paths["left"], turning),
+    ])
+    return AgentPrediction(agent_id, trajectories, np.array([0.4, 0.3, 0.2, 0.1]), dt)
+
+
+def timed_plan(planner: MPCCPlanner, ego: np.ndarray, predictions: dict, speed_limit: float):
+    """``planner.plan`` with the process CPU time it took stored in ``plan.meta['cpu_s']`` (the machine is shared,
+    so wall times include waiting for a core)."""
+    start = time.process_time()
+    plan = planner.plan(ego, predictions, speed_limit)
+    plan.meta["cpu_s"] = time.process_time() - start
+    return plan
+
+
+def drive(planner: MPCCPlanner, steps: int, speed_limit: float = 10.0):
+    """Closed-loop left turn; returns the per-step (ego state, predictions) inputs and the plans."""
+    ego = np.array([LANE, -45.0, np.pi / 2, 0.0, 6.0])
+    cars = {"car1": [30.0, 10.0], "car2": [48.0, 10.0], "car3": [70.0, 9.0]}  # y, speed (southbound)
+    dt = planner.config.Ts
+    inputs, plans = [], []
+    for _ in range(steps):
+        predictions = {cid: oncoming_prediction(cid, y, v) for cid, (y, v) in cars.items()}
+        plan = timed_plan(planner, ego, predictions, speed_limit)
+        inputs.append((ego.copy(), predictions))
+        plans.append(plan)
+        ego = rk4_step(ego, plan.controls[0, :2], dt, planner.config.wheelbase)
+        for car in cars.values():
+            car[0] -= car[1] * dt
+    return inputs, plans
+
+
+def replay(planner: MPCCPlanner, inputs, speed_limit: float = 10.0):
+    """Feed a recorded input sequence to another planner."""
+    return [timed_plan(planner, ego, predictions, speed_limit) for ego, predictions in inputs]
+
+
+def summary(name: str, plans) -> tuple[float, float]:
+    """Print median / p95 solve time (first solve excluded), iterations and statuses; returns (median, p95)."""
+    ms = np.array([p.solve_time_s for p in plans[1:]]) * 1e3
+    cpu = np.array([p.meta["cpu_s"] for p in plans[1:]]) * 1e3
+    its = np.array([p.iterations for p in plans[1:]])
+    counts = Counter(p.status for p in plans)
+    print(f"{name:36s} solve wall median {np.median(ms):6.1f} ms p95 {np.percentile(ms, 95):6.1f} ms | "
+          f"plan() cpu median {np.median(cpu):6.1f} ms p95 {np.percentile(cpu, 95):6.1f} ms | "
+          f"iterations median {np.median(its):.0f} p95 {np.percentile(its, 95):.0f} | {dict(counts)}")
+    return float(np.median(ms)), float(np.percentile(ms, 95))
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--steps", type=int, default=100, help="consecutive planner steps (first one excluded)")
+    parser.add_argument("--codegen", action="store_true", help="also time the generated-C solver (gcc, cached)")
+    args = parser.parse_args()
+    print(f"machine: {platform.platform()} | processor: {platform.processor() or platform.machine()} | "
+          f"cpus: {os.cpu_count()} | OMP_NUM_THREADS={os.environ.get('OMP_NUM_THREADS', 'unset')}")
+    reference = left_turn_reference()
+    config = MPCCConfig()
+    inputs, plans = drive(MPCCPlanner(config, reference), args.steps + 1)
+    ego_path = np.array([ego for ego, _ in inputs])
+    print(f"left turn: ego from {ego_path[0, :2].round(1)} to {ego_path[-1, :2].round(1)}, "
+          f"speed {ego_path[:, 4].min():.1f}..{ego_path[:, 4].max():.1f} m/s, 3 cars x 4 modes, N={config.N}, "
+          f"{config.max_agents * config.max_modes} slots, {len(config.ego_circles)} ego circles")
+    med, _ = summary("SX + IPOPT, primal+dual warm start", plans)
+    variants = {"baseline: primal warm start only": {"warm_start": False}}
+    if args.codegen:
+        variants["generated C (map + gcc), warm start"] = {"codegen": True}
+    for name, update in variants.items():
+        start = time.perf_counter()
+        planner = MPCCPlanner(config.model_copy(update={"solver": config.solver.model_copy(update=update)}), reference)
+        built = time.perf_counter() - start
+        other = replay(planner, inputs)
+        other_med, _ = summary(name, other)
+        gap = max(float(np.abs(a.states - b.states).max()) for a, b in zip(plans, other))
+        print(f"    build {built:.1f} s, median ratio to the first row {other_med / med:.2f}x, "
+              f"max plan difference {gap:.1e}")
+
+
+if __name__ == "__main__":
+    main()

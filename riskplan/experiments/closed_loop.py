@@ -1,0 +1,135 @@
+"""One closed-loop episode: SUMO traffic, the ego's predictor and the MPCC planner, stepped every 0.05 s.
+
+Each step: look at the scene, predict (every ``predictor.period_s``; in between the last prediction is aged to
+the current time), plan from the ego's state, apply the plan's first control, record. The episode ends at the
+goal, at a collision, or at the scenario's time limit. ``ClosedLoop`` runs episodes; the rest are its parts.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Callable
+
+import numpy as np
+import shapely
+
+from riskplan.experiments.config import SimulationConfig
+from riskplan.experiments.predictors import make_predictor
+from riskplan.experiments.records import EpisodeRecord, StepRecord
+from riskplan.planning.mpcc import MPCCConfig, MPCCPlanner
+from riskplan.prediction.base import AgentPrediction, Predictor
+from riskplan.sim.collision import VehicleBox
+from riskplan.sim.scenario import ScenarioSpec, load_scenario
+
+
+def aged(prediction: AgentPrediction, age: float) -> AgentPrediction:
+    """``prediction`` made ``age`` seconds ago, re-timed so that it starts ``dt`` after now again."""
+    if age <= 0.0:
+        return prediction
+    steps = prediction.trajectories.shape[1]
+    times = age + prediction.dt * np.arange(1, steps + 1)
+    return AgentPrediction(prediction.agent_id, prediction.at_times(times), prediction.probabilities, prediction.dt,
+                           prediction.meta)
+
+
+class PredictionSchedule:
+    """Calls the predictor when ``period_s`` has passed since the last call; between calls ages the last answer."""
+
+    def __init__(self, predictor: Predictor, period_s: float, dt: float):
+        self.predictor = predictor
+        self.period_steps = max(1, int(round(period_s / dt)))
+        self._made_at: float | None = None
+        self._last: dict[str, AgentPrediction] = {}
+        self._step = 0
+
+    def predictions(self, t: float, scene_fn: Callable) -> tuple[dict[str, AgentPrediction], float | None]:
+        """Predictions valid at time ``t`` and the wall time spent predicting (None when reused)."""
+        due = self._step % self.period_steps == 0
+        self._step += 1
+        if due:
+            start = time.perf_counter()
+            self._last = self.predictor.predict(scene_fn())
+            self._made_at = t
+            return self._last, time.perf_counter() - start
+        age = t - self._made_at
+        return {aid: aged(p, age) for aid, p in self._last.items()}, None
+
+
+def nearest_gap(ego: VehicleBox, others: list[VehicleBox]) -> float:
+    """Smallest box-to-box distance from the ego to any other vehicle (0 when overlapping, inf when alone)."""
+    if not others:
+        return math.inf
+    ego_poly = shapely.Polygon(ego.corners())
+    polys = shapely.polygons([b.corners() for b in others])
+    return float(np.min(shapely.distance(ego_poly, polys)))
+
+
+def planner_config(config: MPCCConfig, sim) -> MPCCConfig:
+    """The planner config with the simulator's wheelbase and step (the plan's first control is applied for dt)."""
+    return config.model_copy(update={"wheelbase": float(sim.wheelbase), "Ts": float(sim.dt)})
+
+
+def scenario_spec(config: SimulationConfig) -> ScenarioSpec:
+    """The scenario of ``config`` with its overrides and time limit applied (UserError when unknown/broken)."""
+    overrides = dict(config.scenario_overrides)
+    if config.time_limit_s is not None:
+        overrides["time_limit"] = config.time_limit_s
+    return load_scenario(config.scenario, overrides)
+
+
+class ClosedLoop:
+    """Runs episodes of one config. The predictor and the planner (whose NLP takes seconds to build) are kept
+    across episodes; the planner is rebuilt only when the reference path changes and is reset every episode."""
+
+    def __init__(self, config: SimulationConfig, predictor: Predictor | None = None):
+        self.config = config
+        self.spec = scenario_spec(config)
+        self.predictor = predictor if predictor is not None else make_predictor(config.predictor)
+        self._planner: MPCCPlanner | None = None
+        self._planner_key: bytes | None = None
+
+    def _planner_for(self, sim) -> MPCCPlanner:
+        key = sim.reference.xy.tobytes() + np.array([sim.wheelbase, sim.dt]).tobytes()
+        if self._planner is None or key != self._planner_key:
+            self._planner = MPCCPlanner(planner_config(self.config.planner, sim), sim.reference)
+            self._planner_key = key
+        self._planner.reset()
+        return self._planner
+
+    def run(self, seed: int, keep_details: bool = False) -> EpisodeRecord:
+        """Simulate one episode with traffic seed ``seed``. The record always holds what the metrics need;
+        ``keep_details`` adds per-step plans, risk fields, boxes and predictions for pictures."""
+        from riskplan.sim.sumo_sim import SumoSimulation
+
+        config = self.config
+        with SumoSimulation(self.spec, seed) as sim:
+            planner = self._planner_for(sim)
+            schedule = PredictionSchedule(self.predictor, config.predictor.period_s, sim.dt)
+            steps: list[StepRecord] = []
+            while True:
+                t, ego = sim.t, np.array(sim.ego_state, dtype=float)
+                ego_box, boxes = sim.ego_box(), list(sim.vehicles())
+                predictions, predict_time = schedule.predictions(t, lambda: sim.scene(config.history_s))
+                start = time.perf_counter()
+                plan = planner.plan(ego, predictions, sim.speed_limit(sim.progress()))
+                planner_time = time.perf_counter() - start
+                control = np.array(plan.controls[0, :2], dtype=float)
+                steps.append(StepRecord(
+                    t=t, ego_state=ego, ego_box=ego_box, control=control, status=plan.status,
+                    solve_time_s=plan.solve_time_s, planner_time_s=planner_time, predict_time_s=predict_time,
+                    min_distance=nearest_gap(ego_box, boxes), plan_states=plan.states if keep_details else None,
+                    risk_params=plan.risk_params if keep_details else None, vehicles=boxes if keep_details else None,
+                    predictions=predictions if keep_details else None,
+                ))  # fmt: skip
+                result = sim.step(control)
+                if result.done:
+                    break
+            outcome = "collision" if result.collision else "success" if result.reached_goal else "timeout"
+            return EpisodeRecord(
+                scenario=self.spec.name, predictor=self.predictor.name, seed=seed, outcome=outcome,
+                t_end=float(result.t), final_ego_state=np.array(sim.ego_state, dtype=float),
+                final_min_distance=nearest_gap(sim.ego_box(), list(sim.vehicles())), steps=steps,
+                collision=result.collision, lane_graph=sim.lane_graph, reference=sim.reference,
+                goal_theta=float(sim.goal_theta), risk_config=planner.config.risk,
+            )  # fmt: skip

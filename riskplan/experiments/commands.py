@@ -1,0 +1,147 @@
+"""CLI commands of the closed loop: ``simulate`` (seeded episodes into a run folder), ``render`` (pictures of one
+episode) and ``demo`` (a few episodes of every scenario, table and pictures). Heavy imports stay in the bodies."""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+from typing import Any, Optional
+
+import typer
+
+
+def _simulation_config(config: Optional[Path], **flags: Any):
+    """Defaults, then the YAML file, then the flags that were given."""
+    from riskplan.config import load_config
+    from riskplan.experiments.config import SimulationConfig
+
+    overrides: dict[str, Any] = {}
+    for key, value in flags.items():
+        if value is None:
+            continue
+        if key in ("predictor", "checkpoint"):
+            overrides.setdefault("predictor", {})["name" if key == "predictor" else key] = str(value)
+        else:
+            overrides[key] = value
+    return load_config(SimulationConfig, config, overrides)
+
+
+def _print_table(rows) -> None:
+    from rich.console import Console
+    from rich.table import Table
+
+    from riskplan.experiments.results import TABLE_HEADER, TABLE_NOTE, table_cells
+
+    table = Table(*TABLE_HEADER, title="closed-loop results")
+    for row in rows:
+        table.add_row(*table_cells(row))
+    console = Console(width=None if sys.stdout.isatty() else 170)
+    console.print(table)
+    console.print(TABLE_NOTE, style="dim")
+
+
+def simulate(
+    scenario: Optional[str] = typer.Option(
+        None, "--scenario", "-s", help="Scenario name (left_turn, merge) or a scenario YAML file. (default: left_turn)"
+    ),
+    predictor: Optional[str] = typer.Option(
+        None, "--predictor", "-p", help="Predictor of the ego: csp or trtp. (default: csp)"
+    ),
+    checkpoint: Optional[Path] = typer.Option(
+        None, "--checkpoint", help="TRTP checkpoint. (default: riskplan/checkpoints/trtp_sumo.pt)"
+    ),
+    episodes: Optional[int] = typer.Option(
+        None, "--episodes", "-n", min=1, help="Number of episodes; episode i uses seed SEED+i. (default: 20)"
+    ),
+    seed: Optional[int] = typer.Option(None, "--seed", min=0, help="Seed of the first episode. (default: 0)"),
+    time_limit: Optional[float] = typer.Option(
+        None, "--time-limit", help="Seconds per episode, replacing the scenario's limit."
+    ),
+    out: Optional[Path] = typer.Option(
+        None, "--out", "-o", help="Run folder. (default: runs/<scenario>_<predictor>)"
+    ),
+    config: Optional[Path] = typer.Option(
+        None, "--config", "-c", help="SimulationConfig YAML (planner weights, prediction rate, ...); flags override it."
+    ),
+    quiet: bool = typer.Option(False, "--quiet", "-q", help="No progress bar and no table."),
+) -> None:
+    """Run closed-loop episodes (SUMO traffic + predictor + MPCC) and write the results table.
+
+    Episodes are appended to OUT/episodes.jsonl as they finish; a rerun skips the seeds already there (resume).
+
+    Also writes OUT/summary.md, OUT/summary.csv (the paper's table) and OUT/run.json (config, version, machine).
+    """
+    from riskplan.experiments.experiment import run_experiment
+
+    cfg = _simulation_config(config, scenario=scenario, predictor=predictor, checkpoint=checkpoint,
+                             episodes=episodes, seed=seed, time_limit_s=time_limit)  # fmt: skip
+    out = out or Path("runs") / f"{Path(cfg.scenario).stem}_{cfg.predictor.name}"
+    summary = run_experiment(cfg, out, show_progress=not quiet)
+    if not quiet:
+        _print_table([summary])
+    typer.echo(f"results in {out}/ (summary.md, summary.csv, episodes.jsonl, run.json)")
+
+
+def render(
+    run: Path = typer.Option(..., "--run", "-r", help="Run folder written by `riskplan simulate`."),
+    episode: int = typer.Option(
+        0, "--episode", "-e", min=0, help="Episode index within the run (seed = run seed + index)."
+    ),
+    out: Optional[Path] = typer.Option(
+        None, "--out", "-o", help="Picture folder. (default: RUN/render/episode_<index>)"
+    ),
+) -> None:
+    """Draw one episode of a run: key-frame strip (PNG) and animation (GIF, or MP4 via the run's render config).
+
+    The episode is re-simulated from its seed with the run's config and checked against the stored one.
+    """
+    from riskplan.experiments.render import render_episode
+
+    result = render_episode(run, episode, out)
+    if result.reproduced is False:
+        typer.secho("warning: the re-simulated episode differs from the stored one (solver time limit hit?)",
+                    fg="yellow", err=True)  # fmt: skip
+    typer.echo(f"{result.record.outcome} at {result.record.t_end:.2f} s: {result.key_frames}, {result.animation}")
+
+
+def demo(
+    out: Path = typer.Option(Path("runs/demo"), "--out", "-o", help="Folder for every scenario's run and pictures."),
+    episodes: int = typer.Option(3, "--episodes", "-n", min=1, help="Episodes per scenario."),
+    seed: int = typer.Option(0, "--seed", min=0, help="Seed of the first episode."),
+    predictor: Optional[str] = typer.Option(
+        None, "--predictor", "-p", help="csp or trtp. (default: trtp if its shipped checkpoint exists, else csp)"
+    ),
+    config: Optional[Path] = typer.Option(
+        None, "--config", "-c", help="SimulationConfig YAML applied to every scenario."
+    ),
+) -> None:
+    """A few closed-loop episodes of every scenario: results table, key frames and animations.
+
+    Writes OUT/<scenario>/ (a run folder each), OUT/summary.md, and pictures of each scenario's first episode.
+    """
+    from riskplan.experiments.experiment import run_experiment
+    from riskplan.experiments.predictors import default_predictor_name, method_label
+    from riskplan.experiments.render import render_episode, write_pictures
+    from riskplan.experiments.results import RunFolder, markdown_table
+    from riskplan.sim.scenario import list_scenarios
+
+    name = predictor or default_predictor_name()
+    why = "chosen" if predictor else ("shipped checkpoint found" if name == "trtp" else "no TRTP checkpoint shipped")
+    typer.echo(f"predictor: {name} ({why})")
+    rows = []
+    for scenario in list_scenarios():
+        cfg = _simulation_config(config, scenario=scenario, predictor=name, episodes=episodes, seed=seed)
+        run_dir = out / scenario
+        pictures = run_dir / "render" / "episode_000"
+        kept = []
+        rows.append(run_experiment(cfg, run_dir, detail_seeds=frozenset({cfg.seed}), on_record=kept.append))
+        if kept:
+            files = write_pictures(kept[0], pictures, cfg.render, method_label(name))
+        else:  # resumed: the first episode was simulated earlier
+            result = render_episode(run_dir, 0, pictures)
+            files = (result.key_frames, result.animation)
+        typer.echo(f"{scenario}: pictures {files[0]}, {files[1]}")
+    RunFolder(out).path.mkdir(parents=True, exist_ok=True)
+    (out / "summary.md").write_text(markdown_table(rows))
+    _print_table(rows)
+    typer.echo(f"table in {out / 'summary.md'}")

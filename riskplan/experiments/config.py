@@ -1,0 +1,59 @@
+"""The closed-loop experiment config: which scenario, predictor and planner settings, how many seeded episodes.
+
+Defaults live here; a YAML file (``riskplan simulate --config``) overrides any key, command-line flags override
+the file.
+"""
+
+from __future__ import annotations
+
+from typing import Any, Literal
+
+from pydantic import Field, field_validator
+
+from riskplan.config import StrictModel
+from riskplan.planning.mpcc import MPCCConfig
+
+
+class PredictorConfig(StrictModel):
+    """Which predictor the ego uses and how often it re-predicts (between updates the last prediction is aged)."""
+
+    name: str = Field("csp", description="registered predictor name: csp or trtp")
+    checkpoint: str | None = Field(None, description="model checkpoint for learned predictors (trtp)")
+    period_s: float = Field(0.05, gt=0.0, description="seconds between predictions; 0.05 = every simulation step")
+    radius_m: float | None = Field(60.0, gt=0.0, description="trtp predicts only agents this close to the ego")
+
+
+class RenderConfig(StrictModel):
+    """Pictures of one episode (``riskplan render``): key frames, animation, and how the risk field is shown."""
+
+    key_frames: int = Field(4, ge=1, le=12, description="instants in the key-frame strip")
+    frame_stride: int = Field(2, ge=1, description="simulation steps per animation frame")
+    fps: float = Field(10.0, gt=0.0, description="animation frames per second (stride 2 at 10 fps = real time)")
+    animation: Literal["gif", "mp4"] = Field("gif", description="mp4 needs imageio-ffmpeg")
+    risk_view: Literal["max", "step"] = Field("max", description="field maximum over the horizon, or one stage")
+    risk_step: int = Field(20, ge=0, description="planner stage shown when risk_view is 'step' (20 = 1 s ahead)")
+    grid_resolution_m: float = Field(0.5, gt=0.0, description="heat-map cell size of the key frames")
+    animation_grid_m: float = Field(1.0, gt=0.0, description="heat-map cell size of the animation frames")
+    margin_m: float = Field(20.0, ge=0.0, description="view around the ego's path")
+
+
+class SimulationConfig(StrictModel):
+    """One closed-loop experiment: ``episodes`` runs of ``scenario``; episode i uses seed ``seed + i``."""
+
+    scenario: str = "left_turn"
+    episodes: int = Field(20, ge=1)
+    seed: int = Field(0, ge=0)
+    predictor: PredictorConfig = PredictorConfig()
+    planner: MPCCConfig = MPCCConfig()
+    history_s: float = Field(2.0, gt=0.0, description="seconds of agent history handed to the predictor")
+    time_limit_s: float | None = Field(None, gt=0.0, description="replaces the scenario's own time limit")
+    scenario_overrides: dict[str, Any] = Field({}, description="keys merged over the scenario yaml (ScenarioSpec)")
+    render: RenderConfig = RenderConfig()
+
+    @field_validator("scenario")
+    @classmethod
+    def _scenario_not_empty(cls, value: str) -> str:
+        if not value.strip():
+            raise ValueError("scenario must name a scenario or a scenario YAML file")
+        return value
+

@@ -1,0 +1,203 @@
+"""Closed-loop metrics: per episode (outcome, time, average speed, closest approach, fallbacks, planner time)
+and per run (rates, and means with 95 % t-distribution confidence intervals over the successful episodes)."""
+
+from __future__ import annotations
+
+import math
+from collections import Counter
+
+import numpy as np
+from pydantic import ConfigDict
+from scipy import stats
+
+from riskplan.config import StrictModel
+from riskplan.experiments.records import EpisodeRecord
+from riskplan.sim.collision import Collision
+
+
+class ResultModel(StrictModel):
+    """Base of stored results: NaN (undefined interval, no steps) survives the JSON round trip."""
+
+    model_config = ConfigDict(extra="forbid", validate_assignment=True, ser_json_inf_nan="constants")
+
+
+class CollisionSummary(ResultModel):
+    """A collision as stored in results: the other vehicle, place, time, speeds and who was moving."""
+
+    other_id: str
+    t: float
+    x: float
+    y: float
+    ego_speed: float
+    other_speed: float
+    who_moved: str  # "both", "ego" (drove into a standing vehicle), "other" (hit while standing), "neither"
+
+
+def who_moved(collision: Collision) -> str:
+    """Which of the two vehicles was moving when they touched."""
+    return {(True, True): "both", (True, False): "ego", (False, True): "other"}.get(
+        (collision.ego_moving, collision.other_moving), "neither"
+    )
+
+
+class EpisodeMetrics(ResultModel):
+    """One episode's line in ``episodes.jsonl``."""
+
+    scenario: str
+    method: str
+    predictor: str
+    seed: int
+    outcome: str
+    success: bool
+    collision: CollisionSummary | None
+    time_s: float  # episode length: time to goal when successful
+    time_to_goal_s: float | None
+    distance_m: float
+    avg_speed_mps: float  # distance_m / time_s
+    min_distance_m: float | None  # closest box-to-box approach; None when no other vehicle was ever present
+    status_counts: dict[str, int]
+    fallbacks: int  # steps whose plan was not "solved"
+    steps: int
+    planner_time_median_s: float
+    planner_time_p95_s: float
+    solve_times_s: list[float]  # per step, for percentiles pooled over a run
+    planner_times_s: list[float]
+
+
+def _round_times(values: list[float]) -> list[float]:
+    return [round(float(v), 5) for v in values]
+
+
+def median_p95(values: list[float]) -> tuple[float, float]:
+    """Median and 95th percentile (nan for no values)."""
+    if len(values) == 0:
+        return math.nan, math.nan
+    return float(np.median(values)), float(np.percentile(values, 95))
+
+
+def episode_metrics(record: EpisodeRecord, method: str) -> EpisodeMetrics:
+    """Metrics of one finished episode (``method`` labels the table row, e.g. 'CSP + MPCC')."""
+    path = record.ego_path()
+    distance = float(np.sum(np.linalg.norm(np.diff(path, axis=0), axis=1)))
+    gaps = [s.min_distance for s in record.steps] + [record.final_min_distance]
+    closest = float(min(gaps))
+    statuses = Counter(s.status for s in record.steps)
+    planner_median, planner_p95 = median_p95([s.planner_time_s for s in record.steps])
+    collision = None
+    if record.collision is not None:
+        c = record.collision
+        collision = CollisionSummary(other_id=c.other_id, t=record.t_end, x=c.x, y=c.y, ego_speed=c.ego_speed,
+                                     other_speed=c.other_speed, who_moved=who_moved(c))
+    success = record.outcome == "success"
+    return EpisodeMetrics(
+        scenario=record.scenario,
+        method=method,
+        predictor=record.predictor,
+        seed=record.seed,
+        outcome=record.outcome,
+        success=success,
+        collision=collision,
+        time_s=record.t_end,
+        time_to_goal_s=record.t_end if success else None,
+        distance_m=distance,
+        avg_speed_mps=distance / record.t_end if record.t_end > 0 else 0.0,
+        min_distance_m=closest if math.isfinite(closest) else None,
+        status_counts=dict(sorted(statuses.items())),
+        fallbacks=sum(n for status, n in statuses.items() if status != "solved"),
+        steps=len(record.steps),
+        planner_time_median_s=planner_median,
+        planner_time_p95_s=planner_p95,
+        solve_times_s=_round_times([s.solve_time_s for s in record.steps]),
+        planner_times_s=_round_times([s.planner_time_s for s in record.steps]),
+    )
+
+
+class MeanCI(ResultModel):
+    """A sample mean with its two-sided confidence interval (nan where fewer than two values exist)."""
+
+    n: int
+    mean: float
+    low: float
+    high: float
+
+    def format(self, digits: int = 2) -> str:
+        if self.n == 0:
+            return "n/a"
+        if not math.isfinite(self.low):
+            return f"{self.mean:.{digits}f}"
+        return f"{self.mean:.{digits}f} [{self.low:.{digits}f}, {self.high:.{digits}f}]"
+
+
+def mean_ci(values: list[float], confidence: float = 0.95) -> MeanCI:
+    """Mean and t-distribution confidence interval: mean -/+ t_{(1+c)/2, n-1} * s / sqrt(n)."""
+    x = np.asarray(values, dtype=float)
+    n = len(x)
+    if n == 0:
+        return MeanCI(n=0, mean=math.nan, low=math.nan, high=math.nan)
+    mean = float(x.mean())
+    if n < 2:
+        return MeanCI(n=n, mean=mean, low=math.nan, high=math.nan)
+    sem = float(x.std(ddof=1)) / math.sqrt(n)
+    if sem == 0.0:
+        return MeanCI(n=n, mean=mean, low=mean, high=mean)
+    low, high = stats.t.interval(confidence, n - 1, loc=mean, scale=sem)
+    return MeanCI(n=n, mean=mean, low=float(low), high=float(high))
+
+
+class RunSummary(ResultModel):
+    """One table row: a scenario and method over its episodes."""
+
+    scenario: str
+    method: str
+    episodes: int
+    successes: int
+    collisions: int
+    timeouts: int
+    success_rate: float
+    collision_rate: float
+    time_s: MeanCI  # over successful episodes
+    avg_speed_mps: MeanCI  # over successful episodes
+    min_distance_m: float | None  # closest approach over all episodes
+    median_min_distance_m: float | None  # the median episode's closest approach
+    fallbacks: dict[str, int]  # non-"solved" statuses summed over all steps
+    solve_time_median_s: float
+    solve_time_p95_s: float
+    planner_time_median_s: float
+    planner_time_p95_s: float
+
+
+def summarize(episodes: list[EpisodeMetrics]) -> RunSummary:
+    """Aggregate episodes of one scenario and method (rates over all; time and speed over the successful)."""
+    if not episodes:
+        raise ValueError("summarize needs at least one episode")
+    keys = {(e.scenario, e.method) for e in episodes}
+    if len(keys) != 1:
+        raise ValueError(f"summarize one scenario and method at a time, got {sorted(keys)}")
+    n = len(episodes)
+    won = [e for e in episodes if e.success]
+    crashed = sum(e.collision is not None for e in episodes)
+    fallbacks: Counter[str] = Counter()
+    for e in episodes:
+        fallbacks.update({k: v for k, v in e.status_counts.items() if k != "solved"})
+    solve_median, solve_p95 = median_p95([t for e in episodes for t in e.solve_times_s])
+    planner_median, planner_p95 = median_p95([t for e in episodes for t in e.planner_times_s])
+    gaps = [e.min_distance_m for e in episodes if e.min_distance_m is not None]
+    return RunSummary(
+        scenario=episodes[0].scenario,
+        method=episodes[0].method,
+        episodes=n,
+        successes=len(won),
+        collisions=crashed,
+        timeouts=sum(e.outcome == "timeout" for e in episodes),
+        success_rate=len(won) / n,
+        collision_rate=crashed / n,
+        time_s=mean_ci([e.time_s for e in won]),
+        avg_speed_mps=mean_ci([e.avg_speed_mps for e in won]),
+        min_distance_m=min(gaps) if gaps else None,
+        median_min_distance_m=float(np.median(gaps)) if gaps else None,
+        fallbacks=dict(sorted(fallbacks.items())),
+        solve_time_median_s=solve_median,
+        solve_time_p95_s=solve_p95,
+        planner_time_median_s=planner_median,
+        planner_time_p95_s=planner_p95,
+    )

@@ -1,0 +1,2 @@
+"""Prediction evaluation: nuScenes-devkit metrics over Samples, baselines, result tables and the
+``riskplan eval-prediction`` command."""

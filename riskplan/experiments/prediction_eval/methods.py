@@ -1,0 +1,44 @@
+"""Registry of the methods ``riskplan eval-prediction`` can score, by name: TRTP from a checkpoint and the
+baselines. Factories take the samples' step ``dt`` (s) and the checkpoint path (used by learned methods only)."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from pathlib import Path
+
+from riskplan.errors import UserError
+from riskplan.experiments.prediction_eval.baselines import (
+    ConstantSpeedPathsBaseline,
+    ConstantVelocityBaseline,
+    PhysicsOracleBaseline,
+    SamplePredictor,
+)
+
+
+def _make_trtp(dt: float, checkpoint: Path | None) -> SamplePredictor:
+    from riskplan.experiments.prediction_eval.trtp_adapter import TRTPSamplePredictor
+
+    return TRTPSamplePredictor.from_checkpoint(checkpoint, dt=dt)
+
+
+METHODS: dict[str, Callable[[float, Path | None], SamplePredictor]] = {
+    "trtp": _make_trtp,
+    "cv": lambda dt, _ckpt: ConstantVelocityBaseline(dt),
+    "cs_paths": lambda dt, _ckpt: ConstantSpeedPathsBaseline(dt),
+    "physics_oracle": lambda dt, _ckpt: PhysicsOracleBaseline(dt),
+}
+
+
+def check_methods(methods: list[str], checkpoint: Path | None) -> None:
+    """Fail early (before loading data): unknown method names, or TRTP without its checkpoint file."""
+    unknown = [m for m in methods if m not in METHODS]
+    if unknown:
+        raise UserError(f"unknown prediction method(s) {', '.join(unknown)}: choose from {', '.join(METHODS)}")
+    if "trtp" in methods and (checkpoint is None or not checkpoint.is_file()):
+        raise UserError(f"TRTP checkpoint not found: {checkpoint} (train one with `riskplan train`, or --checkpoint)")
+
+
+def make_predictors(methods: list[str], dt: float, checkpoint: Path | None) -> list[SamplePredictor]:
+    """The predictors named in ``methods``, in order, rolling out on steps of ``dt`` seconds."""
+    check_methods(methods, checkpoint)
+    return [METHODS[m](dt, checkpoint) for m in methods]

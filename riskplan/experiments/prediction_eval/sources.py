@@ -1,0 +1,87 @@
+"""Where evaluation samples come from: a source turns (data path, split, options) into Samples, their lane graphs
+and, optionally, ready-made predictions (e.g. a submission file) to score next to the registered methods.
+
+Sources are registered by name in ``SOURCES`` as (module, function) and imported only when chosen, so a data source
+with heavy dependencies (the nuScenes devkit tables) costs nothing unless used.
+"""
+
+from __future__ import annotations
+
+import importlib
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from riskplan.data.sample import Sample
+from riskplan.errors import UserError
+from riskplan.experiments.prediction_eval.metrics import ModeSet
+from riskplan.maps.lane_graph import LaneGraph
+
+
+@dataclass
+class SourceRequest:
+    """What the user asked for: ``data`` (a cache folder or dataset root), ``split``, and source-specific
+    ``options`` (e.g. a submission file)."""
+
+    data: Path
+    split: str
+    options: dict[str, Any] = field(default_factory=dict)
+
+
+@dataclass
+class EvalData:
+    """Samples to score, the lane graphs they were built on (by ``Sample.map_id``), predictions that came with
+    the source (method name -> one ``ModeSet`` per sample, in the sample's target frame) and the samples' step
+    ``dt`` (s; the baselines roll out on it)."""
+
+    samples: list[Sample]
+    lane_graphs: dict[str, LaneGraph]
+    predictions: dict[str, list[ModeSet]] = field(default_factory=dict)
+    description: dict[str, Any] = field(default_factory=dict)
+    dt: float = 0.5
+
+
+SourceLoader = Callable[[SourceRequest], EvalData]
+
+# name -> (module, function): the function takes a SourceRequest and returns EvalData.
+SOURCES: dict[str, tuple[str, str]] = {
+    "cache": ("riskplan.experiments.prediction_eval.sources", "load_cache_source"),
+    "nuscenes": ("riskplan.data.nuscenes_eval", "load_eval_source"),
+}
+
+
+def load_cache_source(request: SourceRequest) -> EvalData:
+    """Samples of ``split`` from a dataset cache (``riskplan data build``) and every lane graph they refer to."""
+    from riskplan.config import build_config
+    from riskplan.data.cache import load_lane_graph, load_samples, read_manifest
+    from riskplan.data.windows import SampleConfig
+
+    if not request.data.is_dir():
+        raise UserError(f"dataset cache not found: {request.data} (build one with `riskplan data build`, or --data)")
+    manifest = read_manifest(request.data)
+    build = manifest.get("config", {})
+    sample_config = build_config(SampleConfig, build.get("samples", {}), source=f"{request.data} sample config")
+    samples = list(load_samples(request.data, request.split))
+    if not samples:
+        raise UserError(f"dataset cache {request.data} has no samples in split {request.split!r}")
+    graphs = {map_id: load_lane_graph(request.data, map_id) for map_id in sorted({s.map_id for s in samples})}
+    description = {
+        "source": "cache",
+        "data": str(request.data),
+        "split": request.split,
+        "dataset_source": manifest.get("source"),
+        "dataset_seed": manifest.get("seed"),
+        "dataset_status": manifest.get("status"),
+        "dt": sample_config.dt,
+    }
+    return EvalData(samples, graphs, description=description, dt=sample_config.dt)
+
+
+def load_source(name: str, request: SourceRequest) -> EvalData:
+    """Load the registered source ``name``."""
+    if name not in SOURCES:
+        raise UserError(f"unknown prediction source {name!r}: choose one of {', '.join(sorted(SOURCES))}")
+    module, attr = SOURCES[name]
+    loader: SourceLoader = getattr(importlib.import_module(module), attr)
+    return loader(request)

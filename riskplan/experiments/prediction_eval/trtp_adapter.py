@@ -1,0 +1,43 @@
+"""TRTP as a Sample predictor for the evaluation: a checkpoint's model on batches of cached Samples
+(``riskplan.prediction.trtp.predictor.predict_samples``), one mode per candidate path; a target without candidate
+paths gets the constant-velocity mode, as ``TRTPPredictor`` does in the closed loop, so every sample is scored."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from pathlib import Path
+
+from riskplan.data.sample import Sample
+from riskplan.experiments.prediction_eval.baselines import ConstantVelocityBaseline
+from riskplan.experiments.prediction_eval.metrics import ModeSet
+from riskplan.prediction.trtp.checkpoint import load_checkpoint
+from riskplan.prediction.trtp.model import TRTP
+from riskplan.prediction.trtp.predictor import predict_samples
+
+
+class TRTPSamplePredictor:
+    """Runs a ``TRTP`` network on Samples (target frame in, target frame out)."""
+
+    name = "TRTP"
+    oracle = False
+
+    def __init__(self, model: TRTP, dt: float = 0.5):
+        self.model = model.eval()
+        self._cv = ConstantVelocityBaseline(dt)
+
+    @classmethod
+    def from_checkpoint(cls, path: Path, dt: float = 0.5) -> "TRTPSamplePredictor":
+        """Load the model of a TRTP checkpoint (a missing or incompatible file is a UserError)."""
+        return cls(load_checkpoint(path).model, dt)
+
+    def predict(self, samples: Sequence[Sample]) -> list[ModeSet]:
+        with_paths = [s for s in samples if s.num_paths > 0]
+        results = iter(predict_samples(self.model, with_paths))
+        out = []
+        for s in samples:
+            if s.num_paths > 0:
+                traj, probs = next(results)
+                out.append(ModeSet(traj, probs / probs.sum()))
+            else:
+                out.extend(self._cv.predict([s]))
+        return out

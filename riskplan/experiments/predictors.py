@@ -1,0 +1,60 @@
+"""Predictor registry: the closed loop asks for a predictor by name; learned ones are imported only when chosen.
+
+``trtp`` loads ``TRTPPredictor.from_checkpoint``; a missing checkpoint is a one-line ``UserError``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from pathlib import Path
+
+import riskplan
+from riskplan.errors import UserError
+from riskplan.experiments.config import PredictorConfig
+from riskplan.prediction.base import Predictor
+
+# The TRTP checkpoint shipped with the package (trained on SUMO traffic), used when none is given.
+DEFAULT_TRTP_CHECKPOINT = Path(riskplan.__file__).parent / "checkpoints" / "trtp_sumo.pt"
+
+# Result tables name a method after its predictor, as the paper does ("TRTP + MPCC").
+METHOD_LABELS = {"csp": "CSP + MPCC", "trtp": "TRTP + MPCC"}
+
+
+def _make_csp(config: PredictorConfig) -> Predictor:
+    from riskplan.prediction.csp import ConstantSpeedPredictor
+
+    return ConstantSpeedPredictor()
+
+
+def _make_trtp(config: PredictorConfig) -> Predictor:
+    checkpoint = Path(config.checkpoint) if config.checkpoint else DEFAULT_TRTP_CHECKPOINT
+    if not checkpoint.is_file():
+        raise UserError(
+            f"trtp checkpoint not found: {checkpoint} (train one with `riskplan train` and pass --checkpoint, "
+            "or use --predictor csp)"
+        )
+    from riskplan.prediction.trtp.predictor import TRTPPredictor
+
+    return TRTPPredictor.from_checkpoint(checkpoint, radius=config.radius_m)
+
+
+PREDICTORS: dict[str, Callable[[PredictorConfig], Predictor]] = {"csp": _make_csp, "trtp": _make_trtp}
+
+
+def make_predictor(config: PredictorConfig) -> Predictor:
+    """Build the predictor ``config.name`` names; unknown names are a UserError listing the known ones."""
+    try:
+        factory = PREDICTORS[config.name]
+    except KeyError:
+        raise UserError(f"unknown predictor {config.name!r}: choose one of {', '.join(sorted(PREDICTORS))}") from None
+    return factory(config)
+
+
+def default_predictor_name() -> str:
+    """``trtp`` when its shipped checkpoint exists, else ``csp``."""
+    return "trtp" if DEFAULT_TRTP_CHECKPOINT.is_file() else "csp"
+
+
+def method_label(predictor_name: str) -> str:
+    """The method column of result tables for a predictor name."""
+    return METHOD_LABELS.get(predictor_name, f"{predictor_name} + MPCC")

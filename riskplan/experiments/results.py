@@ -1,0 +1,230 @@
+"""A run folder: ``episodes.jsonl`` (one line per finished episode, appended as it ends, so reruns resume),
+``run.json`` (config, seed, version, commit, machine) and the summary tables ``summary.md`` / ``summary.csv``."""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import os
+import platform
+import subprocess
+from datetime import datetime, timezone
+from pathlib import Path
+from typing import Any
+
+import riskplan
+from riskplan.errors import UserError
+from riskplan.experiments.config import SimulationConfig
+from riskplan.experiments.metrics import EpisodeMetrics, RunSummary
+
+EPISODES_FILE = "episodes.jsonl"
+RUN_FILE = "run.json"
+SUMMARY_MD = "summary.md"
+SUMMARY_CSV = "summary.csv"
+
+# Keys of the config that may change between a run and its resumption (more episodes, other pictures).
+RESUMABLE_KEYS = ("episodes", "render")
+
+
+def git_commit() -> str | None:
+    """The project's git commit (with '-dirty' for uncommitted changes), or None outside a checkout."""
+    root = Path(riskplan.__file__).resolve().parent.parent
+    def git(*args: str) -> subprocess.CompletedProcess:
+        return subprocess.run(["git", "-C", str(root), *args], capture_output=True, text=True, timeout=10)
+
+    try:
+        commit = git("rev-parse", "HEAD")
+        if commit.returncode != 0:
+            return None
+        dirty = git("status", "--porcelain")
+    except (OSError, subprocess.SubprocessError):
+        return None
+    return commit.stdout.strip() + ("-dirty" if dirty.stdout.strip() else "")
+
+
+def machine_info() -> dict[str, Any]:
+    """Where the run happened: platform, CPU, core count, Python."""
+    return {
+        "platform": platform.platform(),
+        "processor": platform.processor() or platform.machine(),
+        "cpu_count": os.cpu_count(),
+        "python": platform.python_version(),
+        "omp_num_threads": os.environ.get("OMP_NUM_THREADS"),
+    }
+
+
+def _comparable(config: dict[str, Any]) -> dict[str, Any]:
+    return {k: v for k, v in config.items() if k not in RESUMABLE_KEYS}
+
+
+class RunFolder:
+    """Reads and appends one run's results; rerunning into the same folder skips the seeds already done."""
+
+    def __init__(self, path: str | Path):
+        self.path = Path(path)
+
+    @property
+    def episodes_path(self) -> Path:
+        return self.path / EPISODES_FILE
+
+    def read_config(self) -> SimulationConfig:
+        """The config the run was made with (from ``run.json``)."""
+        run_file = self.path / RUN_FILE
+        if not run_file.is_file():
+            raise UserError(f"{self.path} is not a run folder (no {RUN_FILE}); make one with `riskplan simulate --out`")
+        try:
+            return SimulationConfig.model_validate(json.loads(run_file.read_text())["config"])
+        except (ValueError, KeyError) as exc:
+            problem = exc.__class__.__name__
+            raise UserError(f"{run_file} is not a run file of this riskplan version ({problem})") from exc
+
+    def start(self, config: SimulationConfig) -> None:
+        """Create the folder and ``run.json``; an existing run must have the same config (up to episode count)."""
+        self.path.mkdir(parents=True, exist_ok=True)
+        run_file = self.path / RUN_FILE
+        new = config.model_dump(mode="json")
+        if run_file.is_file():
+            old = self.read_config().model_dump(mode="json")  # defaults filled in, as for ``new``
+            if _comparable(old) != _comparable(new):
+                changed = sorted(k for k in set(old) | set(new) if old.get(k) != new.get(k) and k not in RESUMABLE_KEYS)
+                raise UserError(
+                    f"{self.path} holds a run with a different config ({', '.join(changed)} differ): "
+                    "choose another --out or delete the folder"
+                )
+        info = {
+            "config": new,
+            "seed": config.seed,
+            "riskplan_version": riskplan.__version__,
+            "git_commit": git_commit(),
+            "machine": machine_info(),
+            "updated": datetime.now(timezone.utc).isoformat(timespec="seconds"),
+        }
+        run_file.write_text(json.dumps(info, indent=2) + "\n")
+        self._repair_tail()
+
+    def _repair_tail(self) -> None:
+        """Drop a half-written last line (a crash while appending), so the next append starts a clean line."""
+        path = self.episodes_path
+        if not path.is_file():
+            return
+        data = path.read_bytes()
+        if data and not data.endswith(b"\n"):
+            path.write_bytes(data[: data.rfind(b"\n") + 1])
+
+    def episodes(self) -> list[EpisodeMetrics]:
+        """Every complete episode line, in file order (a truncated last line is ignored)."""
+        if not self.episodes_path.is_file():
+            return []
+        out = []
+        lines = self.episodes_path.read_text().splitlines(keepends=True)
+        for number, line in enumerate(lines, start=1):
+            if not line.endswith("\n"):
+                break
+            try:
+                out.append(EpisodeMetrics.model_validate_json(line))
+            except ValueError as exc:
+                problem = exc.__class__.__name__
+                raise UserError(f"{self.episodes_path}:{number} is not an episode record ({problem})") from exc
+        return out
+
+    def done_seeds(self) -> set[int]:
+        return {e.seed for e in self.episodes()}
+
+    def append(self, episode: EpisodeMetrics) -> None:
+        """Append one episode as a single line and flush it to disk."""
+        with self.episodes_path.open("a") as fh:
+            fh.write(episode.model_dump_json() + "\n")
+            fh.flush()
+            os.fsync(fh.fileno())
+
+    def write_summary(self, rows: list[RunSummary]) -> None:
+        (self.path / SUMMARY_MD).write_text(markdown_table(rows))
+        (self.path / SUMMARY_CSV).write_text(csv_table(rows))
+
+
+def _pct(rate: float) -> str:
+    return f"{100 * rate:.0f} %"
+
+
+def _ms(seconds: float) -> str:
+    return f"{1000 * seconds:.0f}"
+
+
+def _fallbacks(row: RunSummary) -> str:
+    return ", ".join(f"{k} {v}" for k, v in row.fallbacks.items()) or "0"
+
+
+TABLE_HEADER = [
+    "scenario",
+    "method",
+    "time (s)",
+    "avg speed (m/s)",
+    "collision rate",
+    "success rate",
+    "episodes",
+    "closest gap (m, median / min)",
+    "fallback steps",
+    "solve ms (median / p95)",
+]
+
+
+def table_cells(row: RunSummary) -> list[str]:
+    """One summary row as the strings of ``TABLE_HEADER`` (shared by markdown and the terminal table)."""
+    gap = "n/a" if row.min_distance_m is None else f"{row.median_min_distance_m:.2f} / {row.min_distance_m:.2f}"
+    return [
+        row.scenario,
+        row.method,
+        row.time_s.format(),
+        row.avg_speed_mps.format(),
+        _pct(row.collision_rate),
+        _pct(row.success_rate),
+        str(row.episodes),
+        gap,
+        _fallbacks(row),
+        f"{_ms(row.solve_time_median_s)} / {_ms(row.solve_time_p95_s)}",
+    ]
+
+
+TABLE_NOTE = (
+    "time and avg speed: mean over the successful episodes with a 95 % confidence interval (t-distribution) in "
+    "brackets; avg speed = distance driven / time. Rates over all episodes. closest gap: each episode's smallest "
+    "box-to-box distance to any vehicle, median and minimum over the episodes. fallback steps: planner steps "
+    "not solved (shifted previous plan or emergency brake)."
+)
+
+
+def markdown_table(rows: list[RunSummary]) -> str:
+    """The paper's results table (scenario | method | time | avg speed | collision rate | ...) in markdown."""
+    lines = ["| " + " | ".join(TABLE_HEADER) + " |", "|" + " --- |" * len(TABLE_HEADER)]
+    lines += ["| " + " | ".join(table_cells(r)) + " |" for r in rows]
+    return "\n".join(lines) + "\n\n" + TABLE_NOTE + "\n"
+
+
+def _rounded(*values: float) -> list[str]:
+    return [f"{v:.3f}" for v in values]
+
+
+def _optional(*values: float | None) -> list[str]:
+    return ["" if v is None else f"{v:.3f}" for v in values]
+
+
+def csv_table(rows: list[RunSummary]) -> str:
+    """The summary with one number per column (interval bounds and percentiles split out)."""
+    buf = io.StringIO()
+    writer = csv.writer(buf, lineterminator="\n")
+    writer.writerow([
+        "scenario", "method", "episodes", "successes", "collisions", "timeouts", "success_rate", "collision_rate",
+        "time_s_mean", "time_s_ci_low", "time_s_ci_high", "avg_speed_mps_mean", "avg_speed_mps_ci_low",
+        "avg_speed_mps_ci_high", "median_closest_gap_m", "min_closest_gap_m", "fallback_steps", "solve_ms_median",
+        "solve_ms_p95", "planner_ms_median", "planner_ms_p95",
+    ])  # fmt: skip
+    for r in rows:
+        writer.writerow([
+            r.scenario, r.method, r.episodes, r.successes, r.collisions, r.timeouts, f"{r.success_rate:.4f}",
+            f"{r.collision_rate:.4f}", *_rounded(r.time_s.mean, r.time_s.low, r.time_s.high, r.avg_speed_mps.mean,
+            r.avg_speed_mps.low, r.avg_speed_mps.high), *_optional(r.median_min_distance_m, r.min_distance_m),
+            sum(r.fallbacks.values()), *_rounded(1000 * r.solve_time_median_s, 1000 * r.solve_time_p95_s,
+            1000 * r.planner_time_median_s, 1000 * r.planner_time_p95_s),
+        ])  # fmt: skip
+    return buf.getvalue()

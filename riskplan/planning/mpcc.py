@@ -1,0 +1,324 @@
+"""Risk-aware Model Predictive Contouring Control (method.md §3): CasADi ``nlpsol`` (SX, IPOPT, exact Hessian).
+
+State ``[x, y, yaw, delta, v, theta]`` (rear axle, radians CCW from +x, arc length ``theta`` along the reference),
+input ``[delta_dot, a, v_theta]``. Stage cost ``q_c e_c^2 + q_l e_l^2 + u' R u + q_r Theta^k(ego) - q_v v_theta``,
+where ``Theta^k`` (already discounted, riskplan.risk.field) is averaged over circles along the ego's body. The NLP
+is built once per planner; the initial state and risk slots are parameters, speed limit and bounds are passed per
+solve. IPOPT is warm-started (primal and dual) from the previous solution shifted by one step.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import shutil
+import subprocess
+import tempfile
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Literal
+
+import casadi as ca
+import numpy as np
+from pydantic import Field
+
+from riskplan.config import StrictModel
+from riskplan.errors import UserError
+from riskplan.maps.reference_path import ReferencePath
+from riskplan.planning.bicycle import rk4_step
+from riskplan.prediction.base import AgentPrediction
+from riskplan.risk.field import RiskFieldConfig, RiskParameters, casadi_field_function, risk_parameters
+
+NX, NU = 6, 3  # state [x, y, yaw, delta, v, theta], input [delta_dot, a, v_theta]
+SUCCESS_STATUSES = ("Solve_Succeeded", "Solved_To_Acceptable_Level")
+PlanStatus = Literal["solved", "shifted", "brake"]
+
+
+class MPCCBounds(StrictModel):
+    """Physical limits of the ego (the speed limit of the road is given per solve)."""
+
+    delta_max: float = Field(0.6, gt=0.0, description="steering angle bound [rad]")
+    delta_dot_max: float = Field(0.8, gt=0.0, description="steering rate bound [rad/s]")
+    a_min: float = Field(-6.0, lt=0.0, description="strongest braking [m/s^2] (also the fallback's braking)")
+    a_max: float = Field(3.0, gt=0.0, description="strongest acceleration [m/s^2]")
+    progress_speed_factor: float = Field(1.0, gt=0.0, description="v_theta <= factor * speed bound")
+
+
+class SolverOptions(StrictModel):
+    """IPOPT settings; the defaults are the measured fast setting of shared/notes/mpcc-solvers.md."""
+
+    max_iter: int = Field(100, ge=0, description="iterations of a warm-started solve")
+    cold_max_iter: int = Field(300, ge=0, description="iterations of a cold solve (first call, after braking)")
+    tol: float = Field(1e-4, gt=0.0)
+    acceptable_tol: float = Field(1e-3, gt=0.0)
+    mu_init: float = Field(1e-5, gt=0.0, description="barrier parameter of warm-started solves")
+    warm_start: bool = True
+    codegen: bool = Field(False, description="compile the NLP functions to C (gcc), cached by a hash of the problem")
+    cache_dir: str | None = Field(None, description="where compiled solvers are kept (default ~/.cache/riskplan/mpcc)")
+    compile_flags: tuple[str, ...] = ("-O1",)
+    max_cpu_time: float = Field(1.0, gt=0.0, description="seconds per solve before IPOPT gives up")
+
+
+class MPCCConfig(StrictModel):
+    """Horizon, vehicle, weights, risk field and solver of the planner."""
+
+    N: int = Field(80, ge=2)
+    Ts: float = Field(0.05, gt=0.0)
+    wheelbase: float = Field(2.7, gt=0.0)
+    q_c: float = Field(2.0, ge=0.0, description="contouring error weight")
+    q_l: float = Field(2.0, ge=0.0, description="lag error weight")
+    R: tuple[float, float, float] = Field((2.0, 0.5, 0.03), description="input weights [delta_dot, a, v_theta]")
+    q_r: float = Field(60.0, ge=0.0, description="risk weight")
+    q_v: float = Field(1.0, ge=0.0, description="progress reward")
+    bounds: MPCCBounds = MPCCBounds()
+    risk: RiskFieldConfig = RiskFieldConfig()
+    ego_circles: tuple[float, ...] = Field(
+        (0.2, 2.5), min_length=1, description="metres ahead of the rear axle where risk is evaluated (mean)"
+    )
+    max_agents: int = Field(3, ge=1)
+    max_modes: int = Field(6, ge=1)
+    mode_coverage: float = Field(0.95, gt=0.0, le=1.0)
+    max_shifts: int = Field(5, ge=0, description="consecutive failures served by the shifted plan before braking")
+    max_theta_drift: float = Field(5.0, gt=0.0, description="re-project theta when the plan's lags by more [m]")
+    solver: SolverOptions = SolverOptions()
+
+
+@dataclass
+class Plan:
+    """One planner answer: ``states [N+1, 6]``, ``controls [N, 3]``, how it was obtained, and what was fed."""
+
+    states: np.ndarray
+    controls: np.ndarray
+    status: PlanStatus
+    solve_time_s: float
+    iterations: int
+    cost: float
+    risk_params: RiskParameters
+    solver_status: str = ""
+    meta: dict = field(default_factory=dict)
+
+
+class MPCCPlanner:
+    """Builds the NLP once for a reference path; ``plan`` solves it for the current ego state and predictions."""
+
+    def __init__(self, config: MPCCConfig, reference: ReferencePath):
+        self.config = config
+        self.reference = reference
+        self.num_slots = config.max_agents * config.max_modes
+        self.stage_dim = 1 + 4 * self.num_slots
+        self.times = config.Ts * np.arange(config.N + 1)
+        self._cold_solver, self._warm_solver, self._cost_terms = self._build()
+        self.reset()
+
+    # ----------------------------------------------------------------------------------------------- build
+    def _stage_cost(self) -> ca.Function:
+        """Cost of one state (contouring, lag, risk over the ego circles) as an SX function."""
+        cfg = self.config
+        x = ca.SX.sym("x", NX)
+        stage = ca.SX.sym("stage", self.stage_dim)
+        X_ref, Y_ref, Phi_ref = self.reference.casadi_interpolants
+        theta = x[5]
+        phi = Phi_ref(theta)
+        dX, dY = X_ref(theta) - x[0], Y_ref(theta) - x[1]
+        e_c = ca.sin(phi) * dX - ca.cos(phi) * dY
+        e_l = ca.cos(phi) * dX + ca.sin(phi) * dY
+        risk = casadi_field_function(self.num_slots, cfg.risk, len(cfg.ego_circles))
+        offsets = ca.DM(cfg.ego_circles).T
+        circles = ca.vertcat(x[0] + offsets * ca.cos(x[2]), x[1] + offsets * ca.sin(x[2]))
+        theta_risk = ca.sum2(risk(circles, stage)) / len(cfg.ego_circles)
+        terms = ca.vertcat(cfg.q_c * e_c**2, cfg.q_l * e_l**2, cfg.q_r * theta_risk)
+        return ca.Function("stage_cost", [x, stage], [terms])
+
+    def _build(self) -> tuple[ca.Function, ca.Function, ca.Function]:
+        """IPOPT solvers over ``w = [vec(X), vec(U)]`` with ``p = [x0, stage vectors]``: a cold one (default barrier
+        start) and a primal-dual warm-started one (small ``mu_init``), plus a cost breakdown function."""
+        cfg = self.config
+        N = cfg.N
+        sym = ca.MX.sym if cfg.solver.codegen else ca.SX.sym
+        X = sym("X", NX, N + 1)
+        U = sym("U", NU, N)
+        x0 = sym("x0", NX)
+        stages = sym("stages", self.stage_dim, N + 1)
+        xs, us = ca.SX.sym("xs", NX), ca.SX.sym("us", NU)
+        nxt = ca.vertcat(rk4_step(xs[:5], us[:2], cfg.Ts, cfg.wheelbase, lib=ca), xs[5] + cfg.Ts * us[2])
+        step = ca.Function("step", [xs, us], [nxt]).map(N)
+        state_terms = self._stage_cost().map(N + 1)(X, stages)  # [3, N+1]
+        R = ca.DM(cfg.R)
+        input_terms = ca.vertcat(ca.sum1(R * U**2), -cfg.q_v * U[2, :])  # [2, N]
+        terms = ca.vertcat(ca.sum2(state_terms), ca.sum2(input_terms))  # contouring, lag, risk, input, progress
+        g = ca.vertcat(X[:, 0] - x0, ca.vec(step(X[:, :N], U) - X[:, 1:]))
+        w = ca.vertcat(ca.vec(X), ca.vec(U))
+        p = ca.vertcat(x0, ca.vec(stages))
+        nlp = {"x": w, "p": p, "f": ca.sum1(terms), "g": g}
+        so = cfg.solver
+        common = {
+            "ipopt.print_level": 0,
+            "print_time": False,
+            "ipopt.sb": "yes",
+            "ipopt.linear_solver": "mumps",
+            "ipopt.hessian_approximation": "exact",
+            "ipopt.tol": so.tol,
+            "ipopt.acceptable_tol": so.acceptable_tol,
+            "ipopt.max_cpu_time": so.max_cpu_time,
+        }
+        problem = self._compiled_library(nlp, common) if so.codegen else nlp
+        cold = ca.nlpsol("mpcc_cold", "ipopt", problem, {**common, "ipopt.max_iter": so.cold_max_iter})
+        warm_opts = {"ipopt.max_iter": so.max_iter}
+        if so.warm_start:
+            warm_opts.update({"ipopt.mu_init": so.mu_init, "ipopt.warm_start_init_point": "yes",
+                              "ipopt.warm_start_bound_push": 1e-6, "ipopt.warm_start_mult_bound_push": 1e-6,
+                              "ipopt.warm_start_slack_bound_push": 1e-6})
+        warm = ca.nlpsol("mpcc_warm", "ipopt", problem, {**common, **warm_opts})
+        return cold, warm, ca.Function("cost_terms", [w, p], [terms])
+
+    def _compiled_library(self, nlp: dict, options: dict) -> str:
+        """Path of a shared library with the NLP's functions in C, built with gcc once per problem (the hash covers
+        everything that enters the functions: weights, horizon, risk shape, slots and the reference tables)."""
+        cfg, so = self.config, self.config.solver
+        compiler = shutil.which("gcc")
+        if compiler is None:
+            raise UserError("solver.codegen needs the C compiler 'gcc' on PATH: install it or set solver.codegen: false")
+        model = cfg.model_dump(mode="json", exclude={"solver", "bounds", "max_shifts", "max_theta_drift", "mode_coverage"})
+        digest = hashlib.sha256(json.dumps([model, list(so.compile_flags), ca.__version__], sort_keys=True).encode())
+        for table in (self.reference.theta, self.reference.xy, self.reference.phi):
+            digest.update(np.ascontiguousarray(table, dtype=float).tobytes())
+        cache = Path(so.cache_dir).expanduser() if so.cache_dir else Path.home() / ".cache" / "riskplan" / "mpcc"
+        library = cache / f"mpcc_{digest.hexdigest()[:16]}.so"
+        if library.is_file():
+            return str(library)
+        cache.mkdir(parents=True, exist_ok=True)
+        with tempfile.TemporaryDirectory(dir=cache) as tmp:
+            solver = ca.nlpsol("mpcc_codegen", "ipopt", nlp, options)
+            generator = ca.CodeGenerator("mpcc_nlp.c")
+            generator.add(solver.oracle())
+            for name in solver.get_function():
+                generator.add(solver.get_function(name))
+            source = generator.generate(tmp + os.sep)
+            built = Path(tmp) / library.name
+            subprocess.run([compiler, *so.compile_flags, "-fPIC", "-shared", str(source), "-o", str(built)], check=True)
+            os.replace(built, library)
+        return str(library)
+
+    # ------------------------------------------------------------------------------------------- solving
+    def reset(self) -> None:
+        """Forget the previous plan, theta and warm start (call at the start of an episode)."""
+        self._last_plan: Plan | None = None
+        self._shifts = 0
+        self._warm: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
+
+    def plan(self, ego_state: np.ndarray, predictions: dict[str, AgentPrediction], speed_limit: float) -> Plan:
+        """Plan from ``ego_state [x, y, yaw, delta, v]`` given ``predictions`` (agent id -> prediction) and the
+        road's ``speed_limit`` [m/s]; falls back to the shifted previous plan, then to full braking."""
+        cfg = self.config
+        x0 = self._initial_state(np.asarray(ego_state, dtype=float))
+        params = risk_parameters(predictions, self.times, x0[:2], cfg.risk, cfg.max_agents, cfg.max_modes,
+                                 cfg.mode_coverage)
+        p = np.concatenate([x0, params.stage_vectors().ravel()])
+        lbw, ubw = self._bounds(x0, float(speed_limit))
+        # Cold start from the braking rollout: it lies in the safe basin when an obstacle is ahead.
+        w0, lam_x0, lam_g0 = self._warm if self._warm is not None else (self._pack(*self._braking(x0)), None, None)
+        args = {"x0": np.clip(w0, lbw, ubw), "p": p, "lbx": lbw, "ubx": ubw, "lbg": 0.0, "ubg": 0.0}
+        solver = self._cold_solver
+        if lam_x0 is not None:
+            args.update(lam_x0=lam_x0, lam_g0=lam_g0)
+            solver = self._warm_solver
+        start = time.perf_counter()
+        sol = solver(**args)
+        elapsed = time.perf_counter() - start
+        stats = solver.stats()
+        status = stats.get("return_status", "unknown")
+        iterations = int(stats.get("iter_count", 0))
+        w = np.asarray(sol["x"]).ravel()
+        if status in SUCCESS_STATUSES:
+            states, controls = self._unpack(w)
+            terms = np.asarray(self._cost_terms(w, p)).ravel()
+            plan = Plan(states, controls, "solved", elapsed, iterations, float(sol["f"]), params, status,
+                        meta={"cost_terms": dict(zip(("contouring", "lag", "risk", "input", "progress"), terms))})
+            self._shifts = 0
+            self._warm = (self._shift_primal(w), self._shift_dual(np.asarray(sol["lam_x"]).ravel(), NX, NU),
+                          self._shift_dual(np.asarray(sol["lam_g"]).ravel(), NX, None))
+        else:
+            plan = self._fallback(x0, params, elapsed, iterations, status)
+            self._warm = (self._pack(plan.states, plan.controls), None, None)
+        self._last_plan = plan
+        return plan
+
+    def _initial_state(self, ego: np.ndarray) -> np.ndarray:
+        """Ego state with theta: from the last plan (yaw unwrapped next to it), re-projected when it drifted."""
+        x = np.concatenate([ego[:5], [0.0]])
+        last = self._last_plan
+        if last is None:
+            x[5] = self.reference.project(x[0], x[1])
+            return x
+        x[2] = last.states[1, 2] + (x[2] - last.states[1, 2] + np.pi) % (2 * np.pi) - np.pi
+        projected = self.reference.project(x[0], x[1], theta_guess=last.states[1, 5])
+        drifted = abs(last.states[1, 5] - projected) > self.config.max_theta_drift
+        x[5] = projected if drifted else last.states[1, 5]
+        return x
+
+    def _bounds(self, x0: np.ndarray, speed_limit: float) -> tuple[np.ndarray, np.ndarray]:
+        """Box bounds on ``w``; stage 0 is free (fixed by the equality), speed and steering bounds are relaxed to
+        what full braking / steering at the maximal rate can reach when the ego starts outside them."""
+        cfg, b = self.config, self.config.bounds
+        t = self.times
+        v_ub = np.maximum(speed_limit, x0[4] + b.a_min * t)
+        d_ub = np.maximum(b.delta_max, abs(x0[3]) - b.delta_dot_max * t)
+        lx = np.stack([-np.inf * np.ones_like(t)] * 3 + [-d_ub, np.zeros_like(t), np.full_like(t, self.reference.theta[0])])
+        ux = np.stack([np.inf * np.ones_like(t)] * 3 + [d_ub, v_ub, np.full_like(t, self.reference.theta[-1])])
+        lx[:, 0], ux[:, 0] = -np.inf, np.inf
+        lu = np.tile([[-b.delta_dot_max], [b.a_min], [0.0]], (1, cfg.N))
+        uu = np.stack([np.full(cfg.N, b.delta_dot_max), np.full(cfg.N, b.a_max), b.progress_speed_factor * v_ub[:-1]])
+        return self._pack(lx.T, lu.T), self._pack(ux.T, uu.T)
+
+    # ------------------------------------------------------------------------------------------ fallback
+    def _fallback(self, x0: np.ndarray, params: RiskParameters, elapsed: float, iterations: int, status: str) -> Plan:
+        """The previous plan shifted by one step while allowed, otherwise full braking with zero steering rate."""
+        last = self._last_plan
+        if last is not None and last.status != "brake" and self._shifts < self.config.max_shifts:
+            self._shifts += 1
+            tail_u = np.array([0.0, 0.0, last.states[-1, 4]])
+            tail_x = self._step(last.states[-1], tail_u)
+            states = np.vstack([last.states[1:], tail_x])
+            controls = np.vstack([last.controls[1:], tail_u])
+            return Plan(states, controls, "shifted", elapsed, iterations, float("nan"), params, status)
+        return Plan(*self._braking(x0), "brake", elapsed, iterations, float("nan"), params, status)
+
+    def _braking(self, x0: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Full braking (down to standstill) with the steering held: states ``[N+1, 6]``, controls ``[N, 3]``."""
+        states, controls = [x0], []
+        for _ in range(self.config.N):
+            v = states[-1][4]
+            u = np.array([0.0, max(self.config.bounds.a_min, -v / self.config.Ts), v])
+            controls.append(u)
+            states.append(self._step(states[-1], u))
+        return np.stack(states), np.stack(controls)
+
+    def _step(self, x: np.ndarray, u: np.ndarray) -> np.ndarray:
+        """One planner-model step (bicycle RK4 plus theta integration) in numpy."""
+        nxt = rk4_step(x[:5], u[:2], self.config.Ts, self.config.wheelbase)
+        return np.concatenate([nxt, [x[5] + self.config.Ts * u[2]]])
+
+    # -------------------------------------------------------------------------------------------- layout
+    def _pack(self, states: np.ndarray, controls: np.ndarray) -> np.ndarray:
+        return np.concatenate([np.asarray(states).ravel(), np.asarray(controls).ravel()])
+
+    def _unpack(self, w: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        n_x = NX * (self.config.N + 1)
+        return w[:n_x].reshape(-1, NX).copy(), w[n_x:].reshape(-1, NU).copy()
+
+    def _shift_primal(self, w: np.ndarray) -> np.ndarray:
+        """Previous solution advanced one stage, the last stage extrapolated with the last input."""
+        states, controls = self._unpack(w)
+        controls = np.vstack([controls[1:], controls[-1:]])
+        states = np.vstack([states[1:], self._step(states[-1], controls[-1])])
+        return self._pack(states, controls)
+
+    def _shift_dual(self, lam: np.ndarray, block_x: int, block_u: int | None) -> np.ndarray:
+        """Multipliers advanced one stage (per-stage blocks of ``block_x``, then of ``block_u`` when given)."""
+        n_x = block_x * (self.config.N + 1)
+        parts = [lam[:n_x].reshape(-1, block_x)]
+        if block_u is not None:
+            parts.append(lam[n_x:].reshape(-1, block_u))
+        return np.concatenate([np.vstack([q[1:], q[-1:]]).ravel() for q in parts])

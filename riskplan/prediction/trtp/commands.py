@@ -1,0 +1,68 @@
+"""``riskplan train``: fit TRTP on a dataset cache and write the best checkpoint (registered in riskplan/cli.py)."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import typer
+
+
+def train(
+    config: Path = typer.Option(
+        Path("configs/trtp_sumo.yaml"), "--config", help="YAML with 'model' (TRTPConfig) and 'train' (TrainConfig)."
+    ),
+    data: Path = typer.Option(..., "--data", help="dataset cache directory written by `riskplan data build`."),
+    out: Path = typer.Option(..., "--out", help="run directory: best.pt, last.pt, log.csv, summary.json."),
+    seed: int = typer.Option(0, "--seed", help="seed of the weights and the shuffles (same seed, same result)."),
+    resume: bool = typer.Option(False, "--resume", help="continue the run in --out from its last.pt."),
+    epochs: int | None = typer.Option(None, "--epochs", help="override train.epochs of the config."),
+    val_fraction: float = typer.Option(
+        0.15, "--val-fraction", help="share of train scenes held out when the cache has no val split."
+    ),
+    export: Path | None = typer.Option(
+        None, "--export", help="also write the best checkpoint here (no resume state) with a JSON card beside it."
+    ),
+) -> None:
+    """Train TRTP on the train split of --data, select the best epoch on validation, save to --out/best.pt."""
+    from riskplan.config import load_config
+    from riskplan.prediction.trtp.train import TRTPTrainFile, train_trtp
+    from riskplan.prediction.trtp.training_data import load_training_data
+
+    overrides = {"train": {"epochs": epochs}} if epochs is not None else None
+    cfg = load_config(TRTPTrainFile, config, overrides)
+    dataset = load_training_data(data, val_fraction)
+    typer.echo(f"train {len(dataset.train)} samples, val {len(dataset.val)} samples ({dataset.description['validation_from']})")
+    result = train_trtp(
+        dataset.train, dataset.val, cfg, out, seed, dataset.sample_config, dataset.description, resume=resume
+    )
+    summary = {
+        "best_checkpoint": str(result.best_path),
+        "best_epoch": result.best_epoch,
+        "val_metrics": result.best_metrics,
+        "train_seconds": round(result.seconds, 1),
+        "train_cpu_seconds": round(result.cpu_seconds, 1),
+        "config": cfg.model_dump(mode="json"),
+        "seed": seed,
+        "data": dataset.description,
+    }
+    (Path(out) / "summary.json").write_text(json.dumps(summary, indent=1))
+    if export is not None:
+        from riskplan.prediction.trtp.checkpoint import export_checkpoint
+
+        command = f"riskplan train --config {config} --data {data} --out {out} --seed {seed}"
+        command += (f" --epochs {epochs}" if epochs is not None else "") + f" --export {export}"
+        card = {"model": "TRTP", "trained_on": "SUMO traffic only (riskplan data build --source sumo)"} | summary
+        card_path = export_checkpoint(result.best_path, export, card | {"command": command, "machine": _machine()})
+        typer.echo(f"exported: {export} (card {card_path})")
+    metric = cfg.train.validation_metric
+    typer.echo(f"best epoch {result.best_epoch + 1}: val {metric} {result.best_metrics.get(metric, float('nan')):.4f}")
+    typer.echo(f"checkpoint: {result.best_path}")
+
+
+def _machine() -> str:
+    """Platform and CPU count, for the checkpoint card."""
+    import os
+    import platform
+
+    return f"{platform.platform()}, {platform.processor() or platform.machine()}, {os.cpu_count()} CPUs"

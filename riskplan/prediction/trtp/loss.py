@@ -1,0 +1,51 @@
+"""The TRTP training loss: ``alpha * ADE(tau*, gt) + beta * (-log p*)`` on the ground-truth path's mode.
+
+``L_traj`` is the mean over the valid future steps of the x/y L2 error (the paper calls it the average
+displacement error; method.md writes a sum, we take the mean so the two terms keep their relative weight for any
+horizon). Samples without a ground-truth path (``gt_path = -1``) or without a valid future step are skipped.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import torch
+
+from riskplan.config import StrictModel
+from riskplan.prediction.trtp.batching import Batch
+from riskplan.prediction.trtp.model import TRTPOutput
+
+
+class LossConfig(StrictModel):
+    """Weights of the trajectory and path-probability terms (paper: alpha = 0.5, beta = 1.0)."""
+
+    alpha: float = 0.5
+    beta: float = 1.0
+
+
+@dataclass
+class LossTerms:
+    """The total loss (mean over used samples) and its parts, plus how many samples it used."""
+
+    total: torch.Tensor
+    ade: torch.Tensor
+    nll: torch.Tensor
+    count: int
+
+
+def trtp_loss(output: TRTPOutput, batch: Batch, cfg: LossConfig) -> LossTerms:
+    """Loss of ``output`` on ``batch``; zero (still differentiable) when no sample has a ground-truth path."""
+    steps_valid = batch.future_valid.float()
+    used = (batch.gt_path >= 0) & (steps_valid.sum(-1) > 0)
+    rows = torch.nonzero(used).squeeze(-1)
+    if rows.numel() == 0:
+        zero = output.trajectories.sum() * 0.0
+        return LossTerms(zero, zero.detach(), zero.detach(), 0)
+    gt = batch.gt_path[rows]
+    traj = output.trajectories[rows, gt, :, :2]
+    err = (traj - batch.future[rows, :, :2]).norm(dim=-1)
+    w = steps_valid[rows]
+    ade = (err * w).sum(-1) / w.sum(-1)
+    nll = -output.log_probs[rows, gt]
+    total = (cfg.alpha * ade + cfg.beta * nll).mean()
+    return LossTerms(total, ade.mean().detach(), nll.mean().detach(), int(rows.numel()))

@@ -1,0 +1,94 @@
+"""TRTP as a ``Predictor``: one mode per candidate path for every non-ego agent, in the world frame.
+
+Per call: a sample per agent (``windows.sample_from_scene``: history on the model's grid, neighbours, paths), one
+batched forward pass without gradients, and the trajectories mapped back to the world. An agent without any
+candidate path (off the lane graph) gets a single constant-velocity mode.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from riskplan.data.sample import Sample
+from riskplan.prediction.base import AgentPrediction, Scene
+from riskplan.prediction.trtp.batching import collate
+from riskplan.prediction.trtp.checkpoint import load_checkpoint
+from riskplan.prediction.trtp.model import TRTP
+
+
+@torch.inference_mode()
+def predict_samples(model: TRTP, samples: list[Sample], batch_size: int = 256) -> list[tuple[np.ndarray, np.ndarray]]:
+    """Per sample with at least one path: trajectories ``[K, T, 3]`` in the sample's (target) frame and
+    probabilities ``[K]`` (K = its number of paths), in batches of ``batch_size``. Samples without paths must be
+    handled by the caller."""
+    results = []
+    for start in range(0, len(samples), batch_size):
+        chunk = samples[start : start + batch_size]
+        out = model(collate(chunk))
+        traj, probs = out.trajectories.numpy(), out.probabilities.numpy()
+        results += [(traj[i, : s.num_paths].astype(float), probs[i, : s.num_paths].astype(float)) for i, s in enumerate(chunk)]
+    return results
+
+
+def constant_velocity_mode(state: np.ndarray, dt: float, steps: int) -> np.ndarray:
+    """``[1, steps, 3]`` world poses driving straight on from ``state`` (x, y, yaw, v, ...) at its speed."""
+    x, y, yaw, v = state[:4]
+    t = dt * np.arange(1, steps + 1)
+    return np.stack([x + v * np.cos(yaw) * t, y + v * np.sin(yaw) * t, np.full_like(t, yaw)], axis=1)[None]
+
+
+class TRTPPredictor:
+    """Target-region based prediction from a trained checkpoint; ``radius`` (m) limits it to agents near the ego."""
+
+    name = "trtp"
+
+    def __init__(self, model: TRTP, sample_config, radius: float | None = None):
+        if (sample_config.future_steps, sample_config.dt) != (model.cfg.future_steps, model.cfg.dt):
+            raise ValueError("the model and the sample config disagree on the future steps or their spacing")
+        self.model = model.eval()
+        self.sample_config = sample_config
+        self.radius = radius
+        self.dt = float(sample_config.dt)
+
+    @classmethod
+    def from_checkpoint(cls, path: str | Path, radius: float | None = None) -> "TRTPPredictor":
+        """Load a ``riskplan train`` checkpoint; a missing or broken file is a one-line ``UserError``."""
+        from riskplan.config import build_config
+        from riskplan.data.windows import SampleConfig
+
+        ckpt = load_checkpoint(path)
+        sample_config = build_config(SampleConfig, ckpt.sample_config, source=f"{path} sample config")
+        return cls(ckpt.model, sample_config, radius)
+
+    def _targets(self, scene: Scene) -> list[str]:
+        """Non-ego agents, within ``radius`` of the ego when both are known."""
+        others = list(scene.others())
+        if self.radius is None or scene.ego_id not in scene.agents:
+            return others
+        ego = scene.agents[scene.ego_id].current[:2]
+        return [a for a in others if np.hypot(*(scene.agents[a].current[:2] - ego)) <= self.radius]
+
+    def predict(self, scene: Scene) -> dict[str, AgentPrediction]:
+        from riskplan.data.windows import sample_from_scene
+
+        steps = self.sample_config.future_steps
+        targets = self._targets(scene)
+        samples: dict[str, Sample] = {}
+        if scene.lane_graph is not None:
+            for agent_id in targets:
+                samples[agent_id] = sample_from_scene(scene, agent_id, self.sample_config, map_id=scene.lane_graph.name)
+        with_paths = [s for s in samples.values() if s.num_paths > 0]
+        results = dict(zip((s.agent_id for s in with_paths), predict_samples(self.model, with_paths)))
+        out = {}
+        for agent_id in targets:
+            if agent_id in results:
+                traj, probs = results[agent_id]
+                world = samples[agent_id].to_world(traj)
+                out[agent_id] = AgentPrediction(agent_id, world, probs / probs.sum(), self.dt, {"source": "trtp"})
+            else:
+                cv = constant_velocity_mode(scene.agents[agent_id].current, self.dt, steps)
+                out[agent_id] = AgentPrediction(agent_id, cv, np.ones(1), self.dt, {"source": "constant_velocity"})
+        return out

@@ -1,0 +1,125 @@
+"""Risk potential field of method.md §2: a sum of oriented Gaussians at the predicted poses of other agents.
+
+``Theta^k(x, y) = gamma^k * sum_i sum_j p_ij exp(-(dx^2 / a^2 + dy^2 / b^2))`` with ``(dx, dy)`` the offset to mode
+``j``'s pose rotated into that pose's heading frame. The discount ``gamma^k`` is applied here, once; the planner adds
+``q_r * Theta^k`` without discounting again. One numpy implementation (grids, plots, evaluation) and one CasADi
+implementation (planner stage cost) read the same per-stage parameter vector, so they give the same numbers.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import casadi as ca
+import numpy as np
+from pydantic import Field
+
+from riskplan.config import StrictModel
+from riskplan.prediction.base import AgentPrediction
+
+# Columns of one mode slot in a stage parameter vector: predicted pose and the mode's probability.
+SLOT_FIELDS = ("x", "y", "yaw", "p")
+
+
+class RiskFieldConfig(StrictModel):
+    """Shape and discount of the field: ``a`` along the predicted heading, ``b`` across it (metres)."""
+
+    a: float = Field(4.0, gt=0.0, description="Gaussian length scale along the agent's predicted heading [m]")
+    b: float = Field(1.6, gt=0.0, description="Gaussian length scale across the agent's heading [m]")
+    gamma: float = Field(0.98, gt=0.0, le=1.0, description="discount per planner step: stage k is scaled by gamma^k")
+
+
+@dataclass
+class RiskParameters:
+    """Per-stage field inputs: ``poses [S, M, 3]`` and ``probabilities [S, M]`` of M mode slots (unused slots have
+    probability 0), ``discount [S]`` = gamma^k, and the agent id of every slot ('' when unused)."""
+
+    poses: np.ndarray
+    probabilities: np.ndarray
+    discount: np.ndarray
+    slot_agents: list[str]
+
+    @property
+    def num_stages(self) -> int:
+        return self.poses.shape[0]
+
+    @property
+    def num_slots(self) -> int:
+        return self.poses.shape[1]
+
+    def stage_vectors(self) -> np.ndarray:
+        """``[S, 1 + 4 M]`` rows ``[gamma^k, x_1, y_1, yaw_1, p_1, ..., x_M, y_M, yaw_M, p_M]`` (the CasADi layout)."""
+        slots = np.concatenate([self.poses, self.probabilities[..., None]], axis=-1)
+        return np.concatenate([self.discount[:, None], slots.reshape(self.num_stages, -1)], axis=1)
+
+    @classmethod
+    def empty(cls, num_stages: int, num_slots: int, gamma: float) -> "RiskParameters":
+        """No agents: every slot has probability 0, so the field is zero everywhere."""
+        return cls(
+            poses=np.zeros((num_stages, num_slots, 3)),
+            probabilities=np.zeros((num_stages, num_slots)),
+            discount=gamma ** np.arange(num_stages, dtype=float),
+            slot_agents=[""] * num_slots,
+        )
+
+
+def evaluate_field(params: RiskParameters, points: np.ndarray, config: RiskFieldConfig) -> np.ndarray:
+    """Field values ``[S, P]`` at points ``[P, 2]`` (the same for every stage) or ``[S, P, 2]`` (per stage)."""
+    pts = np.asarray(points, dtype=float)
+    if pts.ndim == 2:
+        pts = np.broadcast_to(pts, (params.num_stages, *pts.shape))
+    d = pts[:, :, None, :] - params.poses[:, None, :, :2]  # [S, P, M, 2]
+    c = np.cos(params.poses[:, None, :, 2])
+    s = np.sin(params.poses[:, None, :, 2])
+    dx = c * d[..., 0] + s * d[..., 1]
+    dy = -s * d[..., 0] + c * d[..., 1]
+    gauss = np.exp(-(dx**2 / config.a**2 + dy**2 / config.b**2))
+    return params.discount[:, None] * np.einsum("spm,sm->sp", gauss, params.probabilities)
+
+
+def evaluate_field_grid(params: RiskParameters, xs: np.ndarray, ys: np.ndarray, config: RiskFieldConfig) -> np.ndarray:
+    """Field on the grid ``xs [W] x ys [H]`` for every stage: ``[S, H, W]`` (for plots and evaluation)."""
+    gx, gy = np.meshgrid(np.asarray(xs, dtype=float), np.asarray(ys, dtype=float))
+    values = evaluate_field(params, np.stack([gx.ravel(), gy.ravel()], axis=1), config)
+    return values.reshape(params.num_stages, *gx.shape)
+
+
+def casadi_field_function(num_slots: int, config: RiskFieldConfig, num_points: int = 1) -> ca.Function:
+    """SX function ``risk(xy[2, C], stage[1 + 4 M]) -> Theta[1, C]`` of one stage at C points (the layout of
+    ``stage_vectors``); each slot's rotation is built once and shared by the points."""
+    xy = ca.SX.sym("xy", 2, num_points)
+    stage = ca.SX.sym("stage", 1 + len(SLOT_FIELDS) * num_slots)
+    total = ca.SX.zeros(1, num_points)
+    for m in range(num_slots):
+        x_j, y_j, yaw_j, p_j = (stage[1 + len(SLOT_FIELDS) * m + i] for i in range(len(SLOT_FIELDS)))
+        c, s = ca.cos(yaw_j), ca.sin(yaw_j)
+        ddx, ddy = xy[0, :] - x_j, xy[1, :] - y_j
+        dx = c * ddx + s * ddy
+        dy = -s * ddx + c * ddy
+        total = total + p_j * ca.exp(-(dx**2 / config.a**2 + dy**2 / config.b**2))
+    return ca.Function("risk", [xy, stage], [stage[0] * total], ["xy", "stage"], ["theta"])
+
+
+def risk_parameters(
+    predictions: dict[str, AgentPrediction],
+    times: np.ndarray,
+    ego_xy: np.ndarray,
+    config: RiskFieldConfig,
+    max_agents: int,
+    max_modes: int,
+    mode_coverage: float = 0.95,
+) -> RiskParameters:
+    """Slot parameters at planner ``times`` (seconds from now, stage k = times[k]): the ``max_agents`` agents nearest
+    to ``ego_xy`` now, each pruned to its likeliest modes covering ``mode_coverage`` (at most ``max_modes``)."""
+    times = np.asarray(times, dtype=float)
+    params = RiskParameters.empty(len(times), max_agents * max_modes, config.gamma)
+    poses_now = {aid: pred.at_times(np.zeros(1))[:, 0, :2] for aid, pred in predictions.items()}
+    distance = {aid: float(np.min(np.linalg.norm(p - np.asarray(ego_xy)[:2], axis=1))) for aid, p in poses_now.items()}
+    nearest = sorted(predictions, key=lambda aid: (distance[aid], aid))[:max_agents]
+    for i, agent_id in enumerate(nearest):
+        pred = predictions[agent_id].pruned(mode_coverage, max_modes)
+        sl = slice(i * max_modes, i * max_modes + pred.num_modes)
+        params.poses[:, sl] = pred.at_times(times).transpose(1, 0, 2)
+        params.probabilities[:, sl] = pred.probabilities[None, :]
+        params.slot_agents[sl] = [agent_id] * pred.num_modes
+    return params

@@ -1,0 +1,323 @@
+"""Closed-loop simulation: SUMO traffic in-process (libsumo, synchronous, ``spec.dt`` per step) around an ego that
+we integrate ourselves with the kinematic bicycle and place in SUMO each step so that traffic sees and reacts to it.
+
+Conventions: our states use the ego's rear axle (planner state) or box centres (other vehicles), yaw in radians
+counter-clockwise from +x. SUMO positions are FRONT bumper centres and angles degrees clockwise from north; all
+conversions live in this module. libsumo is a process-wide singleton: one ``SumoSimulation`` at a time.
+"""
+
+from __future__ import annotations
+
+import tempfile
+from collections import deque
+from dataclasses import dataclass
+from pathlib import Path
+
+import libsumo
+import numpy as np
+from shapely.geometry import LineString, Point
+
+from riskplan.errors import UserError
+from riskplan.maps.lane_graph import arc_lengths, wrap_angle
+from riskplan.maps.reference_path import ReferencePath
+from riskplan.maps.sumo_adapter import load_sumo_net
+from riskplan.planning.bicycle import rk4_step
+from riskplan.prediction.base import AgentTrack, Scene
+from riskplan.sim.collision import Collision, VehicleBox, find_collision
+from riskplan.sim.scenario import ScenarioSpec
+from riskplan.sim.traffic import EGO_ID, TrafficVehicle, draw_traffic, route_file_xml
+
+SPEED_MODE_DEFAULT = 31  # every check on: safe speed, max accel/decel, right of way, red lights
+SAFE_SPEED_BIT = 1  # keep a safe speed w.r.t. leaders and junction foes
+RIGHT_OF_WAY_BIT = 8  # yield to foes approaching the junction (vehicles already on it are respected anyway)
+REFERENCE_BACKOFF = 5.0  # the reference path starts this many metres behind the ego's rear axle
+MAX_HISTORY_S = 10.0
+LEADER_LOOKAHEAD = 100.0  # m: how far ahead a vehicle looks for the ego as its leader
+
+
+def sumo_angle(yaw: float) -> float:
+    """Our yaw (rad, CCW from +x) as a SUMO angle (deg, clockwise from north), in [0, 360)."""
+    return float((90.0 - np.degrees(yaw)) % 360.0)
+
+
+def yaw_from_sumo(angle_deg: float) -> float:
+    """A SUMO angle (deg, clockwise from north) as our yaw (rad, CCW from +x), wrapped to [-pi, pi)."""
+    return float(wrap_angle(np.radians(90.0 - angle_deg)))
+
+
+@dataclass(frozen=True)
+class StepResult:
+    """What one step ended in; ``done`` once the ego collided, reached its goal or ran out of time."""
+
+    t: float
+    collision: Collision | None
+    reached_goal: bool
+    timed_out: bool
+
+    @property
+    def done(self) -> bool:
+        return self.collision is not None or self.reached_goal or self.timed_out
+
+
+class SumoSimulation:
+    """One episode of ``spec`` with traffic drawn from ``seed``; use as a context manager or call ``close()``.
+
+    Attributes for the planner: ``lane_graph``, ``ego_route`` (lane ids, A*), ``reference`` (starts
+    ``REFERENCE_BACKOFF`` m behind the ego), ``goal_theta``, ``speed_limit(theta)``, ``wheelbase``, ``ego_length``,
+    ``ego_width``, ``dt``, ``t``; ``traffic`` lists the drawn vehicles (for records). Additions beyond the agreed
+    API: ``progress()`` (the ego's arc length along the reference), ``control_bounds`` / ``state_bounds``.
+    """
+
+    _open: "SumoSimulation | None" = None
+
+    def __init__(self, spec: ScenarioSpec, seed: int):
+        if SumoSimulation._open is not None:
+            raise RuntimeError("another SumoSimulation is still open (libsumo runs one at a time): close it first")
+        self.spec, self.seed, self.dt = spec, int(seed), float(spec.dt)
+        ego = spec.ego
+        self.wheelbase, self.ego_length, self.ego_width = ego.wheelbase, ego.length, ego.width
+        self.lane_graph = load_sumo_net(spec.net_path)
+        self.ego_route = self.lane_graph.route(ego.lane, spec.goal.lane)
+        start_lane = self.lane_graph[ego.lane]
+        front_s = ego.pos if ego.pos >= 0 else start_lane.length + ego.pos
+        fx, fy, yaw = start_lane.pose_at(front_s)
+        back = ego.length - ego.rear_overhang
+        self._state = np.array([fx - back * np.cos(yaw), fy - back * np.sin(yaw), yaw, 0.0, ego.speed])
+        self._build_reference()
+        self.traffic = draw_traffic(spec, self.seed)
+        self._plans = {v.id: v for v in self.traffic}
+        self._overridden: set[str] = set()  # vehicles currently driven by a commanded speed
+        self._configured: set[str] = set()  # vehicles whose base speed mode is set
+        self._history: dict[str, deque] = {}
+        self._sizes: dict[str, tuple[float, float]] = {EGO_ID: (ego.length, ego.width)}
+        self._boxes: list[VehicleBox] = []
+        self._theta: float | None = None
+        self._theta = self.progress()
+        self._tmp = tempfile.TemporaryDirectory(prefix="riskplan_sumo_")
+        self._start_sumo(front_s)
+
+    # ----- set-up -------------------------------------------------------------------------------------------------
+    def _build_reference(self) -> None:
+        """Reference from the route centerline, cut to start a little behind the ego; lane breaks for speed limits."""
+        centerline = self.lane_graph.route_centerline(self.ego_route)
+        s_rear = LineString(centerline).project(Point(self._state[:2]))
+        start = max(s_rear - REFERENCE_BACKOFF, 0.0)
+        s = arc_lengths(centerline)
+        first = np.array([np.interp(start, s, centerline[:, i]) for i in range(2)])
+        self.reference = ReferencePath.from_polyline(np.vstack([first, centerline[s > start + 1e-6]]))
+        # The smoothed reference is a little shorter than the polyline in turns: place lane starts and the goal on
+        # it by projection rather than by polyline arc length.
+        self._lane_breaks = np.array([self._project(*self.lane_graph[lid].centerline[0]) for lid in self.ego_route[1:]])
+        self._lane_limits = np.array(
+            [min(self.lane_graph[lid].speed_limit, self.spec.ego.max_speed) for lid in self.ego_route]
+        )
+        goal_x, goal_y, _ = self.lane_graph[self.spec.goal.lane].pose_at(self.spec.goal.distance)
+        self.goal_theta = self._project(goal_x, goal_y)
+
+    def _project(self, x: float, y: float, theta_guess: float | None = None) -> float:
+        """Arc length of the reference point closest to (x, y): the table's nearest point, refined on the
+        segments around it."""
+        ref = self.reference
+        i = int(np.searchsorted(ref.theta, ref.project(x, y, theta_guess=theta_guess)))
+        lo, hi = max(i - 2, 0), min(i + 3, len(ref.theta))
+        return float(ref.theta[lo] + LineString(ref.xy[lo:hi]).project(Point(x, y)))
+
+    def _start_sumo(self, ego_front_s: float) -> None:
+        edges = list(dict.fromkeys(lid.rsplit("_", 1)[0] for lid in self.ego_route if not lid.startswith(":")))
+        first_lane_speed = {v.edges[0]: self.lane_graph[f"{v.edges[0]}_0"].speed_limit for v in self.traffic}
+        routes = Path(self._tmp.name) / "episode.rou.xml"
+        routes.write_text(route_file_xml(self.spec, edges, ego_front_s, self.traffic, first_lane_speed))
+        try:
+            libsumo.start([
+                "sumo", "-n", str(self.spec.net_path), "-r", str(routes), "--step-length", str(self.dt),
+                "--seed", str(self.seed % 2**31), "--collision.action", "none", "--time-to-teleport", "-1",
+                "--no-step-log", "true", "--no-warnings", "true", "--duration-log.disable", "true",
+            ])  # fmt: skip
+        except Exception as exc:  # libsumo raises its own exception types for load errors
+            self._tmp.cleanup()
+            raise UserError(f"SUMO could not load scenario {self.spec.name!r}: {exc}") from exc
+        SumoSimulation._open = self
+        try:
+            libsumo.simulationStep()  # inserts the ego and every vehicle departing at 0
+            if EGO_ID not in libsumo.vehicle.getIDList():
+                raise RuntimeError(f"SUMO did not insert the ego on {self.spec.ego.lane} at {ego_front_s:.1f} m")
+            libsumo.vehicle.setSpeedMode(EGO_ID, 0)
+            libsumo.vehicle.setLaneChangeMode(EGO_ID, 0)
+        except Exception:
+            self.close()
+            raise
+        self._t0 = libsumo.simulation.getTime()
+        self.t = 0.0
+        self._record(np.zeros(2))
+        self._apply_behaviour()
+
+    # ----- queries ------------------------------------------------------------------------------------------------
+    @property
+    def ego_state(self) -> np.ndarray:
+        """``[x, y, yaw, delta, v]`` of the rear axle (a copy)."""
+        return self._state.copy()
+
+    @property
+    def control_bounds(self) -> tuple[np.ndarray, np.ndarray]:
+        """Lower and upper bounds of ``[delta_dot, a]``; ``step`` clips controls to them."""
+        e = self.spec.ego
+        return np.array([-e.max_steer_rate, -e.max_decel]), np.array([e.max_steer_rate, e.max_accel])
+
+    @property
+    def state_bounds(self) -> dict[str, tuple[float, float]]:
+        """Bounds the simulator enforces on steering angle and speed."""
+        e = self.spec.ego
+        return {"delta": (-e.max_steer, e.max_steer), "v": (0.0, e.max_speed)}
+
+    def effective_control(self, control: np.ndarray) -> np.ndarray:
+        """``[delta_dot, a]`` clipped to the control bounds and so that steering and speed stay within the state
+        bounds over the step (no reversing: RK4 would otherwise move a standing car backwards under braking)."""
+        lo, hi = self.control_bounds
+        (d_lo, d_hi), (v_lo, v_hi) = self.state_bounds["delta"], self.state_bounds["v"]
+        delta, v = self._state[3], self._state[4]
+        lo = np.maximum(lo, [(d_lo - delta) / self.dt, (v_lo - v) / self.dt])
+        hi = np.minimum(hi, [(d_hi - delta) / self.dt, (v_hi - v) / self.dt])
+        return np.clip(np.asarray(control, dtype=float), lo, np.maximum(lo, hi))
+
+    def speed_limit(self, theta: float | np.ndarray) -> float | np.ndarray:
+        """Speed limit (m/s) of the route lane at arc length ``theta`` of the reference, capped by the ego's."""
+        idx = np.searchsorted(self._lane_breaks, np.asarray(theta, dtype=float), side="right")
+        out = self._lane_limits[idx]
+        return float(out) if np.ndim(out) == 0 else out
+
+    def progress(self) -> float:
+        """Arc length along the reference of the ego's rear axle (searched near the last value)."""
+        return self._project(self._state[0], self._state[1], theta_guess=self._theta)
+
+    def ego_box(self) -> VehicleBox:
+        x, y, yaw, _, v = self._state
+        half = self.ego_length / 2 - self.spec.ego.rear_overhang
+        cx, cy = x + half * np.cos(yaw), y + half * np.sin(yaw)
+        return VehicleBox(EGO_ID, cx, cy, yaw, v, self.ego_length, self.ego_width)
+
+    def vehicles(self) -> list[VehicleBox]:
+        """Every other vehicle in the network now (box centres)."""
+        return list(self._boxes)
+
+    def scene(self, history_s: float = 3.0) -> Scene:
+        """Tracks (last ``history_s`` seconds, box centres) of the ego and every vehicle now in the network."""
+        agents = {}
+        for vid in [EGO_ID, *(b.id for b in self._boxes)]:
+            rows = np.array([r for r in self._history[vid] if r[0] >= self.t - history_s - 1e-9])
+            length, width = self._sizes[vid]
+            agents[vid] = AgentTrack(vid, rows[:, 0], rows[:, 1:], length=length, width=width)
+        return Scene(t=self.t, agents=agents, lane_graph=self.lane_graph, ego_id=EGO_ID)
+
+    # ----- stepping -----------------------------------------------------------------------------------------------
+    def step(self, control: np.ndarray) -> StepResult:
+        """Apply ``[delta_dot, a]`` for one step (clipped to the bounds), advance SUMO, check collision and goal."""
+        u = self.effective_control(control)
+        new = rk4_step(self._state, u, self.dt, self.wheelbase)
+        bounds = self.state_bounds
+        new[3] = np.clip(new[3], *bounds["delta"])  # already within up to rounding
+        new[4] = np.clip(new[4], *bounds["v"])
+        new[2] = wrap_angle(new[2])
+        self._state = new
+        self._place_ego()
+        libsumo.simulationStep()
+        self._set_ego_speed()
+        self.t = round(libsumo.simulation.getTime() - self._t0, 9)
+        self._record(u)
+        self._apply_behaviour()
+        self._theta = self.progress()
+        return StepResult(
+            t=self.t,
+            collision=find_collision(self.ego_box(), self._boxes),
+            reached_goal=self._theta >= self.goal_theta,
+            timed_out=self.t >= self.spec.time_limit - 1e-9,
+        )
+
+    def _place_ego(self) -> None:
+        """Put the SUMO ego where our bicycle is (front bumper centre, SUMO angle); applied in the next SUMO step."""
+        x, y, yaw = self._state[:3]
+        front = self.ego_length - self.spec.ego.rear_overhang
+        fx, fy = x + front * np.cos(yaw), y + front * np.sin(yaw)
+        if EGO_ID in libsumo.vehicle.getIDList():
+            # keepRoute bits: 1 = map onto the ego's own route (the right junction lane), 2 = keep x, y exactly.
+            libsumo.vehicle.moveToXY(EGO_ID, "", -1, fx, fy, sumo_angle(yaw), keepRoute=3)
+
+    def _set_ego_speed(self) -> None:
+        """After a step: SUMO derived the ego's speed from its displacement; give it our exact speed instead."""
+        if EGO_ID in libsumo.vehicle.getIDList():
+            libsumo.vehicle.setPreviousSpeed(EGO_ID, float(self._state[4]))
+
+    def _record(self, ego_control: np.ndarray) -> None:
+        """Append this instant to every history: the ego from our state, traffic from SUMO (front bumper -> centre)."""
+        box = self.ego_box()
+        x, y, yaw, delta, v = self._state
+        self._push(EGO_ID, [self.t, box.x, box.y, yaw, v, ego_control[1], v * np.tan(delta) / self.wheelbase])
+        boxes = []
+        for vid in libsumo.vehicle.getIDList():
+            if vid == EGO_ID:
+                continue
+            if vid not in self._sizes:
+                self._sizes[vid] = (libsumo.vehicle.getLength(vid), libsumo.vehicle.getWidth(vid))
+            length, width = self._sizes[vid]
+            fx, fy = libsumo.vehicle.getPosition(vid)
+            yaw = yaw_from_sumo(libsumo.vehicle.getAngle(vid))
+            speed = libsumo.vehicle.getSpeed(vid)
+            cx, cy = fx - length / 2 * np.cos(yaw), fy - length / 2 * np.sin(yaw)
+            history = self._history.get(vid)
+            yaw_rate = 0.0 if not history else float(wrap_angle(yaw - history[-1][3])) / self.dt
+            self._push(vid, [self.t, cx, cy, yaw, speed, libsumo.vehicle.getAcceleration(vid), yaw_rate])
+            boxes.append(VehicleBox(vid, cx, cy, yaw, speed, length, width))
+        self._boxes = boxes
+
+    def _push(self, vid: str, row: list[float]) -> None:
+        if vid not in self._history:
+            self._history[vid] = deque(maxlen=int(round(MAX_HISTORY_S / self.dt)) + 1)
+        self._history[vid].append(np.array(row, dtype=float))
+
+    def _speed_mode(self, plan: TrafficVehicle, ignoring_others: bool) -> int:
+        mode = SPEED_MODE_DEFAULT & ~RIGHT_OF_WAY_BIT if plan.ignores_right_of_way else SPEED_MODE_DEFAULT
+        return mode & ~SAFE_SPEED_BIT if ignoring_others else mode
+
+    def _apply_behaviour(self) -> None:
+        """Rule breaking for the next step. Ignoring right of way: speed-mode bit 3 off for good. Ignoring others
+        (like CARLA's ignore-vehicles): bit 0 off plus the desired speed commanded, so the vehicle drives through
+        all traffic, junction foes included, except that it follows the ego when the ego is its leader on its own
+        lane (no blind rear-ending); aggressive vehicles ignore the ego too. SUMO's model, which sees the ego,
+        drives everyone else."""
+        for box in self._boxes:
+            plan = self._plans.get(box.id)
+            if plan is None:
+                continue
+            if box.id not in self._configured:
+                libsumo.vehicle.setSpeedMode(box.id, self._speed_mode(plan, False))
+                self._configured.add(box.id)
+            if not (plan.aggressive or plan.ignores_leader):
+                continue
+            if plan.aggressive or not self._ego_is_leader(box.id):
+                libsumo.vehicle.setSpeedMode(box.id, self._speed_mode(plan, True))
+                libsumo.vehicle.setSpeed(box.id, libsumo.vehicle.getAllowedSpeed(box.id))
+                self._overridden.add(box.id)
+            elif box.id in self._overridden:
+                libsumo.vehicle.setSpeedMode(box.id, self._speed_mode(plan, False))
+                libsumo.vehicle.setSpeed(box.id, -1.0)
+                self._overridden.discard(box.id)
+
+    @staticmethod
+    def _ego_is_leader(vid: str) -> bool:
+        leader = libsumo.vehicle.getLeader(vid, LEADER_LOOKAHEAD)
+        return bool(leader) and leader[0] == EGO_ID
+
+    # ----- lifetime -----------------------------------------------------------------------------------------------
+    def close(self) -> None:
+        """End the SUMO run (idempotent) so that the next episode in this process can start."""
+        if SumoSimulation._open is self:
+            try:
+                libsumo.close()
+            finally:
+                SumoSimulation._open = None
+                self._tmp.cleanup()
+
+    def __enter__(self) -> "SumoSimulation":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()

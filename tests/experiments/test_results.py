@@ -1,0 +1,83 @@
+"""Run folders: appending and reading episode lines, repairing a half-written line, refusing another config, and
+the summary tables."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from riskplan.config import load_config
+from riskplan.errors import UserError
+from riskplan.experiments.config import SimulationConfig
+from riskplan.experiments.metrics import summarize
+from riskplan.experiments.results import RunFolder, csv_table, markdown_table
+
+from .records_fixture import episode_line
+
+
+def test_append_and_read_back(tmp_path):
+    folder = RunFolder(tmp_path / "run")
+    folder.start(SimulationConfig(scenario="merge", episodes=3))
+    folder.append(episode_line(0, "success", 7.0, 4.0))
+    folder.append(episode_line(1, "timeout", 25.0, 0.5))
+    assert folder.done_seeds() == {0, 1}
+    assert [e.outcome for e in folder.episodes()] == ["success", "timeout"]
+    info = json.loads((tmp_path / "run" / "run.json").read_text())
+    assert info["config"]["scenario"] == "merge" and info["seed"] == 0
+    assert info["riskplan_version"] and "platform" in info["machine"]
+
+
+def test_half_written_line_is_dropped_on_restart(tmp_path):
+    folder = RunFolder(tmp_path / "run")
+    config = SimulationConfig(scenario="merge", episodes=3)
+    folder.start(config)
+    folder.append(episode_line(0, "success", 7.0, 4.0))
+    full = episode_line(1, "success", 8.0, 4.0).model_dump_json()
+    with folder.episodes_path.open("a") as fh:
+        fh.write(full[: len(full) // 2])  # a crash in the middle of writing seed 1
+    assert folder.done_seeds() == {0}
+    folder.start(config)  # the rerun
+    folder.append(episode_line(2, "success", 9.0, 4.0))
+    assert [e.seed for e in folder.episodes()] == [0, 2]
+
+
+def test_other_config_in_the_same_folder_is_refused(tmp_path):
+    folder = RunFolder(tmp_path / "run")
+    folder.start(SimulationConfig(scenario="merge", episodes=3))
+    folder.start(SimulationConfig(scenario="merge", episodes=30))  # more episodes: a resumption, fine
+    with pytest.raises(UserError, match="scenario"):
+        folder.start(SimulationConfig(scenario="left_turn", episodes=3))
+
+
+def test_corrupt_middle_line_is_a_user_error(tmp_path):
+    folder = RunFolder(tmp_path / "run")
+    folder.start(SimulationConfig())
+    folder.episodes_path.write_text('{"not": "an episode"}\n')
+    with pytest.raises(UserError, match=":1 "):
+        folder.episodes()
+
+
+def test_tables_have_the_paper_columns():
+    row = summarize([episode_line(0, "success", 7.0, 4.0), episode_line(1, "success", 9.0, 3.0),
+                     episode_line(2, "collision", 2.0, 5.0)])  # fmt: skip
+    md = markdown_table([row])
+    header, _, line = md.splitlines()[:3]
+    assert header.startswith("| scenario | method | time (s) | avg speed (m/s) | collision rate | success rate |")
+    cells = [c.strip() for c in line.strip("|").split("|")]
+    assert cells[:2] == ["merge", "CSP + MPCC"]
+    assert cells[2].startswith("8.00 [") and cells[3].startswith("3.50 [")
+    assert cells[4] == "33 %" and cells[5] == "67 %"
+    assert "successful episodes" in md
+    csv_lines = csv_table([row]).splitlines()
+    values = dict(zip(csv_lines[0].split(","), csv_lines[1].split(",")))
+    assert float(values["time_s_mean"]) == pytest.approx(8.0) and values["collisions"] == "1"
+
+
+def test_shipped_simulation_configs_are_valid():
+    configs = sorted((Path(__file__).resolve().parents[2] / "configs").glob("simulate_*.yaml"))
+    assert configs, "configs/simulate_*.yaml examples are missing"
+    for path in configs:
+        config = load_config(SimulationConfig, path)
+        assert config.episodes >= 1 and config.predictor.name in ("csp", "trtp")
