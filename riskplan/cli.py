@@ -33,21 +33,9 @@ _SUB_APPS = [("riskplan.data.commands", "data_app", "data")]
 
 def _register() -> None:
     for module, attr, name in _COMMANDS:
-        try:
-            mod = importlib.import_module(module)
-        except ModuleNotFoundError as exc:
-            if not module.startswith(exc.name or "?"):
-                raise
-            continue  # TEMPORARY while the package is assembled
-        app.command(name)(getattr(mod, attr))
+        app.command(name)(getattr(importlib.import_module(module), attr))
     for module, attr, name in _SUB_APPS:
-        try:
-            mod = importlib.import_module(module)
-        except ModuleNotFoundError as exc:
-            if not module.startswith(exc.name or "?"):
-                raise
-            continue  # TEMPORARY while the package is assembled
-        app.add_typer(getattr(mod, attr), name=name)
+        app.add_typer(getattr(importlib.import_module(module), attr), name=name)
 
 
 _register()

@@ -28,6 +28,7 @@ from riskplan.data.recording import Recording
 from riskplan.data.sample import Sample
 from riskplan.errors import UserError
 from riskplan.maps.lane_graph import LaneGraph
+from riskplan.parallel import ParallelConfig, run_jobs
 
 # source name -> "module:attribute" of its DataSource object (imported only when used).
 SOURCES: dict[str, str] = {
@@ -115,8 +116,10 @@ def write_cache(
     seed: int,
     jobs: list[BuildJob],
     progress: bool = True,
+    parallel: ParallelConfig = ParallelConfig(),
 ) -> dict[str, Any]:
-    """Run every job not yet in ``out_dir`` and write its shard, lane graphs and job record; then the manifest.
+    """Run every job not yet in ``out_dir`` (here or on Ray, see ``riskplan.parallel``) and write its shard, lane
+    graphs and job record as it finishes; then the manifest.
 
     A cache built with another source, config or seed is refused (pass a fresh ``out_dir``)."""
     from tqdm import tqdm
@@ -136,14 +139,11 @@ def write_cache(
     _write_manifest(out, header, jobs, status="building")
     sample_config = _sample_config(config)
     (out / "jobs").mkdir(exist_ok=True)
-    bar = tqdm(jobs, desc=f"data build ({source})", unit="job", disable=not progress)
-    for job in bar:
-        record_path = out / "jobs" / f"{safe_name(job.job_id)}.json"
-        if record_path.is_file():
-            continue
+    todo = [job for job in jobs if not _record_path(out, job).is_file()]
+    bar = tqdm(total=len(jobs), initial=len(jobs) - len(todo), desc=f"data build ({source})", unit="job",
+               disable=not progress)  # fmt: skip
+    for job, (result, seconds) in run_jobs(lambda job: _timed_run(job, sample_config), todo, parallel):
         bar.set_postfix_str(job.job_id)
-        started = time.perf_counter()
-        result = job.run(sample_config)
         for map_id, graph in result.lane_graphs.items():
             write_lane_graph(out, map_id, graph)
         shard = out / "samples" / job.split / f"{safe_name(job.job_id)}.npz"
@@ -156,13 +156,25 @@ def write_cache(
             "scene_ids": result.scene_ids,
             "map_ids": sorted(result.lane_graphs),
             "shard": str(shard.relative_to(out)) if result.samples else None,
-            "seconds": round(time.perf_counter() - started, 2),
+            "seconds": round(seconds, 2),
             **result.info,
         }
+        record_path = _record_path(out, job)
         tmp = record_path.with_suffix(".tmp")
         tmp.write_text(json.dumps(record, indent=1))
         tmp.replace(record_path)
+        bar.update()
+    bar.close()
     return _write_manifest(out, header, jobs, status="complete")
+
+
+def _record_path(out: Path, job: BuildJob) -> Path:
+    return out / "jobs" / f"{safe_name(job.job_id)}.json"
+
+
+def _timed_run(job: BuildJob, sample_config: Any) -> tuple[JobOutput, float]:
+    started = time.perf_counter()
+    return job.run(sample_config), time.perf_counter() - started
 
 
 def _check_same_build(out: Path, header: dict[str, Any]) -> None:
@@ -185,7 +197,7 @@ def _write_manifest(out: Path, header: dict[str, Any], jobs: list[BuildJob], sta
         splits.setdefault(job.split, {"samples": 0, "scenes": 0, "scene_ids": [], "map_ids": [], "jobs": 0})
     done = 0
     for job in jobs:
-        path = out / "jobs" / f"{safe_name(job.job_id)}.json"
+        path = _record_path(out, job)
         if not path.is_file():
             continue
         rec = json.loads(path.read_text())

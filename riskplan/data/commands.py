@@ -20,6 +20,10 @@ def build(
     ),
     seed: int = typer.Option(0, "--seed", help="Dataset seed (same seed and config give the same dataset)."),
     quiet: bool = typer.Option(False, "--quiet", help="No progress bar."),
+    workers: int = typer.Option(1, "--workers", min=1, help="Parallel jobs on a local Ray instance (1: no Ray)."),
+    ray_address: Optional[str] = typer.Option(
+        None, "--ray-address", help="Run the jobs on this Ray cluster ('auto' or host:port); needs riskplan[cluster]."
+    ),
     version: Optional[str] = typer.Option(None, "--version", help="nuscenes: v1.0-trainval (default) or v1.0-mini."),
     splits: Optional[list[str]] = typer.Option(
         None, "--split", help="nuscenes: challenge split to build (repeatable; default: all of the version)."
@@ -28,12 +32,14 @@ def build(
     """Build (or resume) a dataset cache: samples per split as compressed shards, lane graphs, manifest.json."""
     from riskplan.config import load_config
     from riskplan.data.build import get_source, write_cache
+    from riskplan.parallel import ParallelConfig
 
     src = get_source(source)
     overrides = {k: v for k, v in {"version": version, "splits": splits}.items() if v}
     cfg = load_config(src.config_model, config, overrides)
     jobs = src.jobs(cfg, seed, input_dir, out)
-    manifest = write_cache(out, source, cfg, seed, jobs, progress=not quiet)
+    parallel = ParallelConfig(workers=workers, ray_address=ray_address)
+    manifest = write_cache(out, source, cfg, seed, jobs, progress=not quiet, parallel=parallel)
     typer.echo(_summary(manifest, out))
 
 

@@ -1,0 +1,55 @@
+"""A SUMO dataset built on a local Ray instance (2 workers) equals the serial build of the same seed."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from typer.testing import CliRunner
+
+from riskplan.data.cache import load_samples, read_manifest
+from riskplan.data.commands import data_app
+from riskplan.parallel import ParallelConfig, run_jobs
+
+TINY = """
+samples: {stride: 2.0}
+traffic: {warmup_s: 10, slice_s: 14, slices: 1, depart_rate_per_km: 0.6}
+networks:
+  - {name: g-train, kind: grid, size: 2, length: 70}
+  - {name: s-train, kind: spider, size: 3, circles: 1, length: 60}
+  - {name: g-test, kind: grid, size: 2, length: 60, junction_type: right_before_left}
+val_networks: []
+test_networks: [g-test]
+"""
+
+
+def test_serial_run_jobs_keeps_order_and_results():
+    assert list(run_jobs(lambda x: x * x, [3, 1, 2])) == [(3, 9), (1, 1), (2, 4)]
+
+
+@pytest.mark.slow
+def test_ray_build_equals_serial_build(tmp_path):
+    pytest.importorskip("ray")
+    cfg = tmp_path / "tiny.yaml"
+    cfg.write_text(TINY)
+    caches = {}
+    for workers in (1, 2):
+        out = tmp_path / f"cache{workers}"
+        args = ["build", "--source", "sumo", "--out", str(out), "--config", str(cfg), "--seed", "5", "--quiet",
+                "--workers", str(workers)]  # fmt: skip
+        res = CliRunner().invoke(data_app, args)
+        assert res.exit_code == 0, res.output
+        caches[workers] = out
+    serial, ray_built = (read_manifest(caches[w]) for w in (1, 2))
+    assert ray_built["status"] == "complete" and ray_built["splits"] == serial["splits"]
+    for split in serial["splits"]:
+        a, b = (sorted(load_samples(caches[w], split), key=lambda s: (s.scene_id, s.agent_id, s.t0)) for w in (1, 2))
+        assert len(a) == len(b) > 0
+        for x, y in zip(a, b):
+            assert (x.scene_id, x.agent_id) == (y.scene_id, y.agent_id)
+            np.testing.assert_array_equal(x.history, y.history)
+            np.testing.assert_array_equal(x.future, y.future)
+
+
+def test_parallel_config_rejects_zero_workers():
+    with pytest.raises(ValueError):
+        ParallelConfig(workers=0)
