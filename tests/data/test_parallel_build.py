@@ -37,7 +37,7 @@ def test_ray_build_equals_serial_build(tmp_path):
         args = ["build", "--source", "sumo", "--out", str(out), "--config", str(cfg), "--seed", "5", "--quiet",
                 "--workers", str(workers)]  # fmt: skip
         res = CliRunner().invoke(data_app, args)
-        assert res.exit_code == 0, res.output
+        assert res.exit_code == 0, f"{res.output}\n{res.exception}"
         caches[workers] = out
     serial, ray_built = (read_manifest(caches[w]) for w in (1, 2))
     assert ray_built["status"] == "complete" and ray_built["splits"] == serial["splits"]
