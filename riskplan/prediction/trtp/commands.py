@@ -20,6 +20,9 @@ def train(
     val_fraction: float = typer.Option(
         0.15, "--val-fraction", help="share of train scenes held out when the cache has no val split."
     ),
+    device: str | None = typer.Option(
+        None, "--device", help="override train.device: cpu, cuda, cuda:N or auto (cuda when available)."
+    ),
     export: Path | None = typer.Option(
         None, "--export", help="also write the best checkpoint here (no resume state) with a JSON card beside it."
     ),
@@ -29,7 +32,8 @@ def train(
     from riskplan.prediction.trtp.train import TRTPTrainFile, train_trtp
     from riskplan.prediction.trtp.training_data import load_training_data
 
-    overrides = {"train": {"epochs": epochs}} if epochs is not None else None
+    train_overrides = {k: v for k, v in {"epochs": epochs, "device": device}.items() if v is not None}
+    overrides = {"train": train_overrides} if train_overrides else None
     cfg = load_config(TRTPTrainFile, config, overrides)
     dataset = load_training_data(data, val_fraction)
     typer.echo(f"train {len(dataset.train)} samples, val {len(dataset.val)} samples ({dataset.description['validation_from']})")

@@ -43,6 +43,7 @@ class TrainConfig(StrictModel):
     weight_decay: float = Field(1e-4, ge=0)
     grad_clip: float = Field(5.0, gt=0)
     threads: int = Field(1, ge=1)  # torch.set_num_threads
+    device: str = Field("cpu", description="torch device: cpu, cuda, cuda:N, or auto (cuda when available)")
     validation_metric: ValidationMetric = "MR_2_10"
     loss: LossConfig = LossConfig()
 
@@ -71,14 +72,28 @@ def trainable(samples: list[Sample]) -> list[Sample]:
     return [s for s in samples if s.num_paths > 0 and 0 <= s.gt_path < s.num_paths and s.future_valid.any()]
 
 
+def resolve_device(name: str) -> torch.device:
+    """The torch device named in the config; asking for CUDA on a machine without it is a user error."""
+    if name == "auto":
+        return torch.device("cuda" if torch.cuda.is_available() else "cpu")
+    try:
+        device = torch.device(name)
+    except RuntimeError:
+        raise UserError(f"train.device {name!r} is not a torch device: use cpu, cuda, cuda:N or auto") from None
+    if device.type == "cuda" and not torch.cuda.is_available():
+        raise UserError(f"train.device {name!r}: this torch build or machine has no CUDA (use cpu or auto)")
+    return device
+
+
 @torch.no_grad()
 def evaluate(model: TRTP, samples: list[Sample], batch_size: int, loss_cfg: LossConfig, dt: float) -> dict[str, float]:
     """Mean loss (over samples with a ground-truth path) and minADE/minFDE/MR at k in ``METRIC_KS`` over ``samples``."""
     model.eval()
+    device = next(model.parameters()).device
     sums: dict[str, float] = {}
     loss_sum, loss_count = 0.0, 0
     for start in range(0, len(samples), batch_size):
-        batch = collate(samples[start : start + batch_size])
+        batch = collate(samples[start : start + batch_size]).to(device)
         out = model(batch)
         terms = trtp_loss(out, batch, loss_cfg)
         loss_sum += float(terms.total) * terms.count
@@ -148,8 +163,9 @@ def train_trtp(
             f"{cfg.model.future_steps} every {cfg.model.dt} s: set model.future_steps/model.dt to match"
         )
 
+    device = resolve_device(tc.device)
     torch.manual_seed(seed)
-    model = TRTP(cfg.model)
+    model = TRTP(cfg.model).to(device)
     optimiser = torch.optim.AdamW(model.parameters(), lr=tc.lr, weight_decay=tc.weight_decay)
     schedule = torch.optim.lr_scheduler.CosineAnnealingLR(optimiser, T_max=tc.epochs, eta_min=tc.lr * tc.min_lr_fraction)
     start_epoch, best_epoch, best_value, best_metrics, seconds, cpu_seconds = 0, -1, math.inf, {}, 0.0, 0.0
@@ -177,7 +193,7 @@ def train_trtp(
         used = 0
         batches = range(0, len(order), tc.batch_size)
         for start in tqdm(batches, desc=f"epoch {epoch + 1}/{tc.epochs}", leave=False, unit="batch"):
-            batch = collate([train_samples[i] for i in order[start : start + tc.batch_size]])
+            batch = collate([train_samples[i] for i in order[start : start + tc.batch_size]]).to(device)
             terms = trtp_loss(model(batch), batch, tc.loss)
             optimiser.zero_grad(set_to_none=True)
             terms.total.backward()
