@@ -7,7 +7,7 @@ model:
   decoder_hidden: 128
   trajectory_frame: path   # progress along + offset from each candidate path ("target": raw x/y steps)
 train:
-  epochs: 15
+  epochs: 10   # about 2 min each on one thread of the 2-core dev machine (22 min in all); val still improving
   batch_size: 64
   lr: 0.001
   weight_decay: 0.0001
