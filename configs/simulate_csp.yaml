@@ -1,6 +1,7 @@
 # Closed-loop experiment (riskplan simulate --config configs/simulate_csp.yaml). Every key is optional: defaults
-# live in riskplan/experiments/config.py (SimulationConfig) and riskplan/planning/mpcc.py (MPCCConfig); command
-# line flags (--scenario, --predictor, --episodes, --seed, --time-limit) override this file.
+# live in riskplan/experiments/config.py (SimulationConfig, ClosedLoopPlanner: the closed-loop planner weights) and
+# riskplan/planning/mpcc.py (MPCCConfig); command line flags (--scenario, --predictor, --episodes, --seed,
+# --time-limit) override this file.
 scenario: left_turn          # or merge, or a path to a scenario yaml
 episodes: 20                 # episode i uses seed seed + i
 seed: 0
@@ -9,8 +10,11 @@ predictor:
   period_s: 0.05             # predict every simulation step
 history_s: 2.0               # seconds of history handed to the predictor
 planner:                     # MPCC (method.md §3); N = 80 steps of 0.05 s = 4 s ahead
-  q_r: 60.0                  # risk weight: higher = more cautious
-  q_v: 0.2                   # progress reward: higher = more assertive
+  q_c: 10.0                  # contouring weight: 2 let the ego swerve metres out of its lane around vehicles
+  q_r: 300.0                 # risk weight: higher = more cautious (60 cut in front of crossing traffic)
+  q_v: 1.0                   # progress reward: q_v / (2 R[2]) = the speed it alone asks for (0.2: 3.3 m/s)
+  risk:
+    a: 6.0                   # field length along a vehicle's heading [m] (4 m: too short a time gap at 12 m/s)
   max_agents: 3              # nearest agents in the risk field
   max_modes: 6
 render:                      # riskplan render / demo pictures

@@ -12,6 +12,7 @@ from pydantic import Field, field_validator
 
 from riskplan.config import StrictModel
 from riskplan.planning.mpcc import MPCCConfig
+from riskplan.risk.field import RiskFieldConfig
 
 
 class PredictorConfig(StrictModel):
@@ -35,6 +36,28 @@ class RenderConfig(StrictModel):
     grid_resolution_m: float = Field(0.5, gt=0.0, description="heat-map cell size of the key frames")
     animation_grid_m: float = Field(1.0, gt=0.0, description="heat-map cell size of the animation frames")
     margin_m: float = Field(20.0, ge=0.0, description="view around the ego's path")
+    context_m: float = Field(40.0, ge=0.0, description="view also holds vehicles that came this close to the ego")
+
+
+class ClosedLoopRisk(RiskFieldConfig):
+    """The risk field of the closed loop: longer along the heading than the planner's default (4 m), so that at
+    10-13 m/s the field covers about half a second of a vehicle's travel and the ego keeps a time gap to it."""
+
+    a: float = Field(6.0, gt=0.0, description="Gaussian length scale along the agent's predicted heading [m]")
+
+
+class ClosedLoopPlanner(MPCCConfig):
+    """MPCC weights tuned in closed loop (README "Closed-loop results"). ``q_v / (2 R[2])`` is the speed the
+    progress term alone asks for (1.0 / 0.06 = 17 m/s: the road's limit binds); ``q_r`` = 300 makes one vehicle's
+    field at touching distance outweigh that reward. With ``q_r`` = 60 the ego cut in front of crossing traffic
+    (3/20 left-turn collisions); with ``q_v`` = 0.2 it crawled at 3.3 m/s. ``q_c`` = 10 (planner default 2) keeps
+    it in its lane: with 2 it swerved metres sideways around predicted vehicles, into a left-turning car's path or
+    until it faced away from its route and stood still."""
+
+    q_c: float = Field(10.0, ge=0.0, description="contouring error weight")
+    q_r: float = Field(300.0, ge=0.0, description="risk weight")
+    q_v: float = Field(1.0, ge=0.0, description="progress reward")
+    risk: ClosedLoopRisk = ClosedLoopRisk()
 
 
 class SimulationConfig(StrictModel):
@@ -44,7 +67,7 @@ class SimulationConfig(StrictModel):
     episodes: int = Field(20, ge=1)
     seed: int = Field(0, ge=0)
     predictor: PredictorConfig = PredictorConfig()
-    planner: MPCCConfig = MPCCConfig()
+    planner: ClosedLoopPlanner = ClosedLoopPlanner()
     history_s: float = Field(2.0, gt=0.0, description="seconds of agent history handed to the predictor")
     time_limit_s: float | None = Field(None, gt=0.0, description="replaces the scenario's own time limit")
     scenario_overrides: dict[str, Any] = Field({}, description="keys merged over the scenario yaml (ScenarioSpec)")

@@ -30,7 +30,7 @@ def render_frames(record: EpisodeRecord, render: RenderConfig, method: str) -> l
     """RGB frames ``[H, W, 3]`` of every ``render.frame_stride``-th step (the last step always included)."""
     if record.lane_graph is None:
         raise ValueError("the record has no lane graph; re-simulate with keep_details=True")
-    view = episode_view(record, render.margin_m)
+    view = episode_view(record, render.margin_m, render.context_m)
     w, h = panel_size(view, width=5.5)
     fig, ax = plt.subplots(figsize=(w, h + 0.4), dpi=100)
     draw_map(ax, record.lane_graph, view, record.reference.xy if record.reference is not None else None)

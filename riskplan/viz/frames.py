@@ -42,6 +42,7 @@ REFERENCE = "#1f5fbf"
 RISK_CMAP = LinearSegmentedColormap.from_list(
     "risk", [(1.0, 0.95, 0.4, 0.0), (1.0, 0.75, 0.2, 0.45), (0.9, 0.3, 0.1, 0.7), (0.55, 0.0, 0.05, 0.85)]
 )
+CAR_PAD = 5.0  # m around a nearby vehicle's centre kept in view
 RISK_MAX = 1.0  # colour scale top: one certain agent's peak (undiscounted)
 
 
@@ -59,9 +60,18 @@ class View:
         return (self.y1 - self.y0) / (self.x1 - self.x0)
 
 
-def episode_view(record: EpisodeRecord, margin: float) -> View:
-    """The ego's route to its goal and the path it drove, plus ``margin`` metres, kept inside the map (so every
-    episode of a scenario frames the same junction, however short)."""
+def nearby_vehicles(record: EpisodeRecord, radius: float) -> np.ndarray:
+    """Box centres ``[K, 2]`` of the other vehicles whenever they were within ``radius`` m of the ego (the traffic
+    the ego dealt with: in the merge it comes from 30-45 m up the main road, outside the route's margin)."""
+    points = [(b.x, b.y) for s in record.steps for b in (s.vehicles or [])
+              if np.hypot(b.x - s.ego_box.x, b.y - s.ego_box.y) <= radius]  # fmt: skip
+    return np.array(points, dtype=float).reshape(-1, 2)
+
+
+def episode_view(record: EpisodeRecord, margin: float, context: float = 0.0) -> View:
+    """The ego's route to its goal and the path it drove, plus ``margin`` metres, widened to the vehicles that came
+    within ``context`` m of the ego (plus a car length), kept inside the map (so every episode of a scenario frames
+    the same junction, however short)."""
     path = record.ego_path()
     if record.reference is not None:
         ref = record.reference
@@ -69,6 +79,10 @@ def episode_view(record: EpisodeRecord, margin: float) -> View:
         path = np.vstack([path, ref.xy[ref.theta <= goal]])
     x0, y0 = path.min(axis=0) - margin
     x1, y1 = path.max(axis=0) + margin
+    near = nearby_vehicles(record, context) if context > 0 else np.zeros((0, 2))
+    if len(near):
+        x0, y0 = np.minimum([x0, y0], near.min(axis=0) - CAR_PAD)
+        x1, y1 = np.maximum([x1, y1], near.max(axis=0) + CAR_PAD)
     if record.lane_graph is not None:
         mx0, my0, mx1, my1 = record.lane_graph.bounds
         pad = 2.0 + max(lane.width for lane in record.lane_graph.lanes.values())  # centerline bounds -> road edge
@@ -224,7 +238,7 @@ def key_frame_strip(record: EpisodeRecord, path: str | Path, render: RenderConfi
     """A row of ``render.key_frames`` instants of the episode (like the paper's (a)-(d) panels) as a PNG."""
     if record.lane_graph is None:
         raise ValueError("the record has no lane graph; re-simulate with keep_details=True")
-    view = episode_view(record, render.margin_m)
+    view = episode_view(record, render.margin_m, render.context_m)
     indices = key_frame_indices(record, render.key_frames)
     w, h = panel_size(view)
     fig, axes = plt.subplots(1, len(indices), figsize=(w * len(indices), h + 0.5), squeeze=False)

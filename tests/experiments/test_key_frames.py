@@ -33,3 +33,19 @@ def test_no_vehicles_keeps_the_even_spread():
 
 def test_short_episode_gives_fewer_frames():
     assert key_frame_indices(record_with_gaps([5.0, 4.0]), 4) == [0, 1]
+
+
+def test_view_holds_vehicles_that_came_near_the_ego_and_no_others():
+    from dataclasses import replace
+
+    from riskplan.sim.collision import VehicleBox
+    from riskplan.viz.frames import CAR_PAD, episode_view
+
+    record = record_with_gaps([9.0] * 3)  # ego at x = 0, 1, 2 (y = 0), final x = 3
+    near = VehicleBox("near", -30.0, 12.0, 0.0, 5.0, 4.5, 1.8)  # 32.3 m from the ego at x = 0: inside 40 m
+    far = VehicleBox("far", 90.0, -70.0, 0.0, 5.0, 4.5, 1.8)  # over 100 m from the ego: ignored
+    record.steps[0] = replace(record.steps[0], vehicles=[near, far])
+    plain = episode_view(record, margin=10.0)
+    assert (plain.x0, plain.x1, plain.y0, plain.y1) == (-10.0, 13.0, -10.0, 10.0)
+    view = episode_view(record, margin=10.0, context=40.0)
+    assert (view.x0, view.x1, view.y0, view.y1) == (-30.0 - CAR_PAD, 13.0, -10.0, 12.0 + CAR_PAD)
