@@ -64,6 +64,10 @@ def simulate(
         None, "--config", "-c", help="SimulationConfig YAML (planner weights, prediction rate, ...); flags override it."
     ),
     quiet: bool = typer.Option(False, "--quiet", "-q", help="No progress bar and no table."),
+    workers: int = typer.Option(1, "--workers", min=1, help="Episodes in parallel on a local Ray instance (1: no Ray)."),
+    ray_address: Optional[str] = typer.Option(
+        None, "--ray-address", help="Run the episodes on this Ray cluster ('auto' or host:port); riskplan[cluster]."
+    ),
 ) -> None:
     """Run closed-loop episodes (SUMO traffic + predictor + MPCC) and write the results table.
 
@@ -72,11 +76,13 @@ def simulate(
     Also writes OUT/summary.md, OUT/summary.csv (the paper's table) and OUT/run.json (config, version, machine).
     """
     from riskplan.experiments.experiment import run_experiment
+    from riskplan.parallel import ParallelConfig
 
     cfg = _simulation_config(config, scenario=scenario, predictor=predictor, checkpoint=checkpoint,
                              episodes=episodes, seed=seed, time_limit_s=time_limit)  # fmt: skip
     out = out or Path("runs") / f"{Path(cfg.scenario).stem}_{cfg.predictor.name}"
-    summary = run_experiment(cfg, out, show_progress=not quiet)
+    parallel = ParallelConfig(workers=workers, ray_address=ray_address)
+    summary = run_experiment(cfg, out, show_progress=not quiet, parallel=parallel)
     if not quiet:
         _print_table([summary])
     typer.echo(f"results in {out}/ (summary.md, summary.csv, episodes.jsonl, run.json)")

@@ -1,5 +1,6 @@
 """Many seeded episodes into a run folder: episode i uses seed ``seed + i``; each finished episode is appended
-at once, and seeds already in the folder are skipped, so an interrupted run continues where it stopped."""
+at once, and seeds already in the folder are skipped, so an interrupted run continues where it stopped.
+Episodes run in this process or on Ray workers (``riskplan.parallel``); a seed gives the same episode either way."""
 
 from __future__ import annotations
 
@@ -10,10 +11,27 @@ from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, T
 
 from riskplan.experiments.closed_loop import ClosedLoop
 from riskplan.experiments.config import SimulationConfig
-from riskplan.experiments.metrics import RunSummary, episode_metrics, summarize
+from riskplan.experiments.metrics import EpisodeMetrics, RunSummary, episode_metrics, summarize
 from riskplan.experiments.predictors import method_label
 from riskplan.experiments.records import EpisodeRecord
 from riskplan.experiments.results import RunFolder
+from riskplan.parallel import ParallelConfig, run_jobs
+
+_LOOPS: dict[str, ClosedLoop] = {}  # per process: the planner's NLP is built once per config, also on Ray workers
+
+
+def closed_loop_for(config: SimulationConfig) -> ClosedLoop:
+    """This process's ``ClosedLoop`` for ``config`` (built on first use)."""
+    key = config.model_dump_json()
+    if key not in _LOOPS:
+        _LOOPS[key] = ClosedLoop(config)
+    return _LOOPS[key]
+
+
+def run_episode(config: SimulationConfig, seed: int) -> EpisodeMetrics:
+    """The metrics of episode ``seed`` of ``config`` (what a Ray worker sends back: small, no per-step data)."""
+    loop = closed_loop_for(config)
+    return episode_metrics(loop.run(seed), method_label(loop.predictor.name))
 
 
 def episode_seeds(config: SimulationConfig) -> list[int]:
@@ -27,10 +45,12 @@ def run_experiment(
     show_progress: bool = True,
     detail_seeds: frozenset[int] = frozenset(),
     on_record: Callable[[EpisodeRecord], None] | None = None,
+    parallel: ParallelConfig = ParallelConfig(),
 ) -> RunSummary:
     """Run the episodes of ``config`` not yet in ``out``, then write and return the summary of all of them.
-    Episodes whose seed is in ``detail_seeds`` keep per-step details and are handed to ``on_record`` (pictures)."""
-    loop = ClosedLoop(config)  # unknown scenario, broken yaml or missing checkpoint fail before anything is written
+    Episodes whose seed is in ``detail_seeds`` run here, keep per-step details and are handed to ``on_record``
+    (pictures); the others run here or on Ray as ``parallel`` says."""
+    loop = closed_loop_for(config)  # unknown scenario, broken yaml or missing checkpoint fail before anything is written
     folder = RunFolder(out)
     folder.start(config)
     seeds = episode_seeds(config)
@@ -42,13 +62,19 @@ def run_experiment(
     with Progress(*columns, disable=not show_progress, transient=False) as progress:
         task = progress.add_task(f"{config.scenario} / {method}", total=len(seeds), completed=len(seeds) - len(todo),
                                  last="")  # fmt: skip
-        for seed in todo:
-            record = loop.run(seed, keep_details=seed in detail_seeds)
-            episode = episode_metrics(record, method)
+
+        def finished(seed: int, episode: EpisodeMetrics) -> None:
             folder.append(episode)
             progress.update(task, advance=1, last=f"seed {seed}: {episode.outcome} {episode.time_s:.1f} s")
-            if on_record is not None and seed in detail_seeds:
+
+        for seed in [s for s in todo if s in detail_seeds]:
+            record = loop.run(seed, keep_details=True)
+            finished(seed, episode_metrics(record, method))
+            if on_record is not None:
                 on_record(record)
+        plain = [s for s in todo if s not in detail_seeds]
+        for seed, episode in run_jobs(lambda s: run_episode(config, s), plain, parallel):
+            finished(seed, episode)
     episodes = [e for e in folder.episodes() if e.seed in set(seeds)]
     summary = summarize(episodes)
     folder.write_summary([summary])

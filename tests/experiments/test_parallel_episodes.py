@@ -1,0 +1,31 @@
+"""Episodes run on a local Ray instance (2 workers) give exactly the serial run's results, seed by seed."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from riskplan.experiments.config import SimulationConfig
+from riskplan.experiments.experiment import run_experiment
+from riskplan.parallel import ParallelConfig
+
+
+def _episodes(out) -> dict[int, dict]:
+    """Episode rows by seed without the compute timings (they differ between processes; nothing else may)."""
+    rows = [json.loads(line) for line in (out / "episodes.jsonl").read_text().splitlines()]
+    wall_clock = lambda key: "time" in key and key not in ("time_s", "time_to_goal_s")  # noqa: E731
+    return {row["seed"]: {k: v for k, v in row.items() if not wall_clock(k)} for row in rows}
+
+
+@pytest.mark.slow
+def test_ray_episodes_equal_serial_episodes(tmp_path):
+    pytest.importorskip("ray")
+    config = SimulationConfig(scenario="left_turn", episodes=3, seed=4, time_limit_s=1.5)
+    serial = run_experiment(config, tmp_path / "serial", show_progress=False)
+    ray_run = run_experiment(config, tmp_path / "ray", show_progress=False, parallel=ParallelConfig(workers=2))
+    a, b = _episodes(tmp_path / "serial"), _episodes(tmp_path / "ray")
+    assert sorted(a) == sorted(b) == [4, 5, 6]
+    assert "time_s" in a[4] and "solve_times_s" not in a[4]
+    assert a == b
+    assert (serial.episodes, serial.successes, serial.collisions) == (ray_run.episodes, ray_run.successes, ray_run.collisions)
