@@ -1,12 +1,14 @@
-"""MPCC solve time over consecutive warm-started steps of an unprotected left turn with 3 oncoming vehicles.
+"""MPCC solve time over consecutive warm-started steps: an unprotected left turn with 3 oncoming vehicles, or a
+straight road with a stopped car ahead (the case where the exact risk Hessian is a saddle).
 
-The ego drives the turn closed loop with the planner (bicycle model as the plant); each oncoming vehicle really
-drives straight on at constant speed but is predicted with 4 modes (keep speed, brake to a stop, turn right, turn
-left). The recorded (state, predictions) sequence is then replayed to a baseline planner without the dual warm start
-(IPOPT default barrier start) and, with --codegen, to the generated-C solver, in the same process. Prints the
-machine, median / p95 solve times (wall, and CPU time of the whole ``plan`` call) and iterations.
+The ego drives the scenario closed loop with the default planner (bicycle model as the plant); in the left turn each
+oncoming vehicle really drives straight on at constant speed but is predicted with 4 modes (keep speed, brake to a
+stop, turn right, turn left). The recorded (state, predictions) sequence is then replayed, in the same process, to
+planners with the solver options of each ``--variant``. Prints the machine, median / p95 solve times (wall, and CPU
+time of the whole ``plan`` call), iterations, statuses (fallbacks), second attempts and PSD-Hessian solves.
 
-    OMP_NUM_THREADS=1 .venv/bin/python benchmarks/mpcc_solve_time.py [--steps 100] [--codegen]
+    OMP_NUM_THREADS=1 .venv/bin/python benchmarks/mpcc_solve_time.py [--steps 100] [--scenario left_turn]
+        [--variant exact psd codegen ...]
 """
 
 from __future__ import annotations
@@ -81,6 +83,18 @@ def oncoming_prediction(agent_id: str, y: float, speed: float, dt: float = 0.5, 
     return AgentPrediction(agent_id, trajectories, np.array([0.4, 0.3, 0.2, 0.1]), dt)
 
 
+STOPPED_CAR = {"stopped": AgentPrediction("stopped", np.tile([35.0, 0.0, 0.0], (1, 12, 1)), np.ones(1), 0.5)}
+VARIANTS = {  # name -> SolverOptions update
+    "exact": {"risk_hessian": "exact"},
+    "psd": {"risk_hessian": "psd"},
+    "exact_max_iter=15": {"exact_max_iter": 15},
+    "mu_init=1e-3": {"mu_init": 1e-3},
+    "primal-warm-only": {"warm_start": False},
+    "codegen": {"codegen": True},
+    "codegen-exact": {"codegen": True, "risk_hessian": "exact"},
+}
+
+
 def timed_plan(planner: MPCCPlanner, ego: np.ndarray, predictions: dict, speed_limit: float):
     """``planner.plan`` with the process CPU time it took stored in ``plan.meta['cpu_s']`` (the machine is shared,
     so wall times include waiting for a core)."""
@@ -90,14 +104,17 @@ def timed_plan(planner: MPCCPlanner, ego: np.ndarray, predictions: dict, speed_l
     return plan
 
 
-def drive(planner: MPCCPlanner, steps: int, speed_limit: float = 10.0):
-    """Closed-loop left turn; returns the per-step (ego state, predictions) inputs and the plans."""
-    ego = np.array([LANE, -45.0, np.pi / 2, 0.0, 6.0])
-    cars = {"car1": [30.0, 10.0], "car2": [48.0, 10.0], "car3": [70.0, 9.0]}  # y, speed (southbound)
+def drive(planner: MPCCPlanner, steps: int, scenario: str = "left_turn", speed_limit: float = 10.0):
+    """Closed-loop run of ``scenario``; returns the per-step (ego state, predictions) inputs and the plans."""
+    if scenario == "left_turn":
+        ego = np.array([LANE, -45.0, np.pi / 2, 0.0, 6.0])
+        cars = {"car1": [30.0, 10.0], "car2": [48.0, 10.0], "car3": [70.0, 9.0]}  # y, speed (southbound)
+    else:  # a car stopped on the path 30 m ahead
+        ego, cars = np.array([5.0, 0.0, 0.0, 0.0, 6.0]), {}
     dt = planner.config.Ts
     inputs, plans = [], []
     for _ in range(steps):
-        predictions = {cid: oncoming_prediction(cid, y, v) for cid, (y, v) in cars.items()}
+        predictions = {cid: oncoming_prediction(cid, y, v) for cid, (y, v) in cars.items()} or STOPPED_CAR
         plan = timed_plan(planner, ego, predictions, speed_limit)
         inputs.append((ego.copy(), predictions))
         plans.append(plan)
@@ -112,44 +129,53 @@ def replay(planner: MPCCPlanner, inputs, speed_limit: float = 10.0):
     return [timed_plan(planner, ego, predictions, speed_limit) for ego, predictions in inputs]
 
 
-def summary(name: str, plans) -> tuple[float, float]:
-    """Print median / p95 solve time (first solve excluded), iterations and statuses; returns (median, p95)."""
+def summary(name: str, plans) -> float:
+    """Print median / p95 solve time (first solve excluded), iterations, statuses and PSD retries; returns the
+    median plan() CPU time."""
     ms = np.array([p.solve_time_s for p in plans[1:]]) * 1e3
     cpu = np.array([p.meta["cpu_s"] for p in plans[1:]]) * 1e3
     its = np.array([p.iterations for p in plans[1:]])
     counts = Counter(p.status for p in plans)
-    print(f"{name:36s} solve wall median {np.median(ms):6.1f} ms p95 {np.percentile(ms, 95):6.1f} ms | "
+    retries = sum(p.meta.get("attempts", 1) > 1 for p in plans)
+    psd = sum(p.meta.get("risk_hessian") == "psd" for p in plans)
+    print(f"{name:20s} solve wall median {np.median(ms):6.1f} ms p95 {np.percentile(ms, 95):6.1f} ms | "
           f"plan() cpu median {np.median(cpu):6.1f} ms p95 {np.percentile(cpu, 95):6.1f} ms | "
-          f"iterations median {np.median(its):.0f} p95 {np.percentile(its, 95):.0f} | {dict(counts)}")
-    return float(np.median(ms)), float(np.percentile(ms, 95))
+          f"iterations median {np.median(its):.0f} p95 {np.percentile(its, 95):.0f} | {dict(counts)} | "
+          f"second attempts {retries}, PSD solves {psd}")
+    return float(np.median(cpu))
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--steps", type=int, default=100, help="consecutive planner steps (first one excluded)")
+    parser.add_argument("--scenario", choices=("left_turn", "stopped_car"), default="left_turn")
+    parser.add_argument("--variant", nargs="*", choices=tuple(VARIANTS), default=["exact", "primal-warm-only"],
+                        help="solver options replayed after the default planner")
     parser.add_argument("--codegen", action="store_true", help="also time the generated-C solver (gcc, cached)")
     args = parser.parse_args()
+    variants = args.variant + (["codegen"] if args.codegen and "codegen" not in args.variant else [])
     print(f"machine: {platform.platform()} | processor: {platform.processor() or platform.machine()} | "
           f"cpus: {os.cpu_count()} | OMP_NUM_THREADS={os.environ.get('OMP_NUM_THREADS', 'unset')}")
-    reference = left_turn_reference()
+    if args.scenario == "left_turn":
+        reference = left_turn_reference()
+    else:
+        reference = ReferencePath.from_polyline(np.array([[0.0, 0.0], [300.0, 0.0]]))
     config = MPCCConfig()
-    inputs, plans = drive(MPCCPlanner(config, reference), args.steps + 1)
+    inputs, plans = drive(MPCCPlanner(config, reference), args.steps + 1, args.scenario)
     ego_path = np.array([ego for ego, _ in inputs])
-    print(f"left turn: ego from {ego_path[0, :2].round(1)} to {ego_path[-1, :2].round(1)}, "
-          f"speed {ego_path[:, 4].min():.1f}..{ego_path[:, 4].max():.1f} m/s, 3 cars x 4 modes, N={config.N}, "
+    print(f"{args.scenario}: ego from {ego_path[0, :2].round(1)} to {ego_path[-1, :2].round(1)}, "
+          f"speed {ego_path[:, 4].min():.1f}..{ego_path[:, 4].max():.1f} m/s, N={config.N}, "
           f"{config.max_agents * config.max_modes} slots, {len(config.ego_circles)} ego circles")
-    med, _ = summary("SX + IPOPT, primal+dual warm start", plans)
-    variants = {"baseline: primal warm start only": {"warm_start": False}}
-    if args.codegen:
-        variants["generated C (map + gcc), warm start"] = {"codegen": True}
-    for name, update in variants.items():
+    med = summary("default", plans)
+    for name in variants:
         start = time.perf_counter()
-        planner = MPCCPlanner(config.model_copy(update={"solver": config.solver.model_copy(update=update)}), reference)
+        solver = config.solver.model_copy(update=VARIANTS[name])
+        planner = MPCCPlanner(config.model_copy(update={"solver": solver}), reference)
         built = time.perf_counter() - start
         other = replay(planner, inputs)
-        other_med, _ = summary(name, other)
+        other_med = summary(name, other)
         gap = max(float(np.abs(a.states - b.states).max()) for a, b in zip(plans, other))
-        print(f"    build {built:.1f} s, median ratio to the first row {other_med / med:.2f}x, "
+        print(f"    build {built:.1f} s, CPU median ratio to default {other_med / med:.2f}x, "
               f"max plan difference {gap:.1e}")
 
 

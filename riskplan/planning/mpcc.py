@@ -28,8 +28,9 @@ from riskplan.config import StrictModel
 from riskplan.errors import UserError
 from riskplan.maps.reference_path import ReferencePath
 from riskplan.planning.bicycle import rk4_step
+from riskplan.risk import field as field_module
 from riskplan.prediction.base import AgentPrediction
-from riskplan.risk.field import RiskFieldConfig, RiskParameters, casadi_field_function, risk_parameters
+from riskplan.risk.field import RiskFieldConfig, RiskParameters, casadi_gaussian_terms, risk_parameters
 
 NX, NU = 6, 3  # state [x, y, yaw, delta, v, theta], input [delta_dot, a, v_theta]
 SUCCESS_STATUSES = ("Solve_Succeeded", "Solved_To_Acceptable_Level")
@@ -55,6 +56,12 @@ class SolverOptions(StrictModel):
     acceptable_tol: float = Field(1e-3, gt=0.0)
     mu_init: float = Field(1e-5, gt=0.0, description="barrier parameter of warm-started solves")
     warm_start: bool = True
+    risk_hessian: Literal["exact_then_psd", "exact", "psd"] = Field(
+        "exact_then_psd", description="risk term's Hessian: exact (fast near passing traffic), its PSD part (converges "
+        "where the exact one is a saddle, e.g. behind a stopped car), or exact first and PSD when that fails")
+    exact_max_iter: int = Field(30, ge=0, description="iterations of the exact attempt of 'exact_then_psd'")
+    psd_hold: int = Field(20, ge=0, description="steps that try the PSD Hessian first after it rescued a solve "
+                          "(until it needs more than exact_max_iter iterations)")
     codegen: bool = Field(False, description="compile the NLP functions to C (gcc), cached by a hash of the problem")
     cache_dir: str | None = Field(None, description="where compiled solvers are kept (default ~/.cache/riskplan/mpcc)")
     compile_flags: tuple[str, ...] = ("-O1",)
@@ -109,12 +116,15 @@ class MPCCPlanner:
         self.num_slots = config.max_agents * config.max_modes
         self.stage_dim = 1 + 4 * self.num_slots
         self.times = config.Ts * np.arange(config.N + 1)
-        self._cold_solver, self._warm_solver, self._cost_terms = self._build()
+        self._cold_solvers, self._warm_solvers, self._cost_terms = self._build()
         self.reset()
 
     # ----------------------------------------------------------------------------------------------- build
     def _stage_cost(self) -> ca.Function:
-        """Cost of one state (contouring, lag, risk over the ego circles) as an SX function."""
+        """Cost terms of one state (contouring, lag, risk averaged over the ego circles) and a positive
+        semi-definite stand-in for the risk's Hessian in ``(x, y, yaw)``: each Gaussian ``w exp(-q)`` has the exact
+        Hessian ``w exp(-q) (grad q grad q' - hess q)``, indefinite near an obstacle (a lateral saddle on the path),
+        of which the PSD part ``w exp(-q) grad q grad q'`` is kept."""
         cfg = self.config
         x = ca.SX.sym("x", NX)
         stage = ca.SX.sym("stage", self.stage_dim)
@@ -124,16 +134,20 @@ class MPCCPlanner:
         dX, dY = X_ref(theta) - x[0], Y_ref(theta) - x[1]
         e_c = ca.sin(phi) * dX - ca.cos(phi) * dY
         e_l = ca.cos(phi) * dX + ca.sin(phi) * dY
-        risk = casadi_field_function(self.num_slots, cfg.risk, len(cfg.ego_circles))
         offsets = ca.DM(cfg.ego_circles).T
         circles = ca.vertcat(x[0] + offsets * ca.cos(x[2]), x[1] + offsets * ca.sin(x[2]))
-        theta_risk = ca.sum2(risk(circles, stage)) / len(cfg.ego_circles)
-        terms = ca.vertcat(cfg.q_c * e_c**2, cfg.q_l * e_l**2, cfg.q_r * theta_risk)
-        return ca.Function("stage_cost", [x, stage], [terms])
+        weights, exponents = casadi_gaussian_terms(circles, stage, self.num_slots, cfg.risk)
+        values = ca.vec(weights * ca.exp(-exponents))
+        scale = cfg.q_r / len(cfg.ego_circles)
+        grad_q = ca.jacobian(ca.vec(exponents), x[:3])
+        risk_hessian = scale * ca.mtimes(grad_q.T, ca.repmat(values, 1, 3) * grad_q)
+        terms = ca.vertcat(cfg.q_c * e_c**2, cfg.q_l * e_l**2, scale * ca.sum1(values))
+        return ca.Function("stage_cost", [x, stage], [terms, risk_hessian])
 
-    def _build(self) -> tuple[ca.Function, ca.Function, ca.Function]:
-        """IPOPT solvers over ``w = [vec(X), vec(U)]`` with ``p = [x0, stage vectors]``: a cold one (default barrier
-        start) and a primal-dual warm-started one (small ``mu_init``), plus a cost breakdown function."""
+    def _build(self) -> tuple[tuple[ca.Function, ...], tuple[ca.Function, ...], ca.Function]:
+        """IPOPT solvers over ``w = [vec(X), vec(U)]`` with ``p = [x0, stage vectors]``: cold ones (default barrier
+        start) and primal-dual warm-started ones (small ``mu_init``), one per risk Hessian tried in turn, plus a cost
+        breakdown function."""
         cfg = self.config
         N = cfg.N
         sym = ca.MX.sym if cfg.solver.codegen else ca.SX.sym
@@ -141,10 +155,8 @@ class MPCCPlanner:
         U = sym("U", NU, N)
         x0 = sym("x0", NX)
         stages = sym("stages", self.stage_dim, N + 1)
-        xs, us = ca.SX.sym("xs", NX), ca.SX.sym("us", NU)
-        nxt = ca.vertcat(rk4_step(xs[:5], us[:2], cfg.Ts, cfg.wheelbase, lib=ca), xs[5] + cfg.Ts * us[2])
-        step = ca.Function("step", [xs, us], [nxt]).map(N)
-        state_terms = self._stage_cost().map(N + 1)(X, stages)  # [3, N+1]
+        step = self._step_function().map(N)
+        state_terms = self._stage_cost().map(N + 1)(X, stages)[0]  # [3, N+1]
         R = ca.DM(cfg.R)
         input_terms = ca.vertcat(ca.sum1(R * U**2), -cfg.q_v * U[2, :])  # [2, N]
         terms = ca.vertcat(ca.sum2(state_terms), ca.sum2(input_terms))  # contouring, lag, risk, input, progress
@@ -163,27 +175,79 @@ class MPCCPlanner:
             "ipopt.acceptable_tol": so.acceptable_tol,
             "ipopt.max_cpu_time": so.max_cpu_time,
         }
-        problem = self._compiled_library(nlp, common) if so.codegen else nlp
-        cold = ca.nlpsol("mpcc_cold", "ipopt", problem, {**common, "ipopt.max_iter": so.cold_max_iter})
-        warm_opts = {"ipopt.max_iter": so.max_iter}
-        if so.warm_start:
-            warm_opts.update({"ipopt.mu_init": so.mu_init, "ipopt.warm_start_init_point": "yes",
-                              "ipopt.warm_start_bound_push": 1e-6, "ipopt.warm_start_mult_bound_push": 1e-6,
-                              "ipopt.warm_start_slack_bound_push": 1e-6})
-        warm = ca.nlpsol("mpcc_warm", "ipopt", problem, {**common, **warm_opts})
-        return cold, warm, ca.Function("cost_terms", [w, p], [terms])
+        kinds = self._kinds = ("exact", "psd") if so.risk_hessian == "exact_then_psd" else (so.risk_hessian,)
+        cold, warm = [], []
+        for kind in kinds:
+            options = {**common, "hess_lag": self._hessian(X, U, stages, w, p, kind)}
+            problem = self._compiled_library(nlp, options, kind) if so.codegen else nlp
+            if so.codegen:
+                options.pop("hess_lag", None)  # the library brings its own
+            capped = len(kinds) > 1 and kind == "exact"
+            cold_iter = min(so.exact_max_iter, so.cold_max_iter) if capped else so.cold_max_iter
+            warm_opts = {"ipopt.max_iter": min(so.exact_max_iter, so.max_iter) if capped else so.max_iter}
+            if so.warm_start:
+                warm_opts.update({"ipopt.mu_init": so.mu_init, "ipopt.warm_start_init_point": "yes",
+                                  "ipopt.warm_start_bound_push": 1e-6, "ipopt.warm_start_mult_bound_push": 1e-6,
+                                  "ipopt.warm_start_slack_bound_push": 1e-6})
+            cold.append(ca.nlpsol(f"mpcc_cold_{kind}", "ipopt", problem, {**options, "ipopt.max_iter": cold_iter}))
+            warm.append(ca.nlpsol(f"mpcc_warm_{kind}", "ipopt", problem, {**options, **warm_opts}))
+        return tuple(cold), tuple(warm), ca.Function("cost_terms", [w, p], [terms])
 
-    def _compiled_library(self, nlp: dict, options: dict) -> str:
+    def _step_function(self) -> ca.Function:
+        """One planner-model step (bicycle RK4 plus theta integration) as an SX function."""
+        cfg = self.config
+        x, u = ca.SX.sym("x", NX), ca.SX.sym("u", NU)
+        nxt = ca.vertcat(rk4_step(x[:5], u[:2], cfg.Ts, cfg.wheelbase, lib=ca), x[5] + cfg.Ts * u[2])
+        return ca.Function("step", [x, u], [nxt])
+
+    def _stage_hessians(self, kind: str) -> tuple[ca.Function, ca.Function]:
+        """Blocks of the Lagrangian's Hessian (the Lagrangian is a sum over stages): stage k over ``(x_k, u_k)``
+        with the multiplier of step k's dynamics, and the last state alone; the risk part is exact or PSD."""
+        cfg = self.config
+        x, u, lam = ca.SX.sym("x", NX), ca.SX.sym("u", NU), ca.SX.sym("lam", NX)
+        stage, lam_f = ca.SX.sym("stage", self.stage_dim), ca.SX.sym("lam_f")
+        terms, risk_psd = self._stage_cost()(x, stage)
+        state_cost = ca.sum1(terms[:2]) + (terms[2] if kind == "exact" else 0)
+        input_cost = ca.sum1(ca.DM(cfg.R) * u**2)  # the progress reward is linear
+        z = ca.vertcat(x, u)
+        hz = ca.hessian(lam_f * (state_cost + input_cost) + ca.dot(lam, self._step_function()(x, u)), z)[0]
+        hx = ca.hessian(lam_f * state_cost, x)[0]
+        if kind == "psd":
+            hz += lam_f * ca.diagcat(risk_psd, ca.DM(NX + NU - 3, NX + NU - 3))
+            hx += lam_f * ca.diagcat(risk_psd, ca.DM(NX - 3, NX - 3))
+        return (ca.Function("stage_hessian", [x, u, stage, lam_f, lam], [hz]),
+                ca.Function("last_hessian", [x, stage, lam_f], [hx]))
+
+    def _hessian(self, X, U, stages, w, p, kind: str) -> ca.Function:
+        """IPOPT's ``hess_lag`` from per-stage blocks (mapped, so generated C stays small), placed into ``w``."""
+        N = self.config.N
+        sym = type(w).sym
+        lam_f, lam_g = sym("lam_f"), sym("lam_g", NX * (N + 1))
+        stage_hessian, last_hessian = self._stage_hessians(kind)
+        blocks = stage_hessian.map(N)(X[:, :N], U, stages[:, :N], lam_f, ca.reshape(lam_g, NX, N + 1)[:, 1:])
+        hessian = ca.diagcat(*ca.horzsplit(blocks, NX + NU), last_hessian(X[:, N], stages[:, N], lam_f))
+        # Row r of the stacked stage vectors z = [x_0, u_0, ..., x_{N-1}, u_{N-1}, x_N] is entry cols[r] of w.
+        cols = [NX * k + i for k in range(N) for i in range(NX)]
+        cols = [c for k in range(N) for c in cols[NX * k:NX * (k + 1)]
+                + [NX * (N + 1) + NU * k + j for j in range(NU)]] + [NX * N + i for i in range(NX)]
+        select = ca.DM(ca.Sparsity.triplet(len(cols), w.shape[0], list(range(len(cols))), cols), 1.0)
+        full = ca.mtimes([select.T, hessian, select])
+        return ca.Function("nlp_hess_l", [w, p, lam_f, lam_g], [ca.triu(full)],
+                           ["x", "p", "lam_f", "lam_g"], ["triu_hess_gamma_x_x"])
+
+    def _compiled_library(self, nlp: dict, options: dict, kind: str) -> str:
         """Path of a shared library with the NLP's functions in C, built with gcc once per problem (the hash covers
-        everything that enters the functions: weights, horizon, risk shape, slots and the reference tables)."""
+        everything that enters the functions: weights, horizon, risk shape, slots, reference tables, this code)."""
         cfg, so = self.config, self.config.solver
         compiler = shutil.which("gcc")
         if compiler is None:
             raise UserError("solver.codegen needs the C compiler 'gcc' on PATH: install it or set solver.codegen: false")
         model = cfg.model_dump(mode="json", exclude={"solver", "bounds", "max_shifts", "max_theta_drift", "mode_coverage"})
-        digest = hashlib.sha256(json.dumps([model, list(so.compile_flags), ca.__version__], sort_keys=True).encode())
+        digest = hashlib.sha256(json.dumps([model, kind, list(so.compile_flags), ca.__version__], sort_keys=True).encode())
         for table in (self.reference.theta, self.reference.xy, self.reference.phi):
             digest.update(np.ascontiguousarray(table, dtype=float).tobytes())
+        for module in (__file__, field_module.__file__):  # code that builds the functions
+            digest.update(Path(module).read_bytes())
         cache = Path(so.cache_dir).expanduser() if so.cache_dir else Path.home() / ".cache" / "riskplan" / "mpcc"
         library = cache / f"mpcc_{digest.hexdigest()[:16]}.so"
         if library.is_file():
@@ -207,6 +271,7 @@ class MPCCPlanner:
         self._last_plan: Plan | None = None
         self._shifts = 0
         self._warm: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
+        self._psd_first = 0  # steps left that try the PSD risk Hessian first
 
     def plan(self, ego_state: np.ndarray, predictions: dict[str, AgentPrediction], speed_limit: float) -> Plan:
         """Plan from ``ego_state [x, y, yaw, delta, v]`` given ``predictions`` (agent id -> prediction) and the
@@ -220,22 +285,33 @@ class MPCCPlanner:
         # Cold start from the braking rollout: it lies in the safe basin when an obstacle is ahead.
         w0, lam_x0, lam_g0 = self._warm if self._warm is not None else (self._pack(*self._braking(x0)), None, None)
         args = {"x0": np.clip(w0, lbw, ubw), "p": p, "lbx": lbw, "ubx": ubw, "lbg": 0.0, "ubg": 0.0}
-        solver = self._cold_solver
+        solvers = self._cold_solvers
         if lam_x0 is not None:
             args.update(lam_x0=lam_x0, lam_g0=lam_g0)
-            solver = self._warm_solver
+            solvers = self._warm_solvers
+        order = [1, 0] if len(solvers) == 2 and self._psd_first > 0 else list(range(len(solvers)))
+        self._psd_first = max(self._psd_first - 1, 0)
         start = time.perf_counter()
-        sol = solver(**args)
+        iterations = 0
+        for attempts, index in enumerate(order, 1):  # exact risk Hessian, then its PSD part (or PSD first a while)
+            sol = solvers[index](**args)
+            stats = solvers[index].stats()
+            status = stats.get("return_status", "unknown")
+            iterations += int(stats.get("iter_count", 0))
+            if status in SUCCESS_STATUSES:
+                if index == 1 and attempts > 1:  # PSD rescued the exact attempt: try it first for a while
+                    self._psd_first = self.config.solver.psd_hold
+                elif index == 1 and stats.get("iter_count", 0) > self.config.solver.exact_max_iter:
+                    self._psd_first = 0  # PSD first is no faster than exact would be here: back to exact
+                break
         elapsed = time.perf_counter() - start
-        stats = solver.stats()
-        status = stats.get("return_status", "unknown")
-        iterations = int(stats.get("iter_count", 0))
         w = np.asarray(sol["x"]).ravel()
         if status in SUCCESS_STATUSES:
             states, controls = self._unpack(w)
             terms = np.asarray(self._cost_terms(w, p)).ravel()
             plan = Plan(states, controls, "solved", elapsed, iterations, float(sol["f"]), params, status,
-                        meta={"cost_terms": dict(zip(("contouring", "lag", "risk", "input", "progress"), terms))})
+                        meta={"cost_terms": dict(zip(("contouring", "lag", "risk", "input", "progress"), terms)),
+                              "attempts": attempts, "risk_hessian": self._kinds[index]})
             self._shifts = 0
             self._warm = (self._shift_primal(w), self._shift_dual(np.asarray(sol["lam_x"]).ravel(), NX, NU),
                           self._shift_dual(np.asarray(sol["lam_g"]).ravel(), NX, None))

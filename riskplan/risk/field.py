@@ -86,18 +86,33 @@ def evaluate_field_grid(params: RiskParameters, xs: np.ndarray, ys: np.ndarray, 
 
 def casadi_field_function(num_slots: int, config: RiskFieldConfig, num_points: int = 1) -> ca.Function:
     """SX function ``risk(xy[2, C], stage[1 + 4 M]) -> Theta[1, C]`` of one stage at C points (the layout of
-    ``stage_vectors``); each slot's rotation is built once and shared by the points."""
+    ``stage_vectors``)."""
     xy = ca.SX.sym("xy", 2, num_points)
     stage = ca.SX.sym("stage", 1 + len(SLOT_FIELDS) * num_slots)
-    total = ca.SX.zeros(1, num_points)
+    weights, exponents = casadi_gaussian_terms(xy, stage, num_slots, config)
+    return ca.Function("risk", [xy, stage], [ca.sum1(weights * ca.exp(-exponents))], ["xy", "stage"], ["theta"])
+
+
+def casadi_gaussian_terms(xy: ca.SX, stage: ca.SX, num_slots: int, config: RiskFieldConfig) -> tuple[ca.SX, ca.SX]:
+    """The field's Gaussians at points ``xy [2, C]`` as ``(w, q)``, both ``[M, C]``: ``Theta = sum_M w exp(-q)``
+    with ``w = gamma^k p_j`` and the quadratic form ``q``; the planner needs ``q`` for its PSD risk Hessian."""
+    dx, dy = casadi_rotated_offsets(xy, stage, num_slots)
+    probabilities = ca.vertcat(*(stage[len(SLOT_FIELDS) * (m + 1)] for m in range(num_slots)))
+    weights = ca.repmat(stage[0] * probabilities, 1, xy.shape[1])
+    return weights, dx**2 / config.a**2 + dy**2 / config.b**2
+
+
+def casadi_rotated_offsets(xy: ca.SX, stage: ca.SX, num_slots: int) -> tuple[ca.SX, ca.SX]:
+    """Offsets ``(dx, dy)``, each ``[M, C]``, of points ``xy [2, C]`` to every slot's pose in that pose's heading
+    frame; each slot's rotation is built once and shared by the points."""
+    dxs, dys = [], []
     for m in range(num_slots):
-        x_j, y_j, yaw_j, p_j = (stage[1 + len(SLOT_FIELDS) * m + i] for i in range(len(SLOT_FIELDS)))
+        x_j, y_j, yaw_j = (stage[1 + len(SLOT_FIELDS) * m + i] for i in range(3))
         c, s = ca.cos(yaw_j), ca.sin(yaw_j)
         ddx, ddy = xy[0, :] - x_j, xy[1, :] - y_j
-        dx = c * ddx + s * ddy
-        dy = -s * ddx + c * ddy
-        total = total + p_j * ca.exp(-(dx**2 / config.a**2 + dy**2 / config.b**2))
-    return ca.Function("risk", [xy, stage], [stage[0] * total], ["xy", "stage"], ["theta"])
+        dxs.append(c * ddx + s * ddy)
+        dys.append(-s * ddx + c * ddy)
+    return ca.vertcat(*dxs), ca.vertcat(*dys)
 
 
 def risk_parameters(
@@ -110,16 +125,19 @@ def risk_parameters(
     mode_coverage: float = 0.95,
 ) -> RiskParameters:
     """Slot parameters at planner ``times`` (seconds from now, stage k = times[k]): the ``max_agents`` agents nearest
-    to ``ego_xy`` now, each pruned to its likeliest modes covering ``mode_coverage`` (at most ``max_modes``)."""
+    to ``ego_xy`` now (over their kept modes), each pruned to its likeliest modes covering ``mode_coverage`` (at most
+    ``max_modes``)."""
     times = np.asarray(times, dtype=float)
     params = RiskParameters.empty(len(times), max_agents * max_modes, config.gamma)
-    poses_now = {aid: pred.at_times(np.zeros(1))[:, 0, :2] for aid, pred in predictions.items()}
-    distance = {aid: float(np.min(np.linalg.norm(p - np.asarray(ego_xy)[:2], axis=1))) for aid, p in poses_now.items()}
+    pruned = {aid: pred.pruned(mode_coverage, max_modes) for aid, pred in predictions.items()}
+    poses = {aid: pred.at_times(np.concatenate([[0.0], times])) for aid, pred in pruned.items()}  # one call: now too
+    ego = np.asarray(ego_xy)[:2]
+    distance = {aid: float(np.min(np.linalg.norm(p[:, 0, :2] - ego, axis=1))) for aid, p in poses.items()}
     nearest = sorted(predictions, key=lambda aid: (distance[aid], aid))[:max_agents]
     for i, agent_id in enumerate(nearest):
-        pred = predictions[agent_id].pruned(mode_coverage, max_modes)
+        pred = pruned[agent_id]
         sl = slice(i * max_modes, i * max_modes + pred.num_modes)
-        params.poses[:, sl] = pred.at_times(times).transpose(1, 0, 2)
+        params.poses[:, sl] = poses[agent_id][:, 1:].transpose(1, 0, 2)
         params.probabilities[:, sl] = pred.probabilities[None, :]
         params.slot_agents[sl] = [agent_id] * pred.num_modes
     return params

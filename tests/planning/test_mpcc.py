@@ -1,6 +1,9 @@
 """MPCC planner (method.md §3) closed loop with the bicycle model: path following at the speed limit, stopping
 behind a stopped car, the shifted / brake fallbacks, and determinism. A 2 s horizon (N = 40) keeps it fast."""
 
+import math
+
+import casadi as ca
 import numpy as np
 import pytest
 
@@ -91,9 +94,9 @@ def test_stops_behind_a_stopped_car(straight_planner):
     assert gap[-1] < 10.0  # but did not give up far away
 
 
-@pytest.mark.xfail(strict=True, reason="known bug: on the path behind a stopped car the risk makes the lateral "
-                   "direction a saddle; IPOPT's inertia correction crawls and warm solves hit max_iter")
 def test_solver_converges_while_approaching_a_stopped_car(straight_planner):
+    # On the path behind the car the risk makes the lateral direction a saddle: the exact-Hessian attempt stalls
+    # (IPOPT's inertia correction crawls) and the PSD risk Hessian converges.
     _, plans = drive(straight_planner, np.array([15.0, 0.0, 0.0, 0.0, 6.5]), 3, {"stopped": stopped_car(35.0)})
     assert [p.status for p in plans] == ["solved"] * 3
 
@@ -146,3 +149,43 @@ def test_same_inputs_give_the_same_plan(straight_planner):
     for a, b in zip(p1, p2):
         assert np.array_equal(a.states, b.states) and np.array_equal(a.controls, b.controls)
         assert a.status == b.status == "solved" and a.iterations == b.iterations
+
+
+def test_stagewise_hessian_equals_casadis_hessian_of_the_whole_lagrangian():
+    # The planner assembles IPOPT's Hessian from per-stage blocks; with the exact risk term it must equal CasADi's
+    # own Hessian of lam_f f + lam_g' g over the whole problem, at an arbitrary point.
+    config = MPCCConfig(N=6, max_agents=1, max_modes=2, solver=SolverOptions(risk_hessian="exact"))
+    solver = MPCCPlanner(config, straight_road())._warm_solvers[0]
+    oracle = solver.oracle()
+    rng = np.random.default_rng(3)
+    w = rng.normal(size=oracle.numel_in(0))
+    w[5:6 * 7:6] = np.linspace(2.0, 12.0, 7)  # theta inside the reference
+    p = np.concatenate([rng.normal(size=6), np.tile([0.9, 3.0, 0.5, 0.3, 0.6, 1.0, -0.4, 0.1, 0.4], 7)])
+    lam_f, lam_g = 0.7, rng.normal(size=oracle.numel_out(1))
+    ws, ps = ca.SX.sym("w", w.size), ca.SX.sym("p", p.size)
+    f, g = oracle(ws, ps)[:2]
+    expected = ca.Function("h", [ws, ps], [ca.triu(ca.hessian(lam_f * f + ca.dot(lam_g, g), ws)[0])])(w, p)
+    got = solver.get_function("nlp_hess_l")(w, p, lam_f, lam_g)
+    assert np.abs(np.array(ca.densify(got - expected))).max() < 1e-9 * np.abs(np.array(ca.densify(expected))).max()
+
+
+def test_psd_risk_hessian_hand_case_and_saddle_behind_a_car():
+    # One Gaussian at the origin heading east, one ego circle at the rear axle: Theta = exp(-q), q = x^2/a^2 +
+    # y^2/b^2 (discount 1, p = 1). Its PSD stand-in is q_r exp(-q) grad q grad q' in (x, y); nothing on yaw.
+    config = MPCCConfig(N=3, max_agents=1, max_modes=1, ego_circles=(0.0,))
+    planner = MPCCPlanner(config, straight_road())
+    a2, b2 = config.risk.a ** 2, config.risk.b ** 2
+    stage = [1.0, 0.0, 0.0, 0.0, 1.0]
+    for x, y in ((-3.0, 0.7), (-3.0, 0.0)):
+        terms, psd = (np.array(v) for v in planner._stage_cost()([x, y, 0.3, 0.0, 5.0, 0.0], stage))
+        value = math.exp(-(x**2 / a2 + y**2 / b2))
+        grad_q = np.array([2 * x / a2, 2 * y / b2])
+        assert terms[2, 0] == pytest.approx(config.q_r * value, rel=1e-12)
+        assert psd[:2, :2] == pytest.approx(config.q_r * value * np.outer(grad_q, grad_q), rel=1e-12)
+        assert np.all(psd[2] == 0.0) and np.all(psd[:, 2] == 0.0)
+        assert np.linalg.eigvalsh(psd).min() >= -1e-12
+    # On the line behind the car the exact lateral curvature is -2 q_r exp(-q) / b^2 < 0 (a saddle), the PSD one 0.
+    x = ca.SX.sym("x", 6)
+    exact = ca.Function("h", [x], [ca.hessian(planner._stage_cost()(x, stage)[0][2], x)[0]])([-3.0, 0, 0, 0, 5, 0])
+    assert float(exact[1, 1]) == pytest.approx(-2 * config.q_r * math.exp(-9 / a2) / b2, rel=1e-12)
+    assert psd[1, 1] == 0.0
