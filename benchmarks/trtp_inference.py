@@ -3,7 +3,8 @@
 A libsumo run on a 4x4 two-lane grid gives real traffic; the scene is the instant with the most vehicles that
 have 2 s of history, keeping the ego and the 10 vehicles closest to it. Each timed call builds the 10 samples
 (candidate paths, neighbours), runs the network once and maps the modes to the world (one torch thread). The
-first call (lane pieces of the map built and cached) is reported separately. Prints the machine, median and p95.
+first call (lane pieces of the map built and cached) is reported separately; sample building and the forward are also
+timed on their own. Prints the machine, median and p95.
 
     OMP_NUM_THREADS=1 .venv/bin/python benchmarks/trtp_inference.py [--checkpoint PATH] [--calls 200]
 """
@@ -22,7 +23,7 @@ import torch
 
 from riskplan.data.recording import Recording
 from riskplan.data.sumo_traffic import NetworkSpec, SumoTrafficConfig, build_network, simulate_network
-from riskplan.data.windows import SampleConfig, sample_from_scene
+from riskplan.data.windows import SampleConfig, samples_from_scene
 from riskplan.prediction.base import AgentTrack, Scene
 from riskplan.prediction.trtp.predictor import TRTPPredictor, predict_samples
 
@@ -86,8 +87,8 @@ def main() -> None:
     cfg: SampleConfig = predictor.sample_config
     samples: list = []
 
-    def build() -> None:
-        samples[:] = [sample_from_scene(scene, a, cfg, map_id=scene.lane_graph.name) for a in scene.others()]
+    def build() -> None:  # what predict() does: all agents' samples in one pass
+        samples[:] = samples_from_scene(scene, cfg, list(scene.others()), map_id=scene.lane_graph.name).values()
 
     timings = {"predict": [], "build": [], "net": []}
     for _ in range(args.calls):

@@ -17,7 +17,7 @@ from riskplan.data.sample import Sample, world_to_frame
 from riskplan.errors import UserError
 from riskplan.maps.lane_graph import LaneGraph, wrap_angle
 from riskplan.prediction.base import AgentTrack, Scene
-from riskplan.prediction.trtp.paths import PathConfig, generate_paths, path_containing
+from riskplan.prediction.trtp.paths import PathConfig, PathSet, generate_paths, generate_paths_many, path_containing
 
 
 class SampleConfig(StrictModel):
@@ -57,22 +57,28 @@ def _to_frame(states: np.ndarray, origin: np.ndarray) -> np.ndarray:
     return out
 
 
+def _neighbour_arrays(
+    histories: Sequence[np.ndarray] | np.ndarray, valid: Sequence[np.ndarray] | np.ndarray, H: int
+) -> tuple[np.ndarray, np.ndarray]:
+    """Neighbour histories and masks as ``[N, H, 6]`` float and ``[N, H]`` bool arrays (N may be 0)."""
+    if len(histories) == 0:
+        return np.zeros((0, H, 6)), np.zeros((0, H), dtype=bool)
+    return np.asarray(histories, dtype=float).reshape(-1, H, 6), np.asarray(valid, dtype=bool).reshape(-1, H)
+
+
 def _select_neighbours(
-    origin: np.ndarray, histories: Sequence[np.ndarray], valid: Sequence[np.ndarray], cfg: SampleConfig
-) -> tuple[list[int], np.ndarray]:
-    """Indices of the closest neighbours (position at their latest valid row) within the radius, and distances."""
-    picks: list[tuple[float, int]] = []
-    for i, (h, m) in enumerate(zip(histories, valid)):
-        m = np.asarray(m, dtype=bool)
-        if not m.any():
-            continue
-        last = np.asarray(h)[np.flatnonzero(m)[-1]]
-        d = float(np.hypot(last[0] - origin[0], last[1] - origin[1]))
-        if d <= cfg.neighbour_radius:
-            picks.append((d, i))
-    picks.sort()
-    picks = picks[: cfg.max_neighbours]
-    return [i for _, i in picks], np.array([d for d, _ in picks])
+    origin: np.ndarray, histories: np.ndarray, valid: np.ndarray, cfg: SampleConfig
+) -> tuple[np.ndarray, np.ndarray]:
+    """Indices of the closest neighbours (position at their latest valid row) within the radius, and distances
+    (ties by index)."""
+    H = valid.shape[1]
+    seen = valid.any(axis=1)
+    last = H - 1 - np.argmax(valid[:, ::-1], axis=1)
+    xy = histories[np.arange(len(valid)), last, :2]
+    d = np.hypot(xy[:, 0] - origin[0], xy[:, 1] - origin[1])
+    cand = np.flatnonzero(seen & (d <= cfg.neighbour_radius))
+    picks = cand[np.lexsort((cand, d[cand]))][: cfg.max_neighbours]
+    return picks, d[picks]
 
 
 def build_sample(
@@ -83,13 +89,14 @@ def build_sample(
     t0: float,
     source: str,
     target_history_world: np.ndarray,
-    neighbour_histories_world: Sequence[np.ndarray],
-    neighbour_valid: Sequence[np.ndarray],
+    neighbour_histories_world: Sequence[np.ndarray] | np.ndarray,
+    neighbour_valid: Sequence[np.ndarray] | np.ndarray,
     future_world: np.ndarray | None,
     future_valid: np.ndarray | None,
     cfg: SampleConfig,
     neighbour_ids: Sequence[str] | None = None,
     apply_filters: bool = True,
+    path_set: PathSet | None = None,
 ) -> Sample | None:
     """One sample of ``agent_id`` at ``t0`` from world-frame arrays on the sample grid.
 
@@ -97,7 +104,7 @@ def build_sample(
     ``[H]``, ``future_world [F, 3]`` (or None: unknown, exempt from ``min_future_steps``) with ``future_valid
     [F]``. Returns None when the target fails the filters (``apply_filters``), or has no candidate path and
     ``cfg.drop_without_paths`` is set. ``gt_path`` is -1 when the final future pose is invalid or lies in no path's
-    end piece."""
+    end piece. ``path_set``: the target's candidate paths when already generated (``generate_paths_many``)."""
     H, F = cfg.history_steps + 1, cfg.future_steps
     hist = np.asarray(target_history_world, dtype=float)
     if hist.shape != (H, 6):
@@ -117,22 +124,21 @@ def build_sample(
         xy = np.concatenate([hist[:, :2], fut_w[fut_valid, :2]])
         if np.ptp(xy, axis=0).max(initial=0.0) < cfg.min_moved:
             return None
-    path_set = generate_paths(lane_graph, origin, speed, cfg.paths)
+    if path_set is None:
+        path_set = generate_paths(lane_graph, origin, speed, cfg.paths)
     if len(path_set) == 0 and cfg.drop_without_paths:
         return None
     gt = path_containing(lane_graph, path_set, fut_w[-1], cfg.paths) if fut_valid[-1] else -1
-    picks, dists = _select_neighbours(origin, neighbour_histories_world, neighbour_valid, cfg)
-    nb = np.zeros((len(picks), H, 6))
-    nb_valid = np.zeros((len(picks), H), dtype=bool)
-    for j, i in enumerate(picks):
-        m = np.asarray(neighbour_valid[i], dtype=bool)
-        nb_valid[j] = m
-        nb[j, m] = _to_frame(np.asarray(neighbour_histories_world[i], dtype=float)[m], origin)
+    nb_world, nb_valid_all = _neighbour_arrays(neighbour_histories_world, neighbour_valid, H)
+    picks, dists = _select_neighbours(origin, nb_world, nb_valid_all, cfg)
+    nb_valid = nb_valid_all[picks]
+    observed = nb_valid[..., None]  # unobserved rows may hold anything (NaN): zero them before and after
+    nb = np.where(observed, _to_frame(np.where(observed, nb_world[picks], 0.0), origin), 0.0)
     future = np.zeros((F, 3))
     future[fut_valid] = world_to_frame(fut_w[fut_valid], origin)
     meta = {"neighbour_distances": dists}
     if neighbour_ids is not None:
-        meta["neighbour_ids"] = [str(neighbour_ids[i]) for i in picks]
+        meta["neighbour_ids"] = [str(neighbour_ids[i]) for i in picks.tolist()]
     return Sample(
         scene_id=scene_id,
         agent_id=str(agent_id),
@@ -207,16 +213,18 @@ def samples_from_recording(recording: Recording, cfg: SampleConfig, map_id: str 
 
 
 def _grid_states(track: AgentTrack, query: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """An agent's states at grid ``query`` times (linear, yaw unwrapped, held outside its track, like
+    """An agent's states at grid ``query`` times (linear, yaw along the shorter turn, held outside its track, like
     ``AgentTrack.resample``) and which grid times its track covers."""
-    t, st = track.times, np.array(track.states, dtype=float, copy=True)
-    st[:, 2] = np.unwrap(st[:, 2])
+    t, st = track.times, np.asarray(track.states, dtype=float)
     if len(t) == 1:
         out = np.repeat(st, len(query), axis=0)
     else:
         i = np.clip(np.searchsorted(t, query, side="right") - 1, 0, len(t) - 2)
         w = np.clip((query - t[i]) / np.maximum(t[i + 1] - t[i], 1e-12), 0.0, 1.0)[:, None]
-        out = st[i] + w * (st[i + 1] - st[i])
+        a, b = st[i], st[i + 1]
+        out = a + w * (b - a)
+        # Interpolating the unwrapped yaw = interpolating along the wrapped step between the two rows.
+        out[:, 2] = a[:, 2] + w[:, 0] * wrap_angle(b[:, 2] - a[:, 2])
     out[:, 2] = wrap_angle(out[:, 2])
     return out, (query >= t[0] - 1e-6) & (query <= t[-1] + 1e-6)
 
@@ -235,19 +243,26 @@ def samples_from_scene(
     if missing:
         raise UserError(f"agent(s) {missing} are not in the scene")
     cfg_keep = cfg.model_copy(update={"drop_without_paths": False})
-    grids: dict[float, dict[str, tuple[np.ndarray, np.ndarray]]] = {}
-    out = {}
+    names = list(scene.agents)
+    row = {o: k for k, o in enumerate(names)}
+    grids: dict[float, tuple[np.ndarray, np.ndarray]] = {}  # per grid end time: [N, H, 6] states, [N, H] valid
     for aid in ids:
         t_now = float(scene.agents[aid].times[-1])
         if t_now not in grids:
             query = t_now - cfg.dt * np.arange(cfg.history_steps, -1, -1)
-            grids[t_now] = {o: _grid_states(tr, query) for o, tr in scene.agents.items()}
-        grid = grids[t_now]
-        others = [o for o in scene.agents if o != aid]
+            per_agent = [_grid_states(scene.agents[o], query) for o in names]
+            grids[t_now] = np.stack([s for s, _ in per_agent]), np.stack([v for _, v in per_agent])
+    now = np.array([grids[float(scene.agents[a].times[-1])][0][row[a], -1] for a in ids]).reshape(-1, 6)
+    path_sets = generate_paths_many(scene.lane_graph, now[:, :3], now[:, 3].tolist(), cfg.paths)
+    out = {}
+    for aid, path_set in zip(ids, path_sets):
+        states, valid = grids[float(scene.agents[aid].times[-1])]
+        k = row[aid]
+        others = np.delete(np.arange(len(names)), k)
         sample = build_sample(
-            scene.lane_graph, map_id, map_id, aid, scene.t, "scene", grid[aid][0],
-            [grid[o][0] for o in others], [grid[o][1] for o in others], None, None, cfg_keep,
-            neighbour_ids=others, apply_filters=False,
+            scene.lane_graph, map_id, map_id, aid, scene.t, "scene", states[k], states[others], valid[others],
+            None, None, cfg_keep, neighbour_ids=[names[o] for o in others.tolist()], apply_filters=False,
+            path_set=path_set,
         )
         assert sample is not None  # no filters and paths not required
         out[aid] = sample

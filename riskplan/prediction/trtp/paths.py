@@ -14,7 +14,9 @@ from __future__ import annotations
 
 import heapq
 import itertools
+from collections.abc import Sequence
 from dataclasses import dataclass, field
+from typing import NamedTuple
 
 import numpy as np
 from pydantic import Field
@@ -77,21 +79,30 @@ class PathSet:
 def start_pieces(pieces: LanePieces, x: float, y: float, yaw: float, cfg: PathConfig) -> PieceMatch:
     """Pieces the agent at (x, y, yaw) occupies, best match first (lateral distance + 2 x heading error); if none,
     the nearest heading-compatible piece within ``fallback_radius``; possibly empty."""
+    return start_pieces_many(pieces, np.array([[x, y, yaw]], dtype=float), cfg)[0]
+
+
+def start_pieces_many(pieces: LanePieces, poses: np.ndarray, cfg: PathConfig) -> tuple[PieceMatch, np.ndarray]:
+    """``start_pieces`` of every agent at world ``poses [N, 3]`` in one pass: the matches grouped by agent in
+    order, and the agent index of each."""
     tol = np.deg2rad(cfg.heading_tolerance)
     radius = max(pieces.max_half_width + cfg.lateral_tolerance, cfg.fallback_radius)
-    near = pieces.near(x, y, radius, yaw)
+    near, agent = pieces.near_many(poses[:, :2], radius, poses[:, 2])
     compatible = near.heading_error <= tol
     occupied = compatible & near.inside & (near.distance <= pieces.half_width[near.piece] + cfg.lateral_tolerance)
-    if occupied.any():
-        match = near.select(occupied)
-    else:
-        match = near.select(compatible & (near.distance <= cfg.fallback_radius))
-        if len(match):
-            match = match.select(np.array([int(np.argmin(match.distance))]))
-    order = np.lexsort((match.piece, match.distance + 2.0 * match.heading_error))
-    match = match.select(order)
+    has_occupied = np.zeros(len(poses), dtype=bool)
+    has_occupied[agent[occupied]] = True
+    # Agents occupying nothing: their nearest compatible piece within the fallback radius (first one on ties).
+    fallback = np.flatnonzero(compatible & (near.distance <= cfg.fallback_radius) & ~has_occupied[agent])
+    fallback = fallback[np.lexsort((fallback, near.distance[fallback], agent[fallback]))]
+    fallback = fallback[np.r_[True, agent[fallback][1:] != agent[fallback][:-1]]] if len(fallback) else fallback
+    keep = occupied.copy()
+    keep[fallback] = True
+    match, agent = near.select(keep), agent[keep]
+    order = np.lexsort((match.piece, match.distance + 2.0 * match.heading_error, agent))
+    match, agent = match.select(order), agent[order]
     match.s_local = np.clip(match.s_local, 0.0, pieces.length[match.piece])
-    return match
+    return match, agent
 
 
 def _search(
@@ -135,14 +146,24 @@ def _search(
     return node_piece, node_parent, node_dist, list(claimed.values())
 
 
-def _resample(pieces: LanePieces, chains: list[list[int]], node_piece: np.ndarray, node_dist: np.ndarray,
-              total: np.ndarray, points: int) -> np.ndarray:
+def _chains(parent: list[int], node_piece: list[int], ends: list[int]) -> tuple[list[list[int]], list[list[int]]]:
+    """The node chains and piece chains (root first) of the search-tree nodes ``ends``; a parent always precedes
+    its children, so each node's chain extends its parent's."""
+    nodes: list[list[int]] = []
+    pieces: list[list[int]] = []
+    for n, (p, q) in enumerate(zip(parent, node_piece)):
+        nodes.append(nodes[p] + [n] if p >= 0 else [n])
+        pieces.append(pieces[p] + [q] if p >= 0 else [q])
+    return [nodes[n] for n in ends], [pieces[n] for n in ends]
+
+
+def _resample(pieces: LanePieces, flat: np.ndarray, sizes: list[int], node_piece: np.ndarray,
+              node_dist: np.ndarray, total: np.ndarray, points: int) -> np.ndarray:
     """World poses ``[K, points, 3]`` at equal arc-length steps from 0 to ``total[k]`` along each node chain
-    (root first)."""
-    K = len(chains)
+    (``flat`` node ids, root first, ``sizes[k]`` nodes in chain k)."""
+    K = len(sizes)
     s = total[:, None] * np.linspace(0.0, 1.0, points)[None, :]  # [K, L]
-    flat = np.fromiter(itertools.chain.from_iterable(chains), dtype=int)
-    row = np.repeat(np.arange(K), [len(c) for c in chains])
+    row = np.repeat(np.arange(K), sizes)
     # One sorted key over all chains (row k shifted by k * big): the node holding a sample is the last one of its
     # chain starting at or before it (the root starts at or before 0).
     big = float(total.max() + pieces.length.max()) + 10.0
@@ -160,43 +181,93 @@ def _resample(pieces: LanePieces, chains: list[list[int]], node_piece: np.ndarra
     return out
 
 
+def _empty_paths(origin: np.ndarray, d_min: float, d_max: float, points: int) -> PathSet:
+    z = np.zeros(0, dtype=int)
+    return PathSet(origin, np.zeros((0, points, 3)), np.zeros(0), z, z, [], d_min, d_max)
+
+
 def generate_paths(lane_graph: LaneGraph, pose: np.ndarray, speed: float, cfg: PathConfig) -> PathSet:
     """Candidate paths of an agent at world ``pose`` (x, y, yaw) driving at ``speed`` (m/s); possibly none."""
+    return generate_paths_many(lane_graph, np.asarray(pose, dtype=float)[None, :3], [speed], cfg)[0]
+
+
+def generate_paths_many(
+    lane_graph: LaneGraph, poses: np.ndarray, speeds: Sequence[float], cfg: PathConfig
+) -> list[PathSet]:
+    """``generate_paths`` of N agents at world ``poses [N, 3]`` with ``speeds [N]``: the piece look-up and the
+    resampling run once for all agents (numpy call overheads dominate per-agent work), the searches per agent."""
+    if len(poses) == 0:
+        return []
     pieces = lane_pieces(lane_graph, cfg.piece_length, cfg.piece_points)
-    origin = np.asarray(pose, dtype=float)[:3]
-    d_min, d_max = travel_range(speed, cfg)
-    starts = start_pieces(pieces, origin[0], origin[1], origin[2], cfg)
-    if len(starts) == 0:
-        z = np.zeros(0, dtype=int)
-        return PathSet(origin, np.zeros((0, cfg.path_points, 3)), np.zeros(0), z, z, [], d_min, d_max)
-    piece_list, parent, dist_list, end_list = _search(pieces, starts, d_min, d_max, cfg.lane_changes)
+    poses = np.asarray(poses, dtype=float)[:, :3]
+    starts, agent = start_pieces_many(pieces, poses, cfg)
+    bounds = np.searchsorted(agent, np.arange(len(poses) + 1)).tolist()
+    ranges = [travel_range(v, cfg) for v in speeds]
+    trees = [_regions(pieces, starts.select(slice(lo, hi)), float(v), r, cfg) if hi > lo else None
+             for lo, hi, v, r in zip(bounds[:-1], bounds[1:], speeds, ranges)]
+    found = [tree for tree in trees if tree is not None]
+    if found:  # one resampling over every agent's chains, node ids made global
+        offsets = np.cumsum([0] + [len(tree.node_piece) for tree in found[:-1]])
+        world = _resample(
+            pieces,
+            np.concatenate([tree.flat + off for tree, off in zip(found, offsets)]),
+            [size for tree in found for size in tree.sizes],
+            np.concatenate([tree.node_piece for tree in found]),
+            np.concatenate([tree.node_dist for tree in found]),
+            np.concatenate([tree.end_dist for tree in found]),
+            cfg.path_points,
+        )
+    out, first = [], 0
+    for pose, tree, (d_min, d_max) in zip(poses, trees, ranges):
+        if tree is None:
+            out.append(_empty_paths(pose, d_min, d_max, cfg.path_points))
+            continue
+        k = len(tree.chains)
+        out.append(PathSet(
+            origin=pose,
+            poses=world_to_frame(world[first : first + k], pose),
+            lengths=tree.end_dist,
+            start_piece=np.array([c[0] for c in tree.chains], dtype=int),
+            end_piece=tree.end_piece,
+            chains=tree.chains,
+            d_min=d_min,
+            d_max=d_max,
+        ))  # fmt: skip
+        first += k
+    return out
+
+
+class _Regions(NamedTuple):
+    """One agent's search tree (node pieces and distances) and its paths in order: node chains (flat node ids,
+    chain sizes), end pieces, lengths and piece chains."""
+
+    node_piece: np.ndarray
+    node_dist: np.ndarray
+    flat: np.ndarray
+    sizes: list[int]
+    end_piece: np.ndarray
+    end_dist: np.ndarray
+    chains: list[list[int]]
+
+
+def _regions(
+    pieces: LanePieces, starts: PieceMatch, speed: float, travel: tuple[float, float], cfg: PathConfig
+) -> _Regions | None:
+    """The search tree and target regions of one agent from its start pieces; None without any region."""
+    piece_list, parent, dist_list, end_list = _search(pieces, starts, *travel, cfg.lane_changes)
+    if not end_list:
+        return None
     node_piece, node_dist, ends = np.asarray(piece_list), np.asarray(dist_list), np.asarray(end_list)
     end_dist = node_dist[ends] + pieces.length[node_piece[ends]]
     # Deterministic order: regions nearest the constant-speed reach first, then by piece index.
-    reach = max(float(speed), 0.0) * cfg.horizon
+    reach = max(speed, 0.0) * cfg.horizon
     mid = 0.5 * (node_dist[ends] + end_dist)
     order = np.lexsort((node_piece[ends], np.abs(mid - reach)))[: cfg.max_paths]
     ends, end_dist = ends[order], end_dist[order]
-    node_chains = []
-    for n in ends.tolist():
-        chain = []
-        while n >= 0:
-            chain.append(n)
-            n = parent[n]
-        chain.reverse()
-        node_chains.append(chain)
-    world = _resample(pieces, node_chains, node_piece, node_dist, end_dist, cfg.path_points)
-    chains = [[piece_list[n] for n in c] for c in node_chains]
-    return PathSet(
-        origin=origin,
-        poses=world_to_frame(world, origin),
-        lengths=end_dist,
-        start_piece=np.array([c[0] for c in chains], dtype=int),
-        end_piece=node_piece[ends],
-        chains=chains,
-        d_min=d_min,
-        d_max=d_max,
-    )
+    node_chains, piece_chains = _chains(parent, piece_list, ends.tolist())
+    flat = np.fromiter(itertools.chain.from_iterable(node_chains), dtype=int)
+    sizes = [len(c) for c in node_chains]
+    return _Regions(node_piece, node_dist, flat, sizes, node_piece[ends], end_dist, piece_chains)
 
 
 def path_containing(lane_graph: LaneGraph, paths: PathSet, pose_world: np.ndarray, cfg: PathConfig) -> int:

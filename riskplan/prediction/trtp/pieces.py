@@ -10,6 +10,7 @@ finds the pieces near a position.
 
 from __future__ import annotations
 
+import itertools
 import weakref
 from dataclasses import dataclass
 from functools import cached_property
@@ -147,38 +148,53 @@ class LanePieces:
 
         With ``yaw`` given, pieces heading within 90 degrees of ``yaw`` come first per lane (a lane that passes the
         position twice, e.g. a U-turn, is matched on the stretch heading the right way)."""
-        idx = self.tree.query_ball_point([x, y], radius + self.search_margin)
-        if not idx:
-            return _empty_match()
-        cand = np.unique(np.asarray(idx) // self.piece_points)
-        p = np.array([x, y], dtype=float)
-        rel = p - self.poses[cand, :-1, :2]  # [C, M-1, 2]
-        along = np.einsum("cmk,cmk->cm", rel, self.seg_dir[cand])
-        t = np.clip(along, 0.0, self.seg_length[cand])
-        foot = self.poses[cand, :-1, :2] + t[..., None] * self.seg_dir[cand]
-        dist = np.linalg.norm(p - foot, axis=2)
+        return self.near_many(np.array([[x, y]], dtype=float), radius, None if yaw is None else np.array([yaw]))[0]
+
+    def near_many(
+        self, points: np.ndarray, radius: float, yaws: np.ndarray | None = None
+    ) -> tuple[PieceMatch, np.ndarray]:
+        """``near`` for every row of ``points [N, 2]`` (and ``yaws [N]``) at once: the matches of all points,
+        grouped by point in order, and the point index of each match (one vectorised pass instead of N)."""
+        idx = self.tree.query_ball_point(points, radius + self.search_margin)
+        sizes = [len(i) for i in idx]
+        if not sum(sizes):
+            return _empty_match(), np.zeros(0, dtype=int)
+        n = len(self)
+        flat = np.fromiter(itertools.chain.from_iterable(idx), dtype=int, count=sum(sizes))
+        key = np.unique(np.repeat(np.arange(len(points)), sizes) * n + flat // self.piece_points)
+        query, cand = key // n, key % n  # (point, piece) pairs, by point then piece
+        p = points[query]  # [C, 2]
+        a = self.poses[cand, :-1, :2]  # [C, M-1, 2]
+        seg_dir = self.seg_dir[cand]
+        seg_length = self.seg_length[cand]
+        rel = p[:, None, :] - a
+        along = np.einsum("cmk,cmk->cm", rel, seg_dir)
+        t = np.clip(along, 0.0, seg_length)
+        foot = a + t[..., None] * seg_dir
+        dist = np.linalg.norm(p[:, None, :] - foot, axis=2)
         best = np.argmin(dist, axis=1)
         rows = np.arange(len(cand))
         d = dist[rows, best]
         s_local = self.seg_start[cand, best] + t[rows, best]
-        if yaw is None:
+        if yaws is None:
             herr = np.zeros(len(cand))
         else:
-            herr = np.abs(wrap_angle(self.seg_yaw[cand, best] - yaw))
+            herr = np.abs(wrap_angle(self.seg_yaw[cand, best] - yaws[query]))
         # Past the lane's ends: the foot is clamped at the first/last point and the position lies beyond it.
+        lane = self.lane_of[cand]
         first_of_lane = self.index_in_lane[cand] == 0
-        last_of_lane = self.index_in_lane[cand] == self.lane_count[self.lane_of[cand]] - 1
+        last_of_lane = self.index_in_lane[cand] == self.lane_count[lane] - 1
         m = self.piece_points - 1
-        before = first_of_lane & (best == 0) & (along[rows, 0] < -END_TOLERANCE)
-        after = last_of_lane & (best == m - 1) & (along[rows, m - 1] - self.seg_length[cand, m - 1] > END_TOLERANCE)
+        before = first_of_lane & (best == 0) & (along[:, 0] < -END_TOLERANCE)
+        after = last_of_lane & (best == m - 1) & (along[:, m - 1] - seg_length[:, m - 1] > END_TOLERANCE)
         inside = ~(before | after)
         keep = d <= radius
-        # One piece per lane: the closest (heading-compatible first when a yaw is given).
-        order = np.lexsort((d, herr > np.pi / 2, self.lane_of[cand]))
+        # One piece per (point, lane): the closest (heading-compatible first when a yaw is given).
+        order = np.lexsort((d, herr > np.pi / 2, lane, query))
         order = order[keep[order]]
-        lanes = self.lane_of[cand][order]
+        group = query[order] * len(self.lane_ids) + lane[order]
         first = np.ones(len(order), dtype=bool)
-        first[1:] = lanes[1:] != lanes[:-1]
+        first[1:] = group[1:] != group[:-1]
         sel = order[first]
         piece, s_local, herr = cand[sel], s_local[sel], herr[sel]
         # Pieces are half-open along the lane: a foot on the joint of two pieces belongs to the later one.
@@ -186,9 +202,9 @@ class LanePieces:
         if joint.any():
             piece = np.where(joint, piece + 1, piece)
             s_local = np.where(joint, 0.0, s_local)
-            if yaw is not None:
-                herr = np.where(joint, np.abs(wrap_angle(self.seg_yaw[piece, 0] - yaw)), herr)
-        return PieceMatch(piece, s_local, d[sel], herr, inside[sel])
+            if yaws is not None:
+                herr = np.where(joint, np.abs(wrap_angle(self.seg_yaw[piece, 0] - yaws[query[sel]])), herr)
+        return PieceMatch(piece, s_local, d[sel], herr, inside[sel]), query[sel]
 
 
 def _empty_match() -> PieceMatch:

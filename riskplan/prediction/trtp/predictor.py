@@ -1,6 +1,6 @@
 """TRTP as a ``Predictor``: one mode per candidate path for every non-ego agent, in the world frame.
 
-Per call: a sample per agent (``windows.sample_from_scene``: history on the model's grid, neighbours, paths), one
+Per call: a sample per agent (``windows.samples_from_scene``: history on the model's grid, neighbours, paths), one
 batched forward pass without gradients, and the trajectories mapped back to the world. An agent without any
 candidate path (off the lane graph) gets a single constant-velocity mode.
 """
@@ -72,14 +72,13 @@ class TRTPPredictor:
         return [a for a in others if np.hypot(*(scene.agents[a].current[:2] - ego)) <= self.radius]
 
     def predict(self, scene: Scene) -> dict[str, AgentPrediction]:
-        from riskplan.data.windows import sample_from_scene
+        from riskplan.data.windows import samples_from_scene
 
         steps = self.sample_config.future_steps
         targets = self._targets(scene)
         samples: dict[str, Sample] = {}
-        if scene.lane_graph is not None:
-            for agent_id in targets:
-                samples[agent_id] = sample_from_scene(scene, agent_id, self.sample_config, map_id=scene.lane_graph.name)
+        if scene.lane_graph is not None and targets:
+            samples = samples_from_scene(scene, self.sample_config, targets, map_id=scene.lane_graph.name)
         with_paths = [s for s in samples.values() if s.num_paths > 0]
         results = dict(zip((s.agent_id for s in with_paths), predict_samples(self.model, with_paths)))
         out = {}
