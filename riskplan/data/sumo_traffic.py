@@ -9,6 +9,7 @@ each slice becomes a ``Recording`` in our conventions: box-centre positions, yaw
 from __future__ import annotations
 
 import math
+import os
 import shutil
 import subprocess
 import sys
@@ -105,12 +106,13 @@ def _run_tool(cmd: list[str], what: str) -> None:
 
 
 def build_network(spec: NetworkSpec, out_dir: Path) -> Path:
-    """The ``.net.xml`` of ``spec`` in ``out_dir`` (built once, reused after): netgenerate, netconvert or a copy."""
+    """The ``.net.xml`` of ``spec`` in ``out_dir`` (built once, reused after): netgenerate, netconvert or a copy.
+    Parallel jobs may build the same network at once: each writes its own temporary file, then renames it."""
     out_dir.mkdir(parents=True, exist_ok=True)
     out = out_dir / f"{spec.name}.net.xml"
     if out.is_file():
         return out
-    tmp = out_dir / f"{spec.name}.tmp.net.xml"
+    tmp = out_dir / f"{spec.name}.{os.getpid()}.tmp.net.xml"
     if spec.kind == "file":
         src = Path(spec.path)
         if not src.is_file():
