@@ -21,7 +21,12 @@ class PredictorConfig(StrictModel):
     name: str = Field("csp", description="registered predictor name: csp or trtp")
     checkpoint: str | None = Field(None, description="model checkpoint for learned predictors (trtp)")
     period_s: float = Field(0.05, gt=0.0, description="seconds between predictions; 0.05 = every simulation step")
-    radius_m: float | None = Field(60.0, gt=0.0, description="trtp predicts only agents this close to the ego")
+    radius_m: float | None = Field(
+        60.0, gt=0.0, description="trtp predicts agents this close to the ego; farther ones get constant velocity"
+    )
+    full_history: bool = Field(
+        True, description="trtp only for tracks spanning its 2 s history; younger ones get constant velocity"
+    )
 
 
 class RenderConfig(StrictModel):

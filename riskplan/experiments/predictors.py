@@ -35,7 +35,7 @@ def _make_trtp(config: PredictorConfig) -> Predictor:
         )
     from riskplan.prediction.trtp.predictor import TRTPPredictor
 
-    return TRTPPredictor.from_checkpoint(checkpoint, radius=config.radius_m)
+    return TRTPPredictor.from_checkpoint(checkpoint, radius=config.radius_m, full_history=config.full_history)
 
 
 PREDICTORS: dict[str, Callable[[PredictorConfig], Predictor]] = {"csp": _make_csp, "trtp": _make_trtp}

@@ -77,9 +77,31 @@ def test_agent_without_paths_gets_constant_velocity(predictor):
     assert np.allclose(off.trajectories[0], np.stack([60.0 + 5.0 * t, np.full(12, 40.0), np.zeros(12)], axis=1))
 
 
-def test_radius_limits_the_agents(predictor):
+def _cv_poses(x: float, y: float, v: float) -> np.ndarray:
+    t = 0.5 * np.arange(1, 13)
+    return np.stack([x + v * t, np.full(12, y), np.zeros(12)], axis=1)
+
+
+def test_radius_limits_trtp_and_far_agents_get_constant_velocity(predictor):
     near = TRTPPredictor(predictor.model, predictor.sample_config, radius=60.0)
-    assert set(near.predict(_scene())) == {"car", "offroad"}  # "far" is 230 m from the ego
+    preds = near.predict(_scene())
+    assert set(preds) == {"car", "far", "offroad"}  # every vehicle stays in the risk field
+    assert preds["car"].meta["source"] == "trtp" and preds["car"].num_modes > 1
+    far = preds["far"]  # 230 m from the ego: one constant-velocity mode
+    assert far.meta["source"] == "constant_velocity" and far.num_modes == 1
+    assert np.allclose(far.trajectories[0], _cv_poses(250.0, 0.0, 10.0))
+
+
+def test_a_track_shorter_than_the_history_gets_constant_velocity(predictor):
+    scene = _scene()
+    young = scene.agents["car"]
+    keep = young.times >= young.times[-1] - 0.5  # entered the scene 0.5 s ago
+    scene.agents["car"] = AgentTrack("car", young.times[keep], young.states[keep])
+    preds = predictor.predict(scene)
+    assert preds["car"].meta["source"] == "constant_velocity"
+    assert np.allclose(preds["car"].trajectories[0], _cv_poses(50.0, 3.5, 10.0))
+    padded = TRTPPredictor(predictor.model, predictor.sample_config, full_history=False).predict(scene)
+    assert padded["car"].meta["source"] == "trtp"  # the old behaviour: the short track is padded and fed to TRTP
 
 
 SHIPPED = Path(riskplan.__file__).parent / "checkpoints" / "trtp_sumo.pt"

@@ -129,7 +129,7 @@ def test_predict_equals_one_forward_per_agent(tmp_path):
     model = TRTP(TRTPConfig(embed=16, hidden=32, heads=2, decoder_hidden=64, path_embed=8, path_hidden=16))
     path = tmp_path / "trtp.pt"
     save_checkpoint(path, model, SampleConfig().model_dump(mode="json"), {}, seed=0, data={})
-    predictor = TRTPPredictor.from_checkpoint(path)
+    predictor = TRTPPredictor.from_checkpoint(path, full_history=False)  # the fixture tracks are short
     scene = _junction_scene()
     preds = predictor.predict(scene)
     assert set(preds) == set(scene.others())

@@ -41,31 +41,37 @@ def constant_velocity_mode(state: np.ndarray, dt: float, steps: int) -> np.ndarr
 
 
 class TRTPPredictor:
-    """Target-region based prediction from a trained checkpoint; ``radius`` (m) limits it to agents near the ego."""
+    """Target-region based prediction from a trained checkpoint for the agents within ``radius`` (m) of the ego
+    whose tracks span the model's history (2 s); every other agent gets one constant-velocity mode, so no vehicle
+    is left out of the risk field (a vehicle just entering the scene, or one beyond the radius, still counts)."""
 
     name = "trtp"
 
-    def __init__(self, model: TRTP, sample_config, radius: float | None = None):
+    def __init__(self, model: TRTP, sample_config, radius: float | None = None, full_history: bool = True):
         if (sample_config.future_steps, sample_config.dt) != (model.cfg.future_steps, model.cfg.dt):
             raise ValueError("the model and the sample config disagree on the future steps or their spacing")
         self.model = model.eval()
         self.sample_config = sample_config
         self.radius = radius
         self.dt = float(sample_config.dt)
+        # Shorter tracks would be padded by holding their oldest state: a stationary past the model reads as
+        # "accelerating from rest" and under-predicts the speed of a car that entered the scene at speed.
+        self.min_history_s = float(sample_config.history_steps * sample_config.dt) if full_history else 0.0
 
     @classmethod
-    def from_checkpoint(cls, path: str | Path, radius: float | None = None) -> "TRTPPredictor":
+    def from_checkpoint(cls, path: str | Path, radius: float | None = None, full_history: bool = True) -> "TRTPPredictor":
         """Load a ``riskplan train`` checkpoint; a missing or broken file is a one-line ``UserError``."""
         from riskplan.config import build_config
         from riskplan.data.windows import SampleConfig
 
         ckpt = load_checkpoint(path)
         sample_config = build_config(SampleConfig, ckpt.sample_config, source=f"{path} sample config")
-        return cls(ckpt.model, sample_config, radius)
+        return cls(ckpt.model, sample_config, radius, full_history)
 
     def _targets(self, scene: Scene) -> list[str]:
-        """Non-ego agents, within ``radius`` of the ego when both are known."""
-        others = list(scene.others())
+        """The agents TRTP predicts: non-ego, with enough history, within ``radius`` of the ego when both are known."""
+        tolerance = 1e-6
+        others = [a for a in scene.others() if np.ptp(scene.agents[a].times) >= self.min_history_s - tolerance]
         if self.radius is None or scene.ego_id not in scene.agents:
             return others
         ego = scene.agents[scene.ego_id].current[:2]
@@ -82,7 +88,7 @@ class TRTPPredictor:
         with_paths = [s for s in samples.values() if s.num_paths > 0]
         results = dict(zip((s.agent_id for s in with_paths), predict_samples(self.model, with_paths)))
         out = {}
-        for agent_id in targets:
+        for agent_id in scene.others():
             if agent_id in results:
                 traj, probs = results[agent_id]
                 world = samples[agent_id].to_world(traj)
