@@ -103,7 +103,8 @@ def test_trtp_checkpoint_drives_the_loop(tmp_path):
     checkpoint = tmp_path / "trtp.pt"
     save_checkpoint(checkpoint, TRTP(TRTPConfig()), SampleConfig().model_dump(mode="json"), {}, 0, {})
     config = SimulationConfig(scenario="merge", time_limit_s=0.5,
-                              predictor={"name": "trtp", "checkpoint": str(checkpoint), "period_s": 0.1})  # fmt: skip
+                              predictor={"name": "trtp", "checkpoint": str(checkpoint), "period_s": 0.1,
+                                         "full_history": False})  # 0.5 s episode: tracks shorter than 2 s  # fmt: skip
     loop = ClosedLoop(config)
     record = loop.run(seed=0, keep_details=True)
     assert loop.predictor.name == "trtp" and record.predictor == "trtp"
