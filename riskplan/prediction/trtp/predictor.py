@@ -1,8 +1,8 @@
-"""TRTP as a ``Predictor``: one mode per candidate path for every non-ego agent, in the world frame.
+"""TRTP as a ``Predictor``: one mode per candidate path for the agents near the ego, in the world frame.
 
 Per call: a sample per agent (``windows.samples_from_scene``: history on the model's grid, neighbours, paths), one
-batched forward pass without gradients, and the trajectories mapped back to the world. An agent without any
-candidate path (off the lane graph) gets a single constant-velocity mode.
+batched forward pass without gradients, and the trajectories mapped back to the world. An agent TRTP cannot serve
+(beyond the radius, a track shorter than the model's history, no candidate path) gets one constant-velocity mode.
 """
 
 from __future__ import annotations
@@ -14,6 +14,7 @@ import torch
 
 from riskplan.data.sample import Sample
 from riskplan.prediction.base import AgentPrediction, Scene
+from riskplan.prediction.csp import constant_speed_poses
 from riskplan.prediction.trtp.batching import collate
 from riskplan.prediction.trtp.checkpoint import load_checkpoint
 from riskplan.prediction.trtp.model import TRTP
@@ -31,13 +32,6 @@ def predict_samples(model: TRTP, samples: list[Sample], batch_size: int = 256) -
         traj, probs = out.trajectories.numpy(), out.probabilities.numpy()
         results += [(traj[i, : s.num_paths].astype(float), probs[i, : s.num_paths].astype(float)) for i, s in enumerate(chunk)]
     return results
-
-
-def constant_velocity_mode(state: np.ndarray, dt: float, steps: int) -> np.ndarray:
-    """``[1, steps, 3]`` world poses driving straight on from ``state`` (x, y, yaw, v, ...) at its speed."""
-    x, y, yaw, v = state[:4]
-    t = dt * np.arange(1, steps + 1)
-    return np.stack([x + v * np.cos(yaw) * t, y + v * np.sin(yaw) * t, np.full_like(t, yaw)], axis=1)[None]
 
 
 class TRTPPredictor:
@@ -94,6 +88,6 @@ class TRTPPredictor:
                 world = samples[agent_id].to_world(traj)
                 out[agent_id] = AgentPrediction(agent_id, world, probs / probs.sum(), self.dt, {"source": "trtp"})
             else:
-                cv = constant_velocity_mode(scene.agents[agent_id].current, self.dt, steps)
+                cv = constant_speed_poses(scene.agents[agent_id].current, self.dt, steps)[None]
                 out[agent_id] = AgentPrediction(agent_id, cv, np.ones(1), self.dt, {"source": "constant_velocity"})
         return out
