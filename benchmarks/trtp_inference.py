@@ -2,9 +2,9 @@
 
 A libsumo run on a 4x4 two-lane grid gives real traffic; the scene is the instant with the most vehicles that
 have 2 s of history, keeping the ego and the 10 vehicles closest to it. Each timed call builds the 10 samples
-(candidate paths, neighbours), runs the network once and maps the modes to the world (one torch thread). The
+(candidate paths, neighbours), runs the traced network once and maps the modes to the world (one torch thread). The
 first call (lane pieces of the map built and cached) is reported separately; sample building and the forward are also
-timed on their own. Prints the machine, median and p95.
+timed on their own, and the eager (untraced) forward beside them as the baseline. Prints the machine, median and p95.
 
     OMP_NUM_THREADS=1 .venv/bin/python benchmarks/trtp_inference.py [--checkpoint PATH] [--calls 200]
 """
@@ -25,7 +25,8 @@ from riskplan.data.recording import Recording
 from riskplan.data.sumo_traffic import NetworkSpec, SumoTrafficConfig, build_network, simulate_network
 from riskplan.data.windows import SampleConfig, samples_from_scene
 from riskplan.prediction.base import AgentTrack, Scene
-from riskplan.prediction.trtp.predictor import TRTPPredictor, predict_samples
+from riskplan.prediction.trtp.inference import predict_samples
+from riskplan.prediction.trtp.predictor import TRTPPredictor
 
 SHIPPED = Path(__file__).resolve().parent.parent / "riskplan" / "checkpoints" / "trtp_sumo.pt"
 NUM_AGENTS = 10
@@ -90,11 +91,13 @@ def main() -> None:
     def build() -> None:  # what predict() does: all agents' samples in one pass
         samples[:] = samples_from_scene(scene, cfg, list(scene.others()), map_id=scene.lane_graph.name).values()
 
-    timings = {"predict": [], "build": [], "net": []}
-    for _ in range(args.calls):
+    timings = {"predict": [], "build": [], "net": [], "eager": []}
+    for _ in range(args.calls):  # interleaved, so machine load affects all four alike
         timings["predict"].append(_timed(lambda: predictor.predict(scene)))
         timings["build"].append(_timed(build))
-        timings["net"].append(_timed(lambda: predict_samples(predictor.model, [s for s in samples if s.num_paths])))
+        with_paths = [s for s in samples if s.num_paths]
+        timings["net"].append(_timed(lambda: predict_samples(predictor.network, with_paths)))
+        timings["eager"].append(_timed(lambda: predict_samples(predictor.model, with_paths)))
     wall = {k: [w for w, _ in v] for k, v in timings.items()}
     cpu = {k: [c for _, c in v] for k, v in timings.items()}
     modes = [p.num_modes for p in preds.values()]
@@ -102,11 +105,14 @@ def main() -> None:
           f"torch {torch.__version__} with {torch.get_num_threads()} thread")
     print(f"checkpoint: {args.checkpoint}")
     print(f"scene: {len(preds)} predicted vehicles on {scene.lane_graph.name} ({len(scene.lane_graph)} lanes), "
-          f"modes per vehicle {min(modes)}-{max(modes)} (mean {np.mean(modes):.1f})")
+          f"modes per vehicle {min(modes)}-{max(modes)} (mean {np.mean(modes):.1f}, {sum(modes)} in all; lane pieces "
+          f"{cfg.paths.piece_length:g} m)")
     print(f"first call (builds the map's lane pieces): {first:.1f} ms")
     for name, ms in (("wall-clock", wall), ("CPU time", cpu)):
         print(f"{name}: predict() over {args.calls} calls: {_stats(ms['predict'])}")
-        print(f"  of which sample building: {_stats(ms['build'])}; network forward: {_stats(ms['net'])}")
+        print(f"  of which sample building: {_stats(ms['build'])}; network forward (traced): {_stats(ms['net'])}")
+        print(f"  baseline, the same forward untraced (eager PyTorch): {_stats(ms['eager'])}; "
+              f"traced / eager medians {np.median(ms['net']) / np.median(ms['eager']):.2f}")
 
 
 if __name__ == "__main__":

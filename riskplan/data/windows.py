@@ -135,7 +135,8 @@ def build_sample(
     observed = nb_valid[..., None]  # unobserved rows may hold anything (NaN): zero them before and after
     nb = np.where(observed, _to_frame(np.where(observed, nb_world[picks], 0.0), origin), 0.0)
     future = np.zeros((F, 3))
-    future[fut_valid] = world_to_frame(fut_w[fut_valid], origin)
+    if fut_valid.any():
+        future[fut_valid] = world_to_frame(fut_w[fut_valid], origin)
     meta = {"neighbour_distances": dists}
     if neighbour_ids is not None:
         meta["neighbour_ids"] = [str(neighbour_ids[i]) for i in picks.tolist()]

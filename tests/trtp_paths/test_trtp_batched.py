@@ -14,7 +14,8 @@ from riskplan.data.windows import SampleConfig, _grid_states, sample_from_scene,
 from riskplan.prediction.base import AgentTrack, Scene
 from riskplan.prediction.trtp.paths import generate_paths, generate_paths_many
 from riskplan.prediction.trtp.pieces import lane_pieces
-from riskplan.prediction.trtp.predictor import TRTPPredictor, predict_samples
+from riskplan.prediction.trtp.inference import predict_samples
+from riskplan.prediction.trtp.predictor import TRTPPredictor
 from riskplan.prediction.trtp.model import TRTP, TRTPConfig
 from riskplan.prediction.trtp.checkpoint import save_checkpoint
 
@@ -138,6 +139,6 @@ def test_predict_equals_one_forward_per_agent(tmp_path):
         if sample.num_paths == 0:
             assert pred.meta["source"] == "constant_velocity"
             continue
-        ((traj, probs),) = predict_samples(predictor.model, [sample])
+        ((traj, probs),) = predict_samples(predictor.model, [sample])  # eager, one agent at a time
         np.testing.assert_allclose(pred.trajectories, sample.to_world(traj), atol=1e-4)
         np.testing.assert_allclose(pred.probabilities, probs / probs.sum(), atol=1e-5)

@@ -49,6 +49,14 @@ def test_frame_round_trip_and_hand_case():
                                [[1.0, 0.0, np.pi / 2]], atol=1e-12)
 
 
+def test_frame_with_one_origin_per_row_equals_one_call_per_row():
+    rng = np.random.default_rng(1)
+    poses = np.concatenate([rng.normal(size=(4, 6, 2)) * 40, rng.uniform(-np.pi, np.pi, (4, 6, 1))], axis=-1)
+    origins = np.column_stack([rng.normal(size=(4, 2)) * 40, rng.uniform(-np.pi, np.pi, 4)])
+    rows = np.stack([world_to_frame(poses[k], origins[k]) for k in range(4)])
+    np.testing.assert_allclose(world_to_frame(poses, origins[:, None, :]), rows, atol=1e-12)
+
+
 @pytest.mark.parametrize("dt", [0.05, 0.1, 0.5])
 def test_constant_velocity_recording_windows(dt):
     cfg = SampleConfig()

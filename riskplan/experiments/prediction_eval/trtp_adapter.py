@@ -1,5 +1,5 @@
 """TRTP as a Sample predictor for the evaluation: a checkpoint's model on batches of cached Samples
-(``riskplan.prediction.trtp.predictor.predict_samples``), one mode per candidate path; a target without candidate
+(``riskplan.prediction.trtp.inference.predict_samples``), one mode per candidate path; a target without candidate
 paths gets the constant-velocity mode, as ``TRTPPredictor`` does in the closed loop, so every sample is scored."""
 
 from __future__ import annotations
@@ -11,8 +11,8 @@ from riskplan.data.sample import Sample
 from riskplan.experiments.prediction_eval.baselines import ConstantVelocityBaseline
 from riskplan.experiments.prediction_eval.metrics import ModeSet
 from riskplan.prediction.trtp.checkpoint import load_checkpoint
+from riskplan.prediction.trtp.inference import TracedTRTP, predict_samples
 from riskplan.prediction.trtp.model import TRTP
-from riskplan.prediction.trtp.predictor import predict_samples
 
 
 class TRTPSamplePredictor:
@@ -23,6 +23,7 @@ class TRTPSamplePredictor:
 
     def __init__(self, model: TRTP, dt: float = 0.5):
         self.model = model.eval()
+        self.network = TracedTRTP(self.model)
         self._cv = ConstantVelocityBaseline(dt)
 
     @classmethod
@@ -32,7 +33,7 @@ class TRTPSamplePredictor:
 
     def predict(self, samples: Sequence[Sample]) -> list[ModeSet]:
         with_paths = [s for s in samples if s.num_paths > 0]
-        results = iter(predict_samples(self.model, with_paths))
+        results = iter(predict_samples(self.network, with_paths))
         out = []
         for s in samples:
             if s.num_paths > 0:

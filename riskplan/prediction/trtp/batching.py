@@ -35,6 +35,11 @@ class Batch:
     def size(self) -> int:
         return int(self.history.shape[0])
 
+    def model_inputs(self) -> tuple[torch.Tensor, ...]:
+        """What the network reads, in ``TRTP.forward_tensors`` order (the future and ground truth are for the loss)."""
+        return (self.history, self.neighbours, self.neighbour_valid, self.neighbour_mask, self.paths,
+                self.path_lengths, self.path_mask)  # fmt: skip
+
     def to(self, device: torch.device | str) -> "Batch":
         """The same batch on ``device``."""
         return Batch(**{f.name: getattr(self, f.name).to(device) for f in fields(self)})

@@ -175,9 +175,13 @@ def _resample(pieces: LanePieces, flat: np.ndarray, sizes: list[int], node_piece
     u = np.clip((s - node_dist[node]) / np.maximum(pieces.length[piece], 1e-9) * m, 0.0, m)
     i0 = np.minimum(u.astype(int), m - 1)
     frac = (u - i0)[..., None]
-    a, b = pieces.poses[piece, i0], pieces.poses[piece, i0 + 1]
-    out = a + frac * (b - a)
-    out[..., 2] = wrap_angle(a[..., 2] + frac[..., 0] * wrap_angle(b[..., 2] - a[..., 2]))
+    first = piece * pieces.piece_points + i0  # flat pose index: one gather instead of a 2-D fancy index
+    flat_poses = pieces.poses.reshape(-1, 3)
+    a, b = flat_poses[first], flat_poses[first + 1]
+    step = b - a
+    step[..., 2] = wrap_angle(step[..., 2])
+    out = a + frac * step
+    out[..., 2] = wrap_angle(out[..., 2])
     return out
 
 
@@ -206,7 +210,7 @@ def generate_paths_many(
     trees = [_regions(pieces, starts.select(slice(lo, hi)), float(v), r, cfg) if hi > lo else None
              for lo, hi, v, r in zip(bounds[:-1], bounds[1:], speeds, ranges)]
     found = [tree for tree in trees if tree is not None]
-    if found:  # one resampling over every agent's chains, node ids made global
+    if found:  # one resampling and frame change over every agent's chains, node ids made global
         offsets = np.cumsum([0] + [len(tree.node_piece) for tree in found[:-1]])
         world = _resample(
             pieces,
@@ -217,6 +221,8 @@ def generate_paths_many(
             np.concatenate([tree.end_dist for tree in found]),
             cfg.path_points,
         )
+        owners = np.repeat([i for i, tree in enumerate(trees) if tree is not None], [len(t.chains) for t in found])
+        local = world_to_frame(world, poses[owners, None, :])
     out, first = [], 0
     for pose, tree, (d_min, d_max) in zip(poses, trees, ranges):
         if tree is None:
@@ -225,7 +231,7 @@ def generate_paths_many(
         k = len(tree.chains)
         out.append(PathSet(
             origin=pose,
-            poses=world_to_frame(world[first : first + k], pose),
+            poses=local[first : first + k],
             lengths=tree.end_dist,
             start_piece=np.array([c[0] for c in tree.chains], dtype=int),
             end_piece=tree.end_piece,

@@ -1,8 +1,8 @@
 """TRTP as a ``Predictor``: one mode per candidate path for the agents near the ego, in the world frame.
 
 Per call: a sample per agent (``windows.samples_from_scene``: history on the model's grid, neighbours, paths), one
-batched forward pass without gradients, and the trajectories mapped back to the world. An agent TRTP cannot serve
-(beyond the radius, a track shorter than the model's history, no candidate path) gets one constant-velocity mode.
+batched forward pass of the traced network (``inference.TracedTRTP``), and the trajectories mapped back to the
+world. An agent TRTP cannot serve (beyond the radius, a track shorter than the model's history, no candidate path) gets one constant-velocity mode.
 """
 
 from __future__ import annotations
@@ -10,28 +10,13 @@ from __future__ import annotations
 from pathlib import Path
 
 import numpy as np
-import torch
 
 from riskplan.data.sample import Sample
 from riskplan.prediction.base import AgentPrediction, Scene
 from riskplan.prediction.csp import constant_speed_poses
-from riskplan.prediction.trtp.batching import collate
 from riskplan.prediction.trtp.checkpoint import load_checkpoint
+from riskplan.prediction.trtp.inference import TracedTRTP, predict_samples
 from riskplan.prediction.trtp.model import TRTP
-
-
-@torch.inference_mode()
-def predict_samples(model: TRTP, samples: list[Sample], batch_size: int = 256) -> list[tuple[np.ndarray, np.ndarray]]:
-    """Per sample with at least one path: trajectories ``[K, T, 3]`` in the sample's (target) frame and
-    probabilities ``[K]`` (K = its number of paths), in batches of ``batch_size``. Samples without paths must be
-    handled by the caller."""
-    results = []
-    for start in range(0, len(samples), batch_size):
-        chunk = samples[start : start + batch_size]
-        out = model(collate(chunk))
-        traj, probs = out.trajectories.numpy(), out.probabilities.numpy()
-        results += [(traj[i, : s.num_paths].astype(float), probs[i, : s.num_paths].astype(float)) for i, s in enumerate(chunk)]
-    return results
 
 
 class TRTPPredictor:
@@ -45,6 +30,7 @@ class TRTPPredictor:
         if (sample_config.future_steps, sample_config.dt) != (model.cfg.future_steps, model.cfg.dt):
             raise ValueError("the model and the sample config disagree on the future steps or their spacing")
         self.model = model.eval()
+        self.network = TracedTRTP(self.model)
         self.sample_config = sample_config
         self.radius = radius
         self.dt = float(sample_config.dt)
@@ -80,7 +66,7 @@ class TRTPPredictor:
         if scene.lane_graph is not None and targets:
             samples = samples_from_scene(scene, self.sample_config, targets, map_id=scene.lane_graph.name)
         with_paths = [s for s in samples.values() if s.num_paths > 0]
-        results = dict(zip((s.agent_id for s in with_paths), predict_samples(self.model, with_paths)))
+        results = dict(zip((s.agent_id for s in with_paths), predict_samples(self.network, with_paths)))
         out = {}
         for agent_id in scene.others():
             if agent_id in results:

@@ -69,23 +69,34 @@ class TRTP(nn.Module):
         self.probability_decoder = ProbabilityDecoder(cfg.hidden)
 
     def forward(self, batch: Batch) -> TRTPOutput:
+        return TRTPOutput(*self.forward_tensors(*batch.model_inputs()))
+
+    def forward_tensors(
+        self,
+        history: torch.Tensor,
+        neighbours: torch.Tensor,
+        neighbour_valid: torch.Tensor,
+        neighbour_mask: torch.Tensor,
+        paths: torch.Tensor,
+        path_lengths: torch.Tensor,
+        path_mask: torch.Tensor,
+    ) -> tuple[torch.Tensor, torch.Tensor]:
+        """``forward`` on the batch's input tensors (``Batch.model_inputs``), returning (trajectories, log_probs):
+        plain tensors in and out, so the network can be traced (``inference.TracedTRTP``)."""
         sc = self.cfg.scaling
-        history_valid = torch.ones(batch.history.shape[:-1], dtype=torch.bool, device=batch.history.device)
-        e_target = self.target_encoder(state_features(batch.history, history_valid, sc))
-        e_neigh = self.neighbour_encoder(state_features(batch.neighbours, batch.neighbour_valid, sc))
-        e_t = self.interaction(e_target, e_neigh, batch.neighbour_mask)
+        history_valid = torch.ones(history.shape[:-1], dtype=torch.bool, device=history.device)
+        e_target = self.target_encoder(state_features(history, history_valid, sc))
+        e_neigh = self.neighbour_encoder(state_features(neighbours, neighbour_valid, sc))
+        e_t = self.interaction(e_target, e_neigh, neighbour_mask)
 
         # Only the real paths are encoded and decoded (flattened to [M, ...]); padded slots are never read.
-        path_mask = batch.path_mask
         owner = path_mask.nonzero()[:, 0]
-        paths, lengths = batch.paths[path_mask], batch.path_lengths[path_mask]
-        frame = PathFrame.from_poses(paths)
+        real_paths, lengths = paths[path_mask], path_lengths[path_mask]
+        frame = PathFrame.from_poses(real_paths)
         s0, d0 = frame.project_origin()
-        reach = batch.history[owner, -1, 3] * self.cfg.dt * self.cfg.future_steps
+        reach = history[owner, -1, 3] * self.cfg.dt * self.cfg.future_steps
         scalars = torch.stack([lengths, lengths - s0, s0, d0, lengths - s0 - reach], dim=-1) / sc.path_length
-        L = paths.shape[1]
-        read = torch.tensor(sorted(set(range(0, L, self.cfg.path_stride)) | {L - 1}), device=paths.device)
-        e_path = self.path_encoder(pose_features(paths[:, read], sc), scalars)
+        e_path = self.path_encoder(pose_features(real_paths[:, self.read_poses(paths.shape[2])], sc), scalars)
         traj = self.trajectory_decoder(e_t[owner], e_path, frame, s0, d0)
 
         B, Np = path_mask.shape
@@ -93,4 +104,8 @@ class TRTP(nn.Module):
         traj_dense[path_mask] = traj
         e_path_dense = e_path.new_zeros(B, Np, e_path.shape[-1])
         e_path_dense[path_mask] = e_path
-        return TRTPOutput(traj_dense, self.probability_decoder(e_t, e_path_dense, path_mask))
+        return traj_dense, self.probability_decoder(e_t, e_path_dense, path_mask)
+
+    def read_poses(self, num_points: int) -> list[int]:
+        """Which of a path's ``num_points`` poses the path encoder reads: every ``path_stride``-th and the last."""
+        return sorted(set(range(0, num_points, self.cfg.path_stride)) | {num_points - 1})
