@@ -7,6 +7,7 @@ the nuScenes devkit adapter with histories from its PredictHelper, the closed lo
 from __future__ import annotations
 
 from collections.abc import Iterator, Sequence
+from typing import NamedTuple
 
 import numpy as np
 from pydantic import Field, model_validator
@@ -66,19 +67,43 @@ def _neighbour_arrays(
     return np.asarray(histories, dtype=float).reshape(-1, H, 6), np.asarray(valid, dtype=bool).reshape(-1, H)
 
 
-def _select_neighbours(
-    origin: np.ndarray, histories: np.ndarray, valid: np.ndarray, cfg: SampleConfig
-) -> tuple[np.ndarray, np.ndarray]:
-    """Indices of the closest neighbours (position at their latest valid row) within the radius, and distances
-    (ties by index)."""
-    H = valid.shape[1]
+class FramedNeighbours(NamedTuple):
+    """One target's chosen neighbours, closest first: histories ``[K, H, 6]`` in the target's frame (zeros where
+    unobserved), masks ``[K, H]``, distances ``[K]`` (m, from their latest observed position) and row indices ``[K]``
+    into the candidate arrays."""
+
+    states: np.ndarray
+    valid: np.ndarray
+    distances: np.ndarray
+    rows: np.ndarray
+
+
+def frame_neighbours(
+    origins: np.ndarray, histories: np.ndarray, valid: np.ndarray, cfg: SampleConfig, exclude: np.ndarray | None = None
+) -> list[FramedNeighbours]:
+    """For each target at world pose ``origins [A, 3]``: the closest ``cfg.max_neighbours`` candidates (histories
+    ``[N, H, 6]`` with masks ``[N, H]``) within ``cfg.neighbour_radius`` of it, ties by row, in its frame. All
+    targets in one pass; ``exclude [A]``: a candidate row each target must skip (itself), or -1."""
+    A, (N, H) = len(origins), valid.shape
+    if N == 0:
+        return [FramedNeighbours(np.zeros((0, H, 6)), np.zeros((0, H), bool), np.zeros(0), np.zeros(0, int))] * A
     seen = valid.any(axis=1)
     last = H - 1 - np.argmax(valid[:, ::-1], axis=1)
-    xy = histories[np.arange(len(valid)), last, :2]
-    d = np.hypot(xy[:, 0] - origin[0], xy[:, 1] - origin[1])
-    cand = np.flatnonzero(seen & (d <= cfg.neighbour_radius))
-    picks = cand[np.lexsort((cand, d[cand]))][: cfg.max_neighbours]
-    return picks, d[picks]
+    xy = histories[np.arange(N), last, :2]
+    d = np.hypot(xy[None, :, 0] - origins[:, None, 0], xy[None, :, 1] - origins[:, None, 1])  # [A, N]
+    ok = seen[None, :] & (d <= cfg.neighbour_radius)
+    if exclude is not None:
+        ok[np.arange(A)[exclude >= 0], exclude[exclude >= 0]] = False
+    K = min(cfg.max_neighbours, N)
+    picks = np.argsort(np.where(ok, d, np.inf), axis=1, kind="stable")[:, :K]  # stable: ties keep row order
+    counts = np.minimum(ok.sum(axis=1), K)
+    observed = valid[picks][..., None]  # [A, K, H, 1]; unobserved rows may hold anything (NaN): zero them
+    states = np.where(observed, histories[picks], 0.0)
+    states[..., :3] = world_to_frame(states[..., :3], origins[:, None, None, :])
+    states = np.where(observed, states, 0.0)
+    dists = np.take_along_axis(d, picks, axis=1)
+    return [FramedNeighbours(states[a, :k], valid[picks[a, :k]], dists[a, :k], picks[a, :k])
+            for a, k in enumerate(counts.tolist())]
 
 
 def build_sample(
@@ -97,6 +122,7 @@ def build_sample(
     neighbour_ids: Sequence[str] | None = None,
     apply_filters: bool = True,
     path_set: PathSet | None = None,
+    neighbours: FramedNeighbours | None = None,
 ) -> Sample | None:
     """One sample of ``agent_id`` at ``t0`` from world-frame arrays on the sample grid.
 
@@ -104,7 +130,8 @@ def build_sample(
     ``[H]``, ``future_world [F, 3]`` (or None: unknown, exempt from ``min_future_steps``) with ``future_valid
     [F]``. Returns None when the target fails the filters (``apply_filters``), or has no candidate path and
     ``cfg.drop_without_paths`` is set. ``gt_path`` is -1 when the final future pose is invalid or lies in no path's
-    end piece. ``path_set``: the target's candidate paths when already generated (``generate_paths_many``)."""
+    end piece. ``path_set``: the target's candidate paths when already generated (``generate_paths_many``);
+    ``neighbours``: its neighbours already chosen and framed (``frame_neighbours``, rows into the given arrays)."""
     H, F = cfg.history_steps + 1, cfg.future_steps
     hist = np.asarray(target_history_world, dtype=float)
     if hist.shape != (H, 6):
@@ -129,17 +156,15 @@ def build_sample(
     if len(path_set) == 0 and cfg.drop_without_paths:
         return None
     gt = path_containing(lane_graph, path_set, fut_w[-1], cfg.paths) if fut_valid[-1] else -1
-    nb_world, nb_valid_all = _neighbour_arrays(neighbour_histories_world, neighbour_valid, H)
-    picks, dists = _select_neighbours(origin, nb_world, nb_valid_all, cfg)
-    nb_valid = nb_valid_all[picks]
-    observed = nb_valid[..., None]  # unobserved rows may hold anything (NaN): zero them before and after
-    nb = np.where(observed, _to_frame(np.where(observed, nb_world[picks], 0.0), origin), 0.0)
+    if neighbours is None:
+        nb_world, nb_valid_all = _neighbour_arrays(neighbour_histories_world, neighbour_valid, H)
+        (neighbours,) = frame_neighbours(origin[None], nb_world, nb_valid_all, cfg)
     future = np.zeros((F, 3))
     if fut_valid.any():
         future[fut_valid] = world_to_frame(fut_w[fut_valid], origin)
-    meta = {"neighbour_distances": dists}
+    meta = {"neighbour_distances": neighbours.distances}
     if neighbour_ids is not None:
-        meta["neighbour_ids"] = [str(neighbour_ids[i]) for i in picks.tolist()]
+        meta["neighbour_ids"] = [str(neighbour_ids[i]) for i in neighbours.rows.tolist()]
     return Sample(
         scene_id=scene_id,
         agent_id=str(agent_id),
@@ -148,8 +173,8 @@ def build_sample(
         map_id=map_id,
         origin=origin,
         history=_to_frame(hist, origin),
-        neighbours=nb,
-        neighbour_valid=nb_valid,
+        neighbours=neighbours.states,
+        neighbour_valid=neighbours.valid,
         paths=path_set.poses,
         path_lengths=path_set.lengths,
         future=future,
@@ -213,21 +238,29 @@ def samples_from_recording(recording: Recording, cfg: SampleConfig, map_id: str 
                 yield sample
 
 
-def _grid_states(track: AgentTrack, query: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """An agent's states at grid ``query`` times (linear, yaw along the shorter turn, held outside its track, like
-    ``AgentTrack.resample``) and which grid times its track covers."""
-    t, st = track.times, np.asarray(track.states, dtype=float)
-    if len(t) == 1:
-        out = np.repeat(st, len(query), axis=0)
-    else:
-        i = np.clip(np.searchsorted(t, query, side="right") - 1, 0, len(t) - 2)
-        w = np.clip((query - t[i]) / np.maximum(t[i + 1] - t[i], 1e-12), 0.0, 1.0)[:, None]
-        a, b = st[i], st[i + 1]
-        out = a + w * (b - a)
-        # Interpolating the unwrapped yaw = interpolating along the wrapped step between the two rows.
-        out[:, 2] = a[:, 2] + w[:, 0] * wrap_angle(b[:, 2] - a[:, 2])
-    out[:, 2] = wrap_angle(out[:, 2])
-    return out, (query >= t[0] - 1e-6) & (query <= t[-1] + 1e-6)
+def _grid_states(tracks: Sequence[AgentTrack], query: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Each agent's states at grid ``query`` times ``[N, H, 6]`` (linear, yaw along the shorter turn, held outside
+    its track, like ``AgentTrack.resample``) and which grid times its track covers ``[N, H]``: all agents in one pass
+    over their tracks padded to the longest."""
+    n = np.array([len(tr.times) for tr in tracks])
+    times = np.full((len(tracks), n.max()), np.inf)
+    states = np.zeros((len(tracks), n.max(), 6))
+    for i, tr in enumerate(tracks):
+        times[i, : n[i]] = tr.times
+        states[i, : n[i]] = tr.states
+    rows = np.arange(len(tracks))[:, None]
+    # The row holding each query: the last one at or before it (padding at +inf never is), clipped so that a and
+    # b are two real rows (one-row tracks: a = b).
+    i = np.clip((times[:, :, None] <= query[None, None, :]).sum(axis=1) - 1, 0, np.maximum(n - 2, 0)[:, None])
+    j = np.minimum(i + 1, (n - 1)[:, None])
+    t_a, t_b = times[rows, i], times[rows, j]
+    w = np.clip((query[None, :] - t_a) / np.maximum(t_b - t_a, 1e-12), 0.0, 1.0)[..., None]
+    a, b = states[rows, i], states[rows, j]
+    out = a + w * (b - a)
+    # Interpolating the unwrapped yaw = interpolating along the wrapped step between the two rows.
+    out[..., 2] = wrap_angle(a[..., 2] + w[..., 0] * wrap_angle(b[..., 2] - a[..., 2]))
+    first, last = times[:, 0], times[rows[:, 0], n - 1]
+    return out, (query[None, :] >= first[:, None] - 1e-6) & (query[None, :] <= last[:, None] + 1e-6)
 
 
 def samples_from_scene(
@@ -251,19 +284,20 @@ def samples_from_scene(
         t_now = float(scene.agents[aid].times[-1])
         if t_now not in grids:
             query = t_now - cfg.dt * np.arange(cfg.history_steps, -1, -1)
-            per_agent = [_grid_states(scene.agents[o], query) for o in names]
-            grids[t_now] = np.stack([s for s, _ in per_agent]), np.stack([v for _, v in per_agent])
+            grids[t_now] = _grid_states([scene.agents[o] for o in names], query)
     now = np.array([grids[float(scene.agents[a].times[-1])][0][row[a], -1] for a in ids]).reshape(-1, 6)
     path_sets = generate_paths_many(scene.lane_graph, now[:, :3], now[:, 3].tolist(), cfg.paths)
+    framed: dict[str, FramedNeighbours] = {}
+    for t_now, (states, valid) in grids.items():  # every agent but the target is a candidate neighbour
+        targets = [a for a in ids if float(scene.agents[a].times[-1]) == t_now]
+        rows = np.array([row[a] for a in targets])
+        framed.update(zip(targets, frame_neighbours(states[rows, -1, :3], states, valid, cfg, exclude=rows)))
     out = {}
     for aid, path_set in zip(ids, path_sets):
         states, valid = grids[float(scene.agents[aid].times[-1])]
-        k = row[aid]
-        others = np.delete(np.arange(len(names)), k)
         sample = build_sample(
-            scene.lane_graph, map_id, map_id, aid, scene.t, "scene", states[k], states[others], valid[others],
-            None, None, cfg_keep, neighbour_ids=[names[o] for o in others.tolist()], apply_filters=False,
-            path_set=path_set,
+            scene.lane_graph, map_id, map_id, aid, scene.t, "scene", states[row[aid]], states, valid, None, None,
+            cfg_keep, neighbour_ids=names, apply_filters=False, path_set=path_set, neighbours=framed[aid],
         )
         assert sample is not None  # no filters and paths not required
         out[aid] = sample

@@ -72,14 +72,20 @@ def test_grid_states_match_unwrapped_linear_interpolation():
     states[:, 2] = np.pi - 0.05 + 0.04 * np.arange(len(t)) * (-1) ** np.arange(len(t))  # wobbles across +-pi
     states[:, 2] = (states[:, 2] + np.pi) % (2 * np.pi) - np.pi
     query = np.array([-0.2, 0.0, 0.17, 0.45, 0.66, 1.0, 1.29, 1.6])
-    got, covered = _grid_states(AgentTrack("a", t, states), query)
-    unwrapped = states.copy()
-    unwrapped[:, 2] = np.unwrap(states[:, 2])
-    want = np.stack([np.interp(query, t, unwrapped[:, j]) for j in range(6)], axis=1)  # held outside the track
-    np.testing.assert_allclose(got[:, [0, 1, 3, 4, 5]], want[:, [0, 1, 3, 4, 5]], atol=1e-12)
-    np.testing.assert_allclose(np.angle(np.exp(1j * (got[:, 2] - want[:, 2]))), 0.0, atol=1e-12)
-    assert np.all((-np.pi <= got[:, 2]) & (got[:, 2] < np.pi))
-    np.testing.assert_array_equal(covered, [False, True, True, True, True, True, True, False])
+    # The track, a shorter one (its first 4 rows) and a single row, interpolated together.
+    tracks = [AgentTrack("a", t, states), AgentTrack("b", t[:4], states[:4]), AgentTrack("c", t[5:6], states[5:6])]
+    got, covered = _grid_states(tracks, query)
+    for k, (tt, st) in enumerate([(t, states), (t[:4], states[:4])]):
+        unwrapped = st.copy()
+        unwrapped[:, 2] = np.unwrap(st[:, 2])
+        want = np.stack([np.interp(query, tt, unwrapped[:, j]) for j in range(6)], axis=1)  # held outside
+        np.testing.assert_allclose(got[k][:, [0, 1, 3, 4, 5]], want[:, [0, 1, 3, 4, 5]], atol=1e-12)
+        np.testing.assert_allclose(np.angle(np.exp(1j * (got[k][:, 2] - want[:, 2]))), 0.0, atol=1e-12)
+    np.testing.assert_allclose(got[2], np.repeat(states[5:6], len(query), axis=0), atol=1e-12)
+    assert np.all((-np.pi <= got[..., 2]) & (got[..., 2] < np.pi))
+    np.testing.assert_array_equal(covered[0], [False, True, True, True, True, True, True, False])
+    np.testing.assert_array_equal(covered[1], [False, True, True, False, False, False, False, False])
+    assert not covered[2].any()  # its one instant, 0.7 s, is no query time
 
 
 def _junction_scene(n: int = 12) -> Scene:

@@ -8,6 +8,7 @@ from riskplan.data.sample import frame_to_world, world_to_frame
 from riskplan.data.windows import (
     SampleConfig,
     build_sample,
+    frame_neighbours,
     sample_from_scene,
     samples_from_recording,
     samples_from_scene,
@@ -160,3 +161,22 @@ def test_samples_from_scene_batch_equals_single():
         np.testing.assert_allclose(s.paths, one.paths)
         np.testing.assert_allclose(s.neighbours, one.neighbours)
         np.testing.assert_allclose(s.history, one.history)
+
+
+def test_frame_neighbours_by_hand():
+    """Candidates on the x axis at 5, 40, 12, 5 (tie with row 0) and 8 m, unobserved rows NaN; radius 30 m, at most
+    3 neighbours, the target at the origin facing +y skips row 4 (itself)."""
+    H = 2
+    hist = np.zeros((5, H, 6))
+    hist[:, :, 0] = np.array([5.0, 40.0, 12.0, 5.0, 8.0])[:, None]
+    valid = np.ones((5, H), bool)
+    valid[2, 1] = False  # row 2 last seen at its first step
+    hist[2, 1] = np.nan
+    cfg = SampleConfig(neighbour_radius=30.0, max_neighbours=3)
+    origins = np.array([[0.0, 0.0, np.pi / 2], [100.0, 0.0, 0.0]])
+    near, far = frame_neighbours(origins, hist, valid, cfg, exclude=np.array([4, -1]))
+    np.testing.assert_array_equal(near.rows, [0, 3, 2])  # 5 m (row 0 before row 3), then 12 m; 40 m is too far
+    np.testing.assert_allclose(near.distances, [5.0, 5.0, 12.0])
+    np.testing.assert_allclose(near.states[0, :, :2], [[0.0, -5.0], [0.0, -5.0]], atol=1e-12)  # to the right
+    assert np.isfinite(near.states).all() and not near.valid[2, 1] and np.all(near.states[2, 1] == 0.0)
+    assert len(far.rows) == 0 and far.states.shape == (0, H, 6)

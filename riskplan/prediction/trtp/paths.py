@@ -198,8 +198,9 @@ def generate_paths(lane_graph: LaneGraph, pose: np.ndarray, speed: float, cfg: P
 def generate_paths_many(
     lane_graph: LaneGraph, poses: np.ndarray, speeds: Sequence[float], cfg: PathConfig
 ) -> list[PathSet]:
-    """``generate_paths`` of N agents at world ``poses [N, 3]`` with ``speeds [N]``: the piece look-up and the
-    resampling run once for all agents (numpy call overheads dominate per-agent work), the searches per agent."""
+    """``generate_paths`` of N agents at world ``poses [N, 3]`` with ``speeds [N]``: the searches run per agent,
+    everything else (piece look-up, region order, resampling, frames) once for all agents, since numpy call
+    overheads dominate the per-agent work."""
     if len(poses) == 0:
         return []
     pieces = lane_pieces(lane_graph, cfg.piece_length, cfg.piece_points)
@@ -207,73 +208,76 @@ def generate_paths_many(
     starts, agent = start_pieces_many(pieces, poses, cfg)
     bounds = np.searchsorted(agent, np.arange(len(poses) + 1)).tolist()
     ranges = [travel_range(v, cfg) for v in speeds]
-    trees = [_regions(pieces, starts.select(slice(lo, hi)), float(v), r, cfg) if hi > lo else None
-             for lo, hi, v, r in zip(bounds[:-1], bounds[1:], speeds, ranges)]
-    found = [tree for tree in trees if tree is not None]
-    if found:  # one resampling and frame change over every agent's chains, node ids made global
-        offsets = np.cumsum([0] + [len(tree.node_piece) for tree in found[:-1]])
-        world = _resample(
-            pieces,
-            np.concatenate([tree.flat + off for tree, off in zip(found, offsets)]),
-            [size for tree in found for size in tree.sizes],
-            np.concatenate([tree.node_piece for tree in found]),
-            np.concatenate([tree.node_dist for tree in found]),
-            np.concatenate([tree.end_dist for tree in found]),
-            cfg.path_points,
-        )
-        owners = np.repeat([i for i, tree in enumerate(trees) if tree is not None], [len(t.chains) for t in found])
-        local = world_to_frame(world, poses[owners, None, :])
-    out, first = [], 0
-    for pose, tree, (d_min, d_max) in zip(poses, trees, ranges):
-        if tree is None:
+    regions = _regions(pieces, [starts.select(slice(lo, hi)) for lo, hi in zip(bounds[:-1], bounds[1:])],
+                       np.asarray(speeds, dtype=float), ranges, cfg)
+    if len(regions.end_node):  # one resampling and frame change over every agent's paths
+        flat = np.fromiter(itertools.chain.from_iterable(regions.node_chains), dtype=int)
+        world = _resample(pieces, flat, [len(c) for c in regions.node_chains], regions.node_piece,
+                          regions.node_dist, regions.end_dist, cfg.path_points)
+        local = world_to_frame(world, poses[regions.end_agent, None, :])
+    out = []
+    split = np.searchsorted(regions.end_agent, np.arange(len(poses) + 1)).tolist()
+    for i, (pose, (d_min, d_max)) in enumerate(zip(poses, ranges)):
+        lo, hi = split[i], split[i + 1]
+        if hi == lo:
             out.append(_empty_paths(pose, d_min, d_max, cfg.path_points))
             continue
-        k = len(tree.chains)
+        chains = regions.piece_chains[lo:hi]
         out.append(PathSet(
             origin=pose,
-            poses=local[first : first + k],
-            lengths=tree.end_dist,
-            start_piece=np.array([c[0] for c in tree.chains], dtype=int),
-            end_piece=tree.end_piece,
-            chains=tree.chains,
+            poses=local[lo:hi],
+            lengths=regions.end_dist[lo:hi],
+            start_piece=np.array([c[0] for c in chains], dtype=int),
+            end_piece=regions.node_piece[regions.end_node[lo:hi]],
+            chains=chains,
             d_min=d_min,
             d_max=d_max,
         ))  # fmt: skip
-        first += k
     return out
 
 
 class _Regions(NamedTuple):
-    """One agent's search tree (node pieces and distances) and its paths in order: node chains (flat node ids,
-    chain sizes), end pieces, lengths and piece chains."""
+    """Every agent's search tree (node pieces and distances, node ids global) and its paths, grouped by agent in
+    order: end node, agent, length, node chain and piece chain of each."""
 
     node_piece: np.ndarray
     node_dist: np.ndarray
-    flat: np.ndarray
-    sizes: list[int]
-    end_piece: np.ndarray
+    end_node: np.ndarray
+    end_agent: np.ndarray
     end_dist: np.ndarray
-    chains: list[list[int]]
+    node_chains: list[list[int]]
+    piece_chains: list[list[int]]
 
 
 def _regions(
-    pieces: LanePieces, starts: PieceMatch, speed: float, travel: tuple[float, float], cfg: PathConfig
-) -> _Regions | None:
-    """The search tree and target regions of one agent from its start pieces; None without any region."""
-    piece_list, parent, dist_list, end_list = _search(pieces, starts, *travel, cfg.lane_changes)
-    if not end_list:
-        return None
-    node_piece, node_dist, ends = np.asarray(piece_list), np.asarray(dist_list), np.asarray(end_list)
+    pieces: LanePieces, starts: list[PieceMatch], speeds: np.ndarray, travel: list[tuple[float, float]],
+    cfg: PathConfig,
+) -> _Regions:
+    """The search trees and target regions of each agent from its start pieces (possibly none: no region)."""
+    piece_list, parent, dist_list, ends, owner = [], [], [], [], []
+    for a, (match, (d_min, d_max)) in enumerate(zip(starts, travel)):
+        if len(match) == 0:
+            continue
+        p, par, d, e = _search(pieces, match, d_min, d_max, cfg.lane_changes)
+        offset = len(piece_list)
+        piece_list += p
+        parent += [q + offset if q >= 0 else -1 for q in par]
+        dist_list += d
+        ends += [n + offset for n in e]
+        owner += [a] * len(e)
+    node_piece, node_dist = np.asarray(piece_list, dtype=int), np.asarray(dist_list, dtype=float)
+    ends, owner = np.asarray(ends, dtype=int), np.asarray(owner, dtype=int)
     end_dist = node_dist[ends] + pieces.length[node_piece[ends]]
-    # Deterministic order: regions nearest the constant-speed reach first, then by piece index.
-    reach = max(speed, 0.0) * cfg.horizon
+    # Deterministic order per agent: regions nearest the constant-speed reach first, then by piece index; at most
+    # max_paths of them.
+    reach = np.maximum(speeds[owner], 0.0) * cfg.horizon
     mid = 0.5 * (node_dist[ends] + end_dist)
-    order = np.lexsort((node_piece[ends], np.abs(mid - reach)))[: cfg.max_paths]
-    ends, end_dist = ends[order], end_dist[order]
+    order = np.lexsort((node_piece[ends], np.abs(mid - reach), owner))
+    rank = np.arange(len(order)) - np.searchsorted(owner[order], owner[order])
+    order = order[rank < cfg.max_paths]
+    ends, owner, end_dist = ends[order], owner[order], end_dist[order]
     node_chains, piece_chains = _chains(parent, piece_list, ends.tolist())
-    flat = np.fromiter(itertools.chain.from_iterable(node_chains), dtype=int)
-    sizes = [len(c) for c in node_chains]
-    return _Regions(node_piece, node_dist, flat, sizes, node_piece[ends], end_dist, piece_chains)
+    return _Regions(node_piece, node_dist, ends, owner, end_dist, node_chains, piece_chains)
 
 
 def path_containing(lane_graph: LaneGraph, paths: PathSet, pose_world: np.ndarray, cfg: PathConfig) -> int:
