@@ -113,7 +113,7 @@ POSE_FEATURES = 4  # x, y, cos yaw, sin yaw
 
 def state_features(states: torch.Tensor, valid: torch.Tensor, scaling: InputScaling) -> torch.Tensor:
     """``[..., 6]`` agent states -> ``[..., 8]`` scaled features; unobserved steps become all zeros."""
-    x, y, yaw, v, a, w = states.unbind(-1)
+    x, y, yaw, v, a, w = states.movedim(-1, 0).contiguous()  # contiguous components: faster elementwise ops
     feats = torch.stack(
         [
             x / scaling.position,
@@ -132,5 +132,5 @@ def state_features(states: torch.Tensor, valid: torch.Tensor, scaling: InputScal
 
 def pose_features(poses: torch.Tensor, scaling: InputScaling) -> torch.Tensor:
     """``[..., 3]`` poses (x, y, yaw) -> ``[..., 4]`` scaled features."""
-    x, y, yaw = poses.unbind(-1)
+    x, y, yaw = poses.movedim(-1, 0).contiguous()
     return torch.stack([x / scaling.position, y / scaling.position, torch.cos(yaw), torch.sin(yaw)], dim=-1)

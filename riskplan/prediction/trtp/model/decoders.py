@@ -35,18 +35,20 @@ class TrajectoryDecoder(nn.Module):
     ) -> torch.Tensor:
         """Per path (any leading shape ``...``): the target's encoding ``[..., D]``, the path's ``[..., D]``, the
         paths' frame and the target's (s0, d0) on each path ``[...]`` -> trajectories ``[..., steps, 3]``."""
-        raw = self.mlp(torch.cat([target, paths], dim=-1)).reshape(*paths.shape[:-1], self.steps, 2)
+        # [..., 2 * steps] interleaved per step -> two contiguous [..., steps] components (fast elementwise ops).
+        raw = self.mlp(torch.cat([target, paths], dim=-1)).unflatten(-1, (self.steps, 2))
+        first, second = raw.movedim(-1, 0).contiguous()
         if self.frame == "path":
-            ds = F.softplus(raw[..., 0]) * self.step_scale
+            ds = F.softplus(first) * self.step_scale
             s = s0.unsqueeze(-1) + ds.cumsum(-1)
-            d = d0.unsqueeze(-1) + raw[..., 1]
+            d = d0.unsqueeze(-1) + second
             xy, heading = frame.to_xy(s, d)
             dd = torch.diff(d, dim=-1, prepend=d0.unsqueeze(-1))
             yaw = heading + torch.atan2(dd, ds)
         else:
-            step = raw * self.step_scale
-            xy = step.cumsum(-2)
-            yaw = torch.atan2(step[..., 1], step[..., 0])
+            dx, dy = first * self.step_scale, second * self.step_scale
+            xy = torch.stack([dx.cumsum(-1), dy.cumsum(-1)], dim=-1)
+            yaw = torch.atan2(dy, dx)
         yaw = torch.remainder(yaw + math.pi, 2 * math.pi) - math.pi
         return torch.cat([xy, yaw.unsqueeze(-1)], dim=-1)
 

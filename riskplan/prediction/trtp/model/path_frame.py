@@ -3,6 +3,9 @@
 The trajectory decoder predicts progress ``s`` along a path and a lateral offset ``d`` from it; this module maps
 (s, d) back to x, y, yaw in the target's frame and projects the target (the origin) onto each path. Beyond either
 end a path is extended along its first/last segment, so gradients never vanish at the ends.
+
+Coordinates are kept as separate contiguous tensors (x, y, tangent x, tangent y) rather than ``[..., 2]`` pairs:
+elementwise kernels on strided component views run several times slower on CPU.
 """
 
 from __future__ import annotations
@@ -16,48 +19,60 @@ _MIN_SEGMENT = 1e-6
 
 @dataclass
 class PathFrame:
-    """Polylines ``points [..., L, 2]`` with cumulative arc length ``s [..., L]`` and unit segment tangents."""
+    """Polylines with points ``(x, y) [..., L]`` each, cumulative arc length ``s [..., L]`` and unit segment
+    tangents ``(tx, ty) [..., L-1]`` each."""
 
-    points: torch.Tensor
+    x: torch.Tensor
+    y: torch.Tensor
     s: torch.Tensor
-    tangents: torch.Tensor  # [..., L-1, 2]
+    tx: torch.Tensor
+    ty: torch.Tensor
 
     @classmethod
     def from_poses(cls, poses: torch.Tensor) -> "PathFrame":
         """Frame of paths given as poses ``[..., L, 3]``; a zero-length segment takes its direction from the yaw."""
-        points = poses[..., :2]
-        delta = points[..., 1:, :] - points[..., :-1, :]
-        length = delta.norm(dim=-1)
-        yaw = poses[..., :-1, 2]
-        from_yaw = torch.stack([torch.cos(yaw), torch.sin(yaw)], dim=-1)
-        ok = (length > _MIN_SEGMENT).unsqueeze(-1)
-        tangents = torch.where(ok, delta / length.clamp_min(_MIN_SEGMENT).unsqueeze(-1), from_yaw)
+        x, y, yaw = poses.movedim(-1, 0).contiguous()
+        dx, dy = x[..., 1:] - x[..., :-1], y[..., 1:] - y[..., :-1]
+        length = torch.hypot(dx, dy)
+        ok = length > _MIN_SEGMENT
+        inv = 1.0 / length.clamp_min(_MIN_SEGMENT)
+        tx = torch.where(ok, dx * inv, torch.cos(yaw[..., :-1]))
+        ty = torch.where(ok, dy * inv, torch.sin(yaw[..., :-1]))
         s = torch.cat([torch.zeros_like(length[..., :1]), length.cumsum(-1)], dim=-1)
-        return cls(points, s, tangents)
+        return cls(x, y, s, tx, ty)
+
+    @property
+    def points(self) -> torch.Tensor:
+        """``[..., L, 2]``."""
+        return torch.stack([self.x, self.y], dim=-1)
+
+    @property
+    def tangents(self) -> torch.Tensor:
+        """``[..., L-1, 2]``."""
+        return torch.stack([self.tx, self.ty], dim=-1)
 
     def project_origin(self) -> tuple[torch.Tensor, torch.Tensor]:
         """Arc length and signed lateral offset (left positive) of the point (0, 0) on each path: ``[...]`` each."""
-        a = self.points[..., :-1, :]
+        ax, ay = self.x[..., :-1], self.y[..., :-1]
         seg = self.s[..., 1:] - self.s[..., :-1]
-        along = (-a * self.tangents).sum(-1).clamp(min=torch.zeros_like(seg), max=seg)
-        foot = a + along.unsqueeze(-1) * self.tangents
-        dist = foot.norm(dim=-1)
-        best = dist.argmin(dim=-1, keepdim=True)
-        s0 = (self.s[..., :-1] + along).gather(-1, best).squeeze(-1)
-        t = self.tangents.gather(-2, best.unsqueeze(-1).expand(*best.shape, 2)).squeeze(-2)
-        f = foot.gather(-2, best.unsqueeze(-1).expand(*best.shape, 2)).squeeze(-2)
-        d0 = t[..., 0] * (-f[..., 1]) - t[..., 1] * (-f[..., 0])
+        along = (-(ax * self.tx + ay * self.ty)).clamp(min=torch.zeros_like(seg), max=seg)
+        fx, fy = ax + along * self.tx, ay + along * self.ty
+        best = torch.hypot(fx, fy).argmin(dim=-1, keepdim=True)
+
+        def at_best(v: torch.Tensor) -> torch.Tensor:
+            return v.gather(-1, best).squeeze(-1)
+
+        s0 = at_best(self.s[..., :-1] + along)
+        d0 = at_best(self.ty) * at_best(fx) - at_best(self.tx) * at_best(fy)  # cross(t, origin - foot)
         return s0, d0
 
     def to_xy(self, s: torch.Tensor, d: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
         """Points ``[..., T, 2]`` at arc lengths ``s [..., T]`` and lateral offsets ``d [..., T]``, and the path
         heading there ``[..., T]``."""
         L = self.s.shape[-1]
-        idx = (torch.searchsorted(self.s.contiguous(), s.contiguous(), right=True) - 1).clamp(0, L - 2)
-        base_s = self.s.gather(-1, idx)
-        idx2 = idx.unsqueeze(-1).expand(*idx.shape, 2)
-        base = self.points.gather(-2, idx2)
-        tangent = self.tangents.gather(-2, idx2)
-        normal = torch.stack([-tangent[..., 1], tangent[..., 0]], dim=-1)
-        xy = base + (s - base_s).unsqueeze(-1) * tangent + d.unsqueeze(-1) * normal
-        return xy, torch.atan2(tangent[..., 1], tangent[..., 0])
+        idx = (torch.searchsorted(self.s, s.contiguous(), right=True) - 1).clamp(0, L - 2)
+        along = s - self.s.gather(-1, idx)
+        tx, ty = self.tx.gather(-1, idx), self.ty.gather(-1, idx)
+        x = self.x.gather(-1, idx) + along * tx - d * ty
+        y = self.y.gather(-1, idx) + along * ty + d * tx
+        return torch.stack([x, y], dim=-1), torch.atan2(ty, tx)
