@@ -95,22 +95,18 @@ class AgentPrediction:
         return AgentPrediction(self.agent_id, r.trajectories[:k], p / p.sum(), self.dt, self.meta)
 
     def at_times(self, times: np.ndarray) -> np.ndarray:
-        """Poses ``[K, len(times), 3]`` at future ``times`` (seconds from now), linearly interpolated; time 0 is
-        extrapolated back from the first two steps and times past the horizon hold the last pose."""
+        """Poses ``[K, len(times), 3]`` at future ``times`` (seconds from now), linearly interpolated (yaw
+        unwrapped); time 0 is extrapolated back from the first two steps and times past the horizon hold the last
+        pose. All modes and columns in one pass (the planner calls this for every agent at every step)."""
         K, T, _ = self.trajectories.shape
-        grid = self.dt * np.arange(1, T + 1)
-        out = np.empty((K, len(times), 3))
-        for k in range(K):
-            traj = self.trajectories[k]
-            yaw = np.unwrap(traj[:, 2])
-            cols = [traj[:, 0], traj[:, 1], yaw]
-            for j, col in enumerate(cols):
-                if T >= 2:
-                    first = col[0] - (col[1] - col[0])
-                else:
-                    first = col[0]
-                out[k, :, j] = np.interp(times, np.concatenate([[0.0], grid]), np.concatenate([[first], col]))
-        return out
+        values = self.trajectories.copy()
+        values[..., 2] = np.unwrap(values[..., 2], axis=1)
+        first = values[:, 0] - (values[:, 1] - values[:, 0]) if T >= 2 else values[:, 0]
+        knots = np.concatenate([first[:, None], values], axis=1)  # [K, T + 1, 3] at 0, dt, ..., T dt
+        t = np.clip(np.asarray(times, dtype=float) / self.dt, 0.0, float(T))  # in steps, held outside [0, T]
+        i = np.minimum(t.astype(int), T - 1) if T >= 1 else np.zeros(len(t), dtype=int)
+        w = (t - i)[None, :, None]
+        return knots[:, i] + w * (knots[:, np.minimum(i + 1, T)] - knots[:, i])
 
 
 @runtime_checkable

@@ -28,6 +28,25 @@ def test_at_times_interpolates_and_holds():
     assert np.allclose(out[0, :, 0], [0.0, 0.5, 1.0, 3.5, 4.0])
 
 
+def test_at_times_equals_np_interp_per_mode_and_column():
+    """Against ``np.interp`` one mode and column at a time, knots at 0 (extrapolated back), dt, ..., T dt; yaw
+    unwrapped across +-pi; also a one-step trajectory (held)."""
+    rng = np.random.default_rng(5)
+    traj = rng.normal(size=(3, 6, 3)) * 5
+    traj[..., 2] = (np.pi - 0.1 + 0.15 * np.arange(6) + rng.normal(size=(3, 6)) * 0.01 + np.pi) % (2 * np.pi) - np.pi
+    times = np.array([-0.1, 0.0, 0.05, 0.3, 0.5, 1.23, 2.9, 3.0, 4.2])
+    for t_traj in (traj, traj[:, :1]):
+        pred = AgentPrediction("a", t_traj, np.full(3, 1 / 3), 0.5)
+        got = pred.at_times(times)
+        T = t_traj.shape[1]
+        for k in range(3):
+            for j in range(3):
+                col = np.unwrap(t_traj[k, :, 2]) if j == 2 else t_traj[k, :, j]
+                first = col[0] - (col[1] - col[0]) if T >= 2 else col[0]
+                want = np.interp(times, 0.5 * np.arange(T + 1), np.concatenate([[first], col]))
+                np.testing.assert_allclose(got[k, :, j], want, atol=1e-12)
+
+
 def test_track_resample_oldest_first():
     times = np.arange(0, 3.01, 0.05)
     states = np.zeros((len(times), 6))
