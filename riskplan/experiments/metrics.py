@@ -1,4 +1,5 @@
-"""Closed-loop metrics: per episode (outcome, time, average speed, closest approach, fallbacks, planner time)
+"""Closed-loop metrics: per episode (outcome, time, average speed, closest approach, fallbacks, planner and
+prediction time)
 and per run (rates, and means with 95 % t-distribution confidence intervals over the successful episodes)."""
 
 from __future__ import annotations
@@ -62,6 +63,7 @@ class EpisodeMetrics(ResultModel):
     planner_time_p95_s: float
     solve_times_s: list[float]  # per step, for percentiles pooled over a run
     planner_times_s: list[float]
+    predict_times_s: list[float] = []  # per prediction made (steps reusing the last one have none)
 
 
 def _round_times(values: list[float]) -> list[float]:
@@ -109,6 +111,7 @@ def episode_metrics(record: EpisodeRecord, method: str) -> EpisodeMetrics:
         planner_time_p95_s=planner_p95,
         solve_times_s=_round_times([s.solve_time_s for s in record.steps]),
         planner_times_s=_round_times([s.planner_time_s for s in record.steps]),
+        predict_times_s=_round_times([s.predict_time_s for s in record.steps if s.predict_time_s is not None]),
     )
 
 
@@ -164,6 +167,8 @@ class RunSummary(ResultModel):
     solve_time_p95_s: float
     planner_time_median_s: float
     planner_time_p95_s: float
+    predict_time_median_s: float = math.nan  # per prediction made; nan for runs recorded without it
+    predict_time_p95_s: float = math.nan
 
 
 def summarize(episodes: list[EpisodeMetrics]) -> RunSummary:
@@ -181,6 +186,7 @@ def summarize(episodes: list[EpisodeMetrics]) -> RunSummary:
         fallbacks.update({k: v for k, v in e.status_counts.items() if k != "solved"})
     solve_median, solve_p95 = median_p95([t for e in episodes for t in e.solve_times_s])
     planner_median, planner_p95 = median_p95([t for e in episodes for t in e.planner_times_s])
+    predict_median, predict_p95 = median_p95([t for e in episodes for t in e.predict_times_s])
     gaps = [e.min_distance_m for e in episodes if e.min_distance_m is not None]
     return RunSummary(
         scenario=episodes[0].scenario,
@@ -200,4 +206,6 @@ def summarize(episodes: list[EpisodeMetrics]) -> RunSummary:
         solve_time_p95_s=solve_p95,
         planner_time_median_s=planner_median,
         planner_time_p95_s=planner_p95,
+        predict_time_median_s=predict_median,
+        predict_time_p95_s=predict_p95,
     )

@@ -6,6 +6,7 @@ from __future__ import annotations
 import csv
 import io
 import json
+import math
 import os
 import platform
 import subprocess
@@ -166,6 +167,7 @@ TABLE_HEADER = [
     "closest gap (m, median / min)",
     "fallback steps",
     "solve ms (median / p95)",
+    "predict ms (median / p95)",
 ]
 
 
@@ -183,6 +185,8 @@ def table_cells(row: RunSummary) -> list[str]:
         gap,
         _fallbacks(row),
         f"{_ms(row.solve_time_median_s)} / {_ms(row.solve_time_p95_s)}",
+        "n/a" if math.isnan(row.predict_time_median_s)
+        else f"{1000 * row.predict_time_median_s:.1f} / {1000 * row.predict_time_p95_s:.1f}",
     ]
 
 
@@ -190,7 +194,8 @@ TABLE_NOTE = (
     "time and avg speed: mean over the successful episodes with a 95 % confidence interval (t-distribution) in "
     "brackets; avg speed = distance driven / time. Rates over all episodes. closest gap: each episode's smallest "
     "box-to-box distance to any vehicle, median and minimum over the episodes. fallback steps: planner steps "
-    "not solved (shifted previous plan or emergency brake)."
+    "not solved (shifted previous plan or emergency brake). solve ms: the solver per planner step; predict ms: the "
+    "predictor per prediction made (every predictor.period_s), both wall time."
 )
 
 
@@ -217,7 +222,7 @@ def csv_table(rows: list[RunSummary]) -> str:
         "scenario", "method", "episodes", "successes", "collisions", "timeouts", "success_rate", "collision_rate",
         "time_s_mean", "time_s_ci_low", "time_s_ci_high", "avg_speed_mps_mean", "avg_speed_mps_ci_low",
         "avg_speed_mps_ci_high", "median_closest_gap_m", "min_closest_gap_m", "fallback_steps", "solve_ms_median",
-        "solve_ms_p95", "planner_ms_median", "planner_ms_p95",
+        "solve_ms_p95", "planner_ms_median", "planner_ms_p95", "predict_ms_median", "predict_ms_p95",
     ])  # fmt: skip
     for r in rows:
         writer.writerow([
@@ -225,6 +230,7 @@ def csv_table(rows: list[RunSummary]) -> str:
             f"{r.collision_rate:.4f}", *_rounded(r.time_s.mean, r.time_s.low, r.time_s.high, r.avg_speed_mps.mean,
             r.avg_speed_mps.low, r.avg_speed_mps.high), *_optional(r.median_min_distance_m, r.min_distance_m),
             sum(r.fallbacks.values()), *_rounded(1000 * r.solve_time_median_s, 1000 * r.solve_time_p95_s,
-            1000 * r.planner_time_median_s, 1000 * r.planner_time_p95_s),
+            1000 * r.planner_time_median_s, 1000 * r.planner_time_p95_s, 1000 * r.predict_time_median_s,
+            1000 * r.predict_time_p95_s),
         ])  # fmt: skip
     return buf.getvalue()

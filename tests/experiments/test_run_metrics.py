@@ -89,3 +89,18 @@ def test_episode_line_round_trips_through_json_with_nan():
     line = episode_line(0, "success", 7.0, 4.0).model_copy(update={"planner_time_p95_s": float("nan")})
     back = EpisodeMetrics.model_validate_json(line.model_dump_json())
     assert np.isnan(back.planner_time_p95_s) and back.time_s == 7.0
+
+
+def test_prediction_times_count_only_the_steps_that_predicted():
+    record = straight_record()
+    for s, t in zip(record.steps, [0.004, None, 0.008]):  # the second step reused the first prediction
+        s.predict_time_s = t
+    m = episode_metrics(record, "CSP + MPCC")
+    assert m.predict_times_s == [0.004, 0.008]
+    other = episode_line(1, "success", 5.0, 2.0).model_copy(update={"predict_times_s": [0.012]})
+    summary = summarize([m.model_copy(update={"time_s": 1.5}), other])
+    # pooled [0.004, 0.008, 0.012]: median 0.008; p95 by linear interpolation 0.008 + 0.9 * 0.004
+    assert summary.predict_time_median_s == pytest.approx(0.008)
+    assert summary.predict_time_p95_s == pytest.approx(0.0116)
+    old = EpisodeMetrics.model_validate({k: v for k, v in other.model_dump().items() if k != "predict_times_s"})
+    assert math.isnan(summarize([old]).predict_time_median_s)  # results recorded before predict times existed
