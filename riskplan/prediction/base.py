@@ -104,7 +104,7 @@ class AgentPrediction:
         first = values[:, 0] - (values[:, 1] - values[:, 0]) if T >= 2 else values[:, 0]
         knots = np.concatenate([first[:, None], values], axis=1)  # [K, T + 1, 3] at 0, dt, ..., T dt
         t = np.clip(np.asarray(times, dtype=float) / self.dt, 0.0, float(T))  # in steps, held outside [0, T]
-        i = np.minimum(t.astype(int), T - 1) if T >= 1 else np.zeros(len(t), dtype=int)
+        i = np.minimum(t.astype(int), T - 1)
         w = (t - i)[None, :, None]
         return knots[:, i] + w * (knots[:, np.minimum(i + 1, T)] - knots[:, i])
 

@@ -3,6 +3,8 @@ was traced on: batch size, neighbour and path counts are dynamic in the trace.""
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import torch
 from trtp_synthetic import make_sample
@@ -44,6 +46,6 @@ def test_trace_per_path_length():
     batch = _batches()[0]
     with torch.inference_mode():
         traced(batch)
-        halved = type(batch)(**{**batch.__dict__, "paths": batch.paths[:, :, ::2].contiguous()})
+        halved = dataclasses.replace(batch, paths=batch.paths[:, :, ::2].contiguous())
         torch.testing.assert_close(traced(halved).trajectories, model(halved).trajectories, atol=1e-5, rtol=1e-5)
     assert sorted(traced._traces) == [10, 20]

@@ -48,7 +48,9 @@ class TracedTRTP:
                 # number of real paths, and torch.compile was measured no faster here (the GRU loops dominate).
                 warnings.simplefilter("ignore", torch.jit.TracerWarning)
                 warnings.simplefilter("ignore", DeprecationWarning)
-                self._traces[length] = torch.jit.trace(_TensorForward(self.model), batch.model_inputs(), check_trace=False)
+                self._traces[length] = torch.jit.trace(
+                    _TensorForward(self.model), batch.model_inputs(), check_trace=False
+                )
         return self._traces[length]
 
     def __call__(self, batch: Batch) -> TRTPOutput:

@@ -2,7 +2,8 @@
 
 Per call: a sample per agent (``windows.samples_from_scene``: history on the model's grid, neighbours, paths), one
 batched forward pass of the traced network (``inference.TracedTRTP``), and the trajectories mapped back to the
-world. An agent TRTP cannot serve (beyond the radius, a track shorter than the model's history, no candidate path) gets one constant-velocity mode.
+world. An agent TRTP cannot serve (beyond the radius, a track shorter than the model's history, no candidate path)
+gets one constant-velocity mode.
 """
 
 from __future__ import annotations
