@@ -12,8 +12,6 @@ lane outside junctions; such a path jumps laterally where the change adds the le
 
 from __future__ import annotations
 
-import heapq
-import itertools
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import NamedTuple
@@ -25,6 +23,7 @@ from riskplan.config import StrictModel
 from riskplan.data.sample import world_to_frame
 from riskplan.maps.lane_graph import LaneGraph, wrap_angle
 from riskplan.prediction.trtp.pieces import LanePieces, PieceMatch, lane_pieces
+from riskplan.prediction.trtp.reach import reach_trees
 
 
 class PathConfig(StrictModel):
@@ -61,19 +60,34 @@ def travel_range(speed: float, cfg: PathConfig) -> tuple[float, float]:
 class PathSet:
     """Candidate paths of one agent: ``poses [K, L, 3]`` in the frame of ``origin`` (the agent's world pose),
     ``lengths [K]`` (m along the pieces from the agent's foot point; lane-change jumps not counted), the start and
-    end piece of each and its piece chain (piece indices, start first)."""
+    end piece of each, and where each ends in the search trees it came from (``end_node`` into ``tree_piece`` /
+    ``tree_parent``, which the agents of one ``generate_paths_many`` call share), giving its piece chain."""
 
     origin: np.ndarray
     poses: np.ndarray
     lengths: np.ndarray
     start_piece: np.ndarray
     end_piece: np.ndarray
-    chains: list[list[int]] = field(default_factory=list)
     d_min: float = 0.0
     d_max: float = 0.0
+    end_node: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=int))
+    tree_piece: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=int))
+    tree_parent: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=int))
 
     def __len__(self) -> int:
         return int(self.poses.shape[0])
+
+    @property
+    def chains(self) -> list[list[int]]:
+        """Each path's piece chain, start piece first (walked up its search tree)."""
+        out = []
+        for node in self.end_node.tolist():
+            chain = []
+            while node >= 0:
+                chain.append(int(self.tree_piece[node]))
+                node = int(self.tree_parent[node])
+            out.append(chain[::-1])
+        return out
 
 
 def start_pieces(pieces: LanePieces, x: float, y: float, yaw: float, cfg: PathConfig) -> PieceMatch:
@@ -105,74 +119,14 @@ def start_pieces_many(pieces: LanePieces, poses: np.ndarray, cfg: PathConfig) ->
     return match, agent
 
 
-def _search(
-    pieces: LanePieces, starts: PieceMatch, d_min: float, d_max: float, lane_changes: int
-) -> tuple[list, list, list, list]:
-    """Search from each start piece (best first) over piece successors (and up to ``lane_changes`` changes to an
-    adjacent lane) up to ``d_max``, fewest lane changes first, then shortest distance.
-
-    Returns the search tree (node piece, parent node, distance from the foot point to the node's piece start) and
-    the end nodes: the first node, in start order, of every piece whose extent overlaps ``(d_min, d_max)``."""
-    node_piece: list[int] = []
-    node_parent: list[int] = []
-    node_dist: list[float] = []
-    claimed: dict[int, int] = {}
-    length, successors = pieces.length_list, pieces.successors
-    lateral = pieces.lane_change_successors if lane_changes > 0 else None
-    for p0, s0 in zip(starts.piece.tolist(), starts.s_local.tolist()):
-        seen: set[tuple[int, int]] = set()
-        heap = [(0, -s0, p0, -1)]
-        while heap:
-            c, d, p, parent = heapq.heappop(heap)
-            if (p, c) in seen:
-                continue
-            seen.add((p, c))
-            n = len(node_piece)
-            node_piece.append(p)
-            node_parent.append(parent)
-            node_dist.append(d)
-            d_end = d + length[p]
-            # A start piece ending right at the foot point still counts when stopping is possible (staying).
-            if p not in claimed and d < d_max and (d_end > d_min or (parent < 0 and d_end >= d_min)):
-                claimed[p] = n
-            if d_end < d_max:
-                for q in successors[p]:
-                    if (q, c) not in seen:
-                        heapq.heappush(heap, (c, d_end, q, n))
-                if lateral is not None and c < lane_changes:
-                    for q, gap in lateral[p]:
-                        if (q, c + 1) not in seen and d_end + gap < d_max:
-                            heapq.heappush(heap, (c + 1, d_end + gap, q, n))
-    return node_piece, node_parent, node_dist, list(claimed.values())
-
-
-def _chains(parent: list[int], node_piece: list[int], ends: list[int]) -> tuple[list[list[int]], list[list[int]]]:
-    """The node chains and piece chains (root first) of the search-tree nodes ``ends``; a parent always precedes
-    its children, so each node's chain extends its parent's."""
-    nodes: list[list[int]] = []
-    pieces: list[list[int]] = []
-    for n, (p, q) in enumerate(zip(parent, node_piece)):
-        nodes.append(nodes[p] + [n] if p >= 0 else [n])
-        pieces.append(pieces[p] + [q] if p >= 0 else [q])
-    return [nodes[n] for n in ends], [pieces[n] for n in ends]
-
-
-def _resample(pieces: LanePieces, flat: np.ndarray, sizes: list[int], node_piece: np.ndarray,
-              node_dist: np.ndarray, total: np.ndarray, points: int) -> np.ndarray:
-    """World poses ``[K, points, 3]`` at equal arc-length steps from 0 to ``total[k]`` along each node chain
-    (``flat`` node ids, root first, ``sizes[k]`` nodes in chain k)."""
-    K = len(sizes)
-    s = total[:, None] * np.linspace(0.0, 1.0, points)[None, :]  # [K, L]
-    row = np.repeat(np.arange(K), sizes)
-    # One sorted key over all chains (row k shifted by k * big): the node holding a sample is the last one of its
-    # chain starting at or before it (the root starts at or before 0).
-    big = float(total.max() + pieces.length.max()) + 10.0
-    key = node_dist[flat] + row * big
-    holder = np.searchsorted(key, s + 1e-9 + np.arange(K)[:, None] * big, side="right") - 1
-    node = flat[holder]
-    piece = node_piece[node]
+def _resample(pieces: LanePieces, regions: "_Regions", points: int) -> np.ndarray:
+    """World poses ``[K, points, 3]`` at equal arc-length steps from the foot point (0) to each region's end
+    ``end_dist[k]``, along its chain up the search tree from ``end_node[k]``."""
+    s = regions.end_dist[:, None] * np.linspace(0.0, 1.0, points)[None, :]  # [K, L]
+    node = _holders(regions.node_parent, regions.node_dist, regions.end_node, s + 1e-9, regions.max_depth)
+    piece = regions.node_piece[node]
     m = pieces.piece_points - 1
-    u = np.clip((s - node_dist[node]) / np.maximum(pieces.length[piece], 1e-9) * m, 0.0, m)
+    u = np.clip((s - regions.node_dist[node]) / np.maximum(pieces.length[piece], 1e-9) * m, 0.0, m)
     i0 = np.minimum(u.astype(int), m - 1)
     frac = (u - i0)[..., None]
     first = piece * pieces.piece_points + i0  # flat pose index: one gather instead of a 2-D fancy index
@@ -185,9 +139,25 @@ def _resample(pieces: LanePieces, flat: np.ndarray, sizes: list[int], node_piece
     return out
 
 
+def _holders(parent: np.ndarray, dist: np.ndarray, ends: np.ndarray, s: np.ndarray, max_depth: int) -> np.ndarray:
+    """Per row k of ``s [K, L]``: the deepest node on the chain from the root to ``ends[k]`` (at most ``max_depth``
+    nodes) whose piece starts at or before each ``s`` (distances grow along a chain; a root starts at or before 0).
+    Binary lifting: climb by 2^j ancestors while the node reached still starts beyond ``s``: log2(depth) steps."""
+    up = np.where(parent >= 0, parent, np.arange(len(parent)))  # a root is its own parent: climbing stops there
+    jumps = [up]
+    while 2 ** len(jumps) < max_depth:
+        jumps.append(jumps[-1][jumps[-1]])
+    node = np.broadcast_to(ends[:, None], s.shape)
+    climb = node
+    for jump in reversed(jumps):  # ``climb`` starts beyond s (or is the end node): stop at the shallowest such
+        nxt = jump[climb]
+        climb = np.where(dist[nxt] > s, nxt, climb)
+    return np.where(dist[node] > s, up[climb], node)
+
+
 def _empty_paths(origin: np.ndarray, d_min: float, d_max: float, points: int) -> PathSet:
     z = np.zeros(0, dtype=int)
-    return PathSet(origin, np.zeros((0, points, 3)), np.zeros(0), z, z, [], d_min, d_max)
+    return PathSet(origin, np.zeros((0, points, 3)), np.zeros(0), z, z, d_min, d_max)
 
 
 def generate_paths(lane_graph: LaneGraph, pose: np.ndarray, speed: float, cfg: PathConfig) -> PathSet:
@@ -198,76 +168,87 @@ def generate_paths(lane_graph: LaneGraph, pose: np.ndarray, speed: float, cfg: P
 def generate_paths_many(
     lane_graph: LaneGraph, poses: np.ndarray, speeds: Sequence[float], cfg: PathConfig
 ) -> list[PathSet]:
-    """``generate_paths`` of N agents at world ``poses [N, 3]`` with ``speeds [N]``: the searches run per agent,
-    everything else (piece look-up, region order, resampling, frames) once for all agents, since numpy call
-    overheads dominate the per-agent work."""
+    """``generate_paths`` of N agents at world ``poses [N, 3]`` with ``speeds [N]`` in one pass: piece look-up,
+    search trees (cached per start piece, ``reach.ReachTrees``), region order, resampling and frames, since numpy
+    call overheads dominate the per-agent work."""
     if len(poses) == 0:
         return []
     pieces = lane_pieces(lane_graph, cfg.piece_length, cfg.piece_points)
     poses = np.asarray(poses, dtype=float)[:, :3]
     starts, agent = start_pieces_many(pieces, poses, cfg)
-    bounds = np.searchsorted(agent, np.arange(len(poses) + 1)).tolist()
-    ranges = [travel_range(v, cfg) for v in speeds]
-    regions = _regions(pieces, [starts.select(slice(lo, hi)) for lo, hi in zip(bounds[:-1], bounds[1:])],
-                       np.asarray(speeds, dtype=float), ranges, cfg)
+    ranges = np.array([travel_range(v, cfg) for v in speeds], dtype=float).reshape(-1, 2)
+    regions = _regions(pieces, starts, agent, np.asarray(speeds, dtype=float), ranges, cfg)
     if len(regions.end_node):  # one resampling and frame change over every agent's paths
-        flat = np.fromiter(itertools.chain.from_iterable(regions.node_chains), dtype=int)
-        world = _resample(pieces, flat, [len(c) for c in regions.node_chains], regions.node_piece,
-                          regions.node_dist, regions.end_dist, cfg.path_points)
-        local = world_to_frame(world, poses[regions.end_agent, None, :])
+        local = world_to_frame(_resample(pieces, regions, cfg.path_points), poses[regions.end_agent, None, :])
+    start_piece = regions.node_piece[regions.end_root]
+    end_piece = regions.node_piece[regions.end_node]
     out = []
     split = np.searchsorted(regions.end_agent, np.arange(len(poses) + 1)).tolist()
-    for i, (pose, (d_min, d_max)) in enumerate(zip(poses, ranges)):
+    for i, (pose, (d_min, d_max)) in enumerate(zip(poses, ranges.tolist())):
         lo, hi = split[i], split[i + 1]
         if hi == lo:
             out.append(_empty_paths(pose, d_min, d_max, cfg.path_points))
             continue
-        chains = regions.piece_chains[lo:hi]
         out.append(PathSet(
             origin=pose,
             poses=local[lo:hi],
             lengths=regions.end_dist[lo:hi],
-            start_piece=np.array([c[0] for c in chains], dtype=int),
-            end_piece=regions.node_piece[regions.end_node[lo:hi]],
-            chains=chains,
+            start_piece=start_piece[lo:hi],
+            end_piece=end_piece[lo:hi],
             d_min=d_min,
             d_max=d_max,
+            end_node=regions.end_node[lo:hi],
+            tree_piece=regions.node_piece,
+            tree_parent=regions.node_parent,
         ))  # fmt: skip
     return out
 
 
 class _Regions(NamedTuple):
-    """Every agent's search tree (node pieces and distances, node ids global) and its paths, grouped by agent in
-    order: end node, agent, length, node chain and piece chain of each."""
+    """Every agent's search trees, concatenated (node ids global; distances from the agent's foot point), and
+    its paths grouped by agent in order: end node, root node of its tree, agent and length of each."""
 
     node_piece: np.ndarray
+    node_parent: np.ndarray
     node_dist: np.ndarray
     end_node: np.ndarray
+    end_root: np.ndarray
     end_agent: np.ndarray
     end_dist: np.ndarray
-    node_chains: list[list[int]]
-    piece_chains: list[list[int]]
+    max_depth: int  # nodes on the longest chain
 
 
 def _regions(
-    pieces: LanePieces, starts: list[PieceMatch], speeds: np.ndarray, travel: list[tuple[float, float]],
+    pieces: LanePieces, starts: PieceMatch, start_agent: np.ndarray, speeds: np.ndarray, travel: np.ndarray,
     cfg: PathConfig,
 ) -> _Regions:
-    """The search trees and target regions of each agent from its start pieces (possibly none: no region)."""
-    piece_list, parent, dist_list, ends, owner = [], [], [], [], []
-    for a, (match, (d_min, d_max)) in enumerate(zip(starts, travel)):
-        if len(match) == 0:
-            continue
-        p, par, d, e = _search(pieces, match, d_min, d_max, cfg.lane_changes)
-        offset = len(piece_list)
-        piece_list += p
-        parent += [q + offset if q >= 0 else -1 for q in par]
-        dist_list += d
-        ends += [n + offset for n in e]
-        owner += [a] * len(e)
-    node_piece, node_dist = np.asarray(piece_list, dtype=int), np.asarray(dist_list, dtype=float)
-    ends, owner = np.asarray(ends, dtype=int), np.asarray(owner, dtype=int)
-    end_dist = node_dist[ends] + pieces.length[node_piece[ends]]
+    """The target regions of each agent from its start pieces (``starts``, best first per agent; possibly none).
+
+    Per start piece, its cached search tree (successors, up to ``lane_changes`` changes to an adjacent lane; fewest
+    changes first, then shortest distance) shifted by the foot point and cut at ``d_max``; the end nodes are the
+    first node, in start order, of every piece whose extent overlaps ``(d_min, d_max)`` (a start piece ending right
+    at the foot point still counts when stopping is possible: staying)."""
+    trees = reach_trees(pieces, cfg.lane_changes)
+    d_max_of_start = travel[start_agent, 1]
+    used = [trees.get(p, reach) for p, reach in zip(starts.piece.tolist(), (d_max_of_start + starts.s_local).tolist())]
+    sizes = np.array([len(t) for t in used], dtype=int)
+    if not len(used):
+        z = np.zeros(0, dtype=int)
+        return _Regions(z, z, np.zeros(0), z, z, z, np.zeros(0), 0)
+    offset = np.cumsum(sizes) - sizes
+    node_piece = np.concatenate([t.piece for t in used])
+    local_parent = np.concatenate([t.parent for t in used])
+    node_parent = np.where(local_parent >= 0, local_parent + np.repeat(offset, sizes), -1)
+    node_dist = np.concatenate([t.dist for t in used]) - np.repeat(starts.s_local, sizes)
+    node_agent = np.repeat(start_agent, sizes)
+    d_min, d_max = travel[node_agent, 0], travel[node_agent, 1]
+    d_end = node_dist + pieces.length[node_piece]
+    region = (node_dist < d_max) & ((d_end > d_min) | ((local_parent < 0) & (d_end >= d_min)))
+    candidate = np.flatnonzero(region)
+    _, first = np.unique(node_agent[candidate] * len(pieces) + node_piece[candidate], return_index=True)
+    ends = candidate[first]
+    owner = node_agent[ends]
+    end_dist = d_end[ends]
     # Deterministic order per agent: regions nearest the constant-speed reach first, then by piece index; at most
     # max_paths of them.
     reach = np.maximum(speeds[owner], 0.0) * cfg.horizon
@@ -275,9 +256,10 @@ def _regions(
     order = np.lexsort((node_piece[ends], np.abs(mid - reach), owner))
     rank = np.arange(len(order)) - np.searchsorted(owner[order], owner[order])
     order = order[rank < cfg.max_paths]
-    ends, owner, end_dist = ends[order], owner[order], end_dist[order]
-    node_chains, piece_chains = _chains(parent, piece_list, ends.tolist())
-    return _Regions(node_piece, node_dist, ends, owner, end_dist, node_chains, piece_chains)
+    ends = ends[order]
+    root = np.repeat(offset, sizes)[ends]
+    max_depth = int(np.concatenate([t.depth for t in used])[ends].max(initial=0))
+    return _Regions(node_piece, node_parent, node_dist, ends, root, owner[order], end_dist[order], max_depth)
 
 
 def path_containing(lane_graph: LaneGraph, paths: PathSet, pose_world: np.ndarray, cfg: PathConfig) -> int:
