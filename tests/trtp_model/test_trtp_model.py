@@ -80,12 +80,13 @@ def test_path_frame_on_an_l_shaped_path():
     assert math.isclose(float(s0), 3.0, abs_tol=1e-9) and math.isclose(float(d0), -1.0, abs_tol=1e-9)
     s = torch.tensor([3.0, 12.0, 25.0, -2.0], dtype=torch.float64)
     d = torch.tensor([0.5, 0.5, 0.0, 0.0], dtype=torch.float64)
-    xy, heading = frame.to_xy(s, d)
+    xy, tx, ty = frame.to_xy(s, d)
     # s=3: (0, 1) + 0.5 left (+y); s=12: 2 m up the second leg, 0.5 left (-x); s=25: 5 m past the end (extended);
     # s=-2: 2 m before the start, along the first segment.
     expected = torch.tensor([[0.0, 1.5], [6.5, 3.0], [7.0, 16.0], [-5.0, 1.0]], dtype=torch.float64)
     assert torch.allclose(xy, expected, atol=1e-9)
-    assert torch.allclose(heading, torch.tensor([0.0, math.pi / 2, math.pi / 2, 0.0], dtype=torch.float64))
+    heading = torch.tensor([0.0, math.pi / 2, math.pi / 2, 0.0], dtype=torch.float64)
+    assert torch.allclose(tx, torch.cos(heading)) and torch.allclose(ty, torch.sin(heading))
 
 
 def test_path_decoder_moves_forward_along_the_path():

@@ -21,7 +21,7 @@ from pydantic import Field
 
 from riskplan.config import StrictModel
 from riskplan.data.sample import world_to_frame
-from riskplan.maps.lane_graph import LaneGraph, wrap_angle
+from riskplan.maps.lane_graph import LaneGraph
 from riskplan.prediction.trtp.pieces import LanePieces, PieceMatch, lane_pieces
 from riskplan.prediction.trtp.reach import reach_trees
 
@@ -120,8 +120,8 @@ def start_pieces_many(pieces: LanePieces, poses: np.ndarray, cfg: PathConfig) ->
 
 
 def _resample(pieces: LanePieces, regions: "_Regions", points: int) -> np.ndarray:
-    """World poses ``[K, points, 3]`` at equal arc-length steps from the foot point (0) to each region's end
-    ``end_dist[k]``, along its chain up the search tree from ``end_node[k]``."""
+    """World poses ``[K, points, 3]`` (yaw not wrapped) at equal arc-length steps from the foot point (0) to each
+    region's end ``end_dist[k]``, along its chain up the search tree from ``end_node[k]``."""
     s = regions.end_dist[:, None] * np.linspace(0.0, 1.0, points)[None, :]  # [K, L]
     node = _holders(regions.node_parent, regions.node_dist, regions.end_node, s + 1e-9, regions.max_depth)
     piece = regions.node_piece[node]
@@ -129,14 +129,9 @@ def _resample(pieces: LanePieces, regions: "_Regions", points: int) -> np.ndarra
     u = np.clip((s - regions.node_dist[node]) / np.maximum(pieces.length[piece], 1e-9) * m, 0.0, m)
     i0 = np.minimum(u.astype(int), m - 1)
     frac = (u - i0)[..., None]
-    first = piece * pieces.piece_points + i0  # flat pose index: one gather instead of a 2-D fancy index
-    flat_poses = pieces.poses.reshape(-1, 3)
-    a, b = flat_poses[first], flat_poses[first + 1]
-    step = b - a
-    step[..., 2] = wrap_angle(step[..., 2])
-    out = a + frac * step
-    out[..., 2] = wrap_angle(out[..., 2])
-    return out
+    # Flat indices: one gather each instead of 2-D fancy indexing. Yaw is left unwrapped (callers change frames).
+    start = pieces.poses.reshape(-1, 3)[piece * pieces.piece_points + i0]
+    return start + frac * pieces.pose_steps.reshape(-1, 3)[piece * m + i0]
 
 
 def _holders(parent: np.ndarray, dist: np.ndarray, ends: np.ndarray, s: np.ndarray, max_depth: int) -> np.ndarray:

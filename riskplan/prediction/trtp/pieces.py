@@ -139,6 +139,14 @@ class LanePieces:
                 out[p].append((land, gap))
         return out
 
+    @cached_property
+    def pose_steps(self) -> np.ndarray:
+        """``[n, piece_points - 1, 3]``: from each pose of a piece to the next (yaw along the shorter turn), for
+        linear interpolation between them."""
+        steps = np.diff(self.poses, axis=1)
+        steps[..., 2] = wrap_angle(steps[..., 2])
+        return steps
+
     def lane_id(self, piece: int) -> str:
         """Id of the lane that ``piece`` belongs to."""
         return self.lane_ids[int(self.lane_of[piece])]

@@ -31,25 +31,31 @@ class TrajectoryDecoder(nn.Module):
         )  # fmt: skip
 
     def forward(
-        self, target: torch.Tensor, paths: torch.Tensor, frame: PathFrame, s0: torch.Tensor, d0: torch.Tensor
+        self, target: torch.Tensor, owner: torch.Tensor, paths: torch.Tensor, frame: PathFrame, s0: torch.Tensor,
+        d0: torch.Tensor,
     ) -> torch.Tensor:
-        """Per path (any leading shape ``...``): the target's encoding ``[..., D]``, the path's ``[..., D]``, the
-        paths' frame and the target's (s0, d0) on each path ``[...]`` -> trajectories ``[..., steps, 3]``."""
-        # [..., 2 * steps] interleaved per step -> two contiguous [..., steps] components (fast elementwise ops).
-        raw = self.mlp(torch.cat([target, paths], dim=-1)).unflatten(-1, (self.steps, 2))
-        first, second = raw.movedim(-1, 0).contiguous()
+        """The targets' encodings ``[B, D]``, the sample each path belongs to ``[M]``, the paths' encodings
+        ``[M, D]``, their frame and the target's (s0, d0) on each ``[M]`` -> trajectories ``[M, steps, 3]``."""
+        # The first layer on concat(target[owner], path) = its target half on the B targets, gathered, plus its path
+        # half: the same sum without building the [M, 2D] input.
+        first, D = self.mlp[0], target.shape[-1]
+        hidden = F.linear(target, first.weight[:, :D], first.bias)[owner] + F.linear(paths, first.weight[:, D:])
+        # [M, 2 * steps] interleaved per step -> two contiguous [M, steps] components (fast elementwise ops).
+        raw = self.mlp[1:](hidden).unflatten(-1, (self.steps, 2))
+        first_c, second_c = raw.movedim(-1, 0).contiguous()
         if self.frame == "path":
-            ds = F.softplus(first) * self.step_scale
+            ds = F.softplus(first_c) * self.step_scale
             s = s0.unsqueeze(-1) + ds.cumsum(-1)
-            d = d0.unsqueeze(-1) + second
-            xy, heading = frame.to_xy(s, d)
+            d = d0.unsqueeze(-1) + second_c
+            xy, tx, ty = frame.to_xy(s, d)
             dd = torch.diff(d, dim=-1, prepend=d0.unsqueeze(-1))
-            yaw = heading + torch.atan2(dd, ds)
+            # Yaw = path heading + heading of (ds, dd) relative to it: the angle of (ds, dd) turned by the path
+            # tangent, so one atan2 and already within (-pi, pi].
+            yaw = torch.atan2(ty * ds + tx * dd, tx * ds - ty * dd)
         else:
-            dx, dy = first * self.step_scale, second * self.step_scale
+            dx, dy = first_c * self.step_scale, second_c * self.step_scale
             xy = torch.stack([dx.cumsum(-1), dy.cumsum(-1)], dim=-1)
             yaw = torch.atan2(dy, dx)
-        yaw = torch.remainder(yaw + math.pi, 2 * math.pi) - math.pi
         return torch.cat([xy, yaw.unsqueeze(-1)], dim=-1)
 
 
@@ -63,10 +69,13 @@ class ProbabilityDecoder(nn.Module):
         self.key = nn.Sequential(nn.Linear(hidden, hidden), nn.ReLU(), nn.Linear(hidden, hidden))
         self.scale = 1.0 / math.sqrt(hidden)
 
-    def forward(self, target: torch.Tensor, paths: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
-        """``target [B, D]``, ``paths [B, Np, D]``, ``mask [B, Np]`` -> log-probabilities ``[B, Np]``."""
-        scores = (self.key(paths) @ self.query(target).unsqueeze(-1)).squeeze(-1) * self.scale
-        scores = torch.where(mask, scores, torch.full_like(scores, -math.inf))
+    def forward(self, target: torch.Tensor, owner: torch.Tensor, paths: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
+        """``target [B, D]``, the sample of each real path ``owner [M]``, the real paths' encodings ``[M, D]`` (in
+        the order of ``mask``'s True slots) and ``mask [B, Np]`` -> log-probabilities ``[B, Np]``."""
+        # Scores of the real paths only, then scattered into the padded [B, Np] layout for the softmax.
+        real = (self.key(paths) * self.query(target)[owner]).sum(-1) * self.scale
+        scores = torch.full(mask.shape, -math.inf, dtype=real.dtype, device=real.device)
+        scores[mask] = real
         has_path = mask.any(-1, keepdim=True)
         log_p = torch.log_softmax(torch.where(has_path, scores, torch.zeros_like(scores)), dim=-1)
         return torch.where(mask, log_p, torch.full_like(log_p, -math.inf))

@@ -66,13 +66,13 @@ class PathFrame:
         d0 = at_best(self.ty) * at_best(fx) - at_best(self.tx) * at_best(fy)  # cross(t, origin - foot)
         return s0, d0
 
-    def to_xy(self, s: torch.Tensor, d: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
-        """Points ``[..., T, 2]`` at arc lengths ``s [..., T]`` and lateral offsets ``d [..., T]``, and the path
-        heading there ``[..., T]``."""
+    def to_xy(self, s: torch.Tensor, d: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+        """Points ``[..., T, 2]`` at arc lengths ``s [..., T]`` and lateral offsets ``d [..., T]``, and the path's
+        unit tangent there (x and y components, ``[..., T]`` each)."""
         L = self.s.shape[-1]
         idx = (torch.searchsorted(self.s, s.contiguous(), right=True) - 1).clamp(0, L - 2)
         along = s - self.s.gather(-1, idx)
         tx, ty = self.tx.gather(-1, idx), self.ty.gather(-1, idx)
         x = self.x.gather(-1, idx) + along * tx - d * ty
         y = self.y.gather(-1, idx) + along * ty + d * tx
-        return torch.stack([x, y], dim=-1), torch.atan2(ty, tx)
+        return torch.stack([x, y], dim=-1), tx, ty

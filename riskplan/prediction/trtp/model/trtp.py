@@ -97,14 +97,11 @@ class TRTP(nn.Module):
         reach = history[owner, -1, 3] * self.cfg.dt * self.cfg.future_steps
         scalars = torch.stack([lengths, lengths - s0, s0, d0, lengths - s0 - reach], dim=-1) / sc.path_length
         e_path = self.path_encoder(pose_features(real_paths[:, self.read_poses(paths.shape[2])], sc), scalars)
-        traj = self.trajectory_decoder(e_t[owner], e_path, frame, s0, d0)
+        traj = self.trajectory_decoder(e_t, owner, e_path, frame, s0, d0)
 
-        B, Np = path_mask.shape
-        traj_dense = traj.new_zeros(B, Np, *traj.shape[1:])
+        traj_dense = traj.new_zeros(*path_mask.shape, *traj.shape[1:])
         traj_dense[path_mask] = traj
-        e_path_dense = e_path.new_zeros(B, Np, e_path.shape[-1])
-        e_path_dense[path_mask] = e_path
-        return traj_dense, self.probability_decoder(e_t, e_path_dense, path_mask)
+        return traj_dense, self.probability_decoder(e_t, owner, e_path, path_mask)
 
     def read_poses(self, num_points: int) -> list[int]:
         """Which of a path's ``num_points`` poses the path encoder reads: every ``path_stride``-th and the last."""
