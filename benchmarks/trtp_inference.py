@@ -4,7 +4,10 @@ A libsumo run on a 4x4 two-lane grid gives real traffic; the scene is the instan
 have 2 s of history, keeping the ego and the 10 vehicles closest to it. Each timed call builds the 10 samples
 (candidate paths, neighbours), runs the traced network once and maps the modes to the world (one torch thread). The
 first call (lane pieces of the map built and cached) is reported separately; sample building and the forward are also
-timed on their own, and the eager (untraced) forward beside them as the baseline. Prints the machine, median and p95.
+timed on their own, and the eager (untraced) forward beside them as the baseline. Candidate paths come from search
+trees cached per start piece (``reach.ReachTrees``); in closed loop a vehicle reaches a new piece every few calls, so
+sample building is also timed with that cache emptied before each call (every tree built anew: the worst case).
+Prints the machine, median and p95.
 
     OMP_NUM_THREADS=1 .venv/bin/python benchmarks/trtp_inference.py [--checkpoint PATH] [--calls 200]
 """
@@ -25,6 +28,7 @@ from riskplan.data.recording import Recording
 from riskplan.data.sumo_traffic import NetworkSpec, SumoTrafficConfig, build_network, simulate_network
 from riskplan.data.windows import SampleConfig, samples_from_scene
 from riskplan.prediction.base import AgentTrack, Scene
+from riskplan.prediction.trtp import reach
 from riskplan.prediction.trtp.inference import predict_samples
 from riskplan.prediction.trtp.predictor import TRTPPredictor
 
@@ -91,10 +95,15 @@ def main() -> None:
     def build() -> None:  # what predict() does: all agents' samples in one pass
         samples[:] = samples_from_scene(scene, cfg, list(scene.others()), map_id=scene.lane_graph.name).values()
 
-    timings = {"predict": [], "build": [], "net": [], "eager": []}
-    for _ in range(args.calls):  # interleaved, so machine load affects all four alike
+    def build_cold() -> None:
+        reach.clear_cache()
+        build()
+
+    timings = {"predict": [], "build": [], "build_cold": [], "net": [], "eager": []}
+    for _ in range(args.calls):  # interleaved, so machine load affects all alike
         timings["predict"].append(_timed(lambda: predictor.predict(scene)))
         timings["build"].append(_timed(build))
+        timings["build_cold"].append(_timed(build_cold))
         with_paths = [s for s in samples if s.num_paths]
         timings["net"].append(_timed(lambda: predict_samples(predictor.network, with_paths)))
         timings["eager"].append(_timed(lambda: predict_samples(predictor.model, with_paths)))
@@ -111,6 +120,7 @@ def main() -> None:
     for name, ms in (("wall-clock", wall), ("CPU time", cpu)):
         print(f"{name}: predict() over {args.calls} calls: {_stats(ms['predict'])}")
         print(f"  of which sample building: {_stats(ms['build'])}; network forward (traced): {_stats(ms['net'])}")
+        print(f"  sample building with no cached search tree (every start piece new): {_stats(ms['build_cold'])}")
         print(f"  baseline, the same forward untraced (eager PyTorch): {_stats(ms['eager'])}; "
               f"traced / eager medians {np.median(ms['net']) / np.median(ms['eager']):.2f}")
 

@@ -37,9 +37,9 @@ def _expected_regions(pieces, graph, start: int, s0: float, speed: float) -> dic
 
 @pytest.fixture(autouse=True)
 def fresh_cache():
-    reach._CACHE.clear()
+    reach.clear_cache()
     yield
-    reach._CACHE.clear()
+    reach.clear_cache()
 
 
 def _agents(g, n: int, seed: int):
@@ -75,9 +75,9 @@ def test_paths_do_not_depend_on_what_the_cache_holds():
     agents = list(_agents(g, 25, seed=1))
     fresh = []
     for pose, speed in agents:  # each agent on an empty cache
-        reach._CACHE.clear()
+        reach.clear_cache()
         fresh.append(generate_paths(g, pose, speed, CFG))
-    reach._CACHE.clear()
+    reach.clear_cache()
     # Slow agents first, then fast ones on trees too short (rebuilt), then all again on the grown trees, then
     # with a two-tree cache that keeps evicting.
     order = sorted(range(len(agents)), key=lambda i: agents[i][1])

@@ -106,3 +106,8 @@ def reach_trees(pieces: LanePieces, lane_changes: int) -> ReachTrees:
     if lane_changes not in per_pieces:
         per_pieces[lane_changes] = ReachTrees(pieces, lane_changes)
     return per_pieces[lane_changes]
+
+
+def clear_cache() -> None:
+    """Forget every cached tree (benchmarks time the cold case with it)."""
+    _CACHE.clear()
