@@ -1,13 +1,13 @@
 """TRTP inference time per scene: ``TRTPPredictor.predict`` for 10 vehicles in SUMO traffic on a netgenerate grid.
 
-A libsumo run on a 4x4 two-lane grid gives real traffic; the scene is the instant with the most vehicles that
-have 2 s of history, keeping the ego and the 10 vehicles closest to it. Each timed call builds the 10 samples
-(candidate paths, neighbours), runs the traced network once and maps the modes to the world (one torch thread). The
-first call (lane pieces of the map built and cached) is reported separately; sample building and the forward are also
-timed on their own, and the eager (untraced) forward beside them as the baseline. Candidate paths come from search
-trees cached per start piece (``reach.ReachTrees``); in closed loop a vehicle reaches a new piece every few calls, so
-sample building is also timed with that cache emptied before each call (every tree built anew: the worst case).
-Prints the machine, median and p95.
+A libsumo run on a 4x4 two-lane grid gives real traffic; the scene is the instant with the most vehicles that have
+2 s of history, keeping the ego and the 10 vehicles closest to it. Each timed call builds the 10 samples (candidate
+paths, neighbours), runs the traced network once and maps the modes to the world (one torch thread). The first call
+(the map's lane pieces and search trees built and cached) is reported separately; sample building and the forward
+are also timed on their own, and the eager (untraced) forward beside them as the baseline. Candidate paths come from
+search trees cached per start piece (``reach.ReachTrees``); in closed loop a vehicle reaches a new piece every few
+calls, so sample building is also timed with that cache emptied before each call (every tree built anew: the worst
+case). Prints the machine, median and p95.
 
     OMP_NUM_THREADS=1 .venv/bin/python benchmarks/trtp_inference.py [--checkpoint PATH] [--calls 200]
 """
@@ -116,7 +116,7 @@ def main() -> None:
     print(f"scene: {len(preds)} predicted vehicles on {scene.lane_graph.name} ({len(scene.lane_graph)} lanes), "
           f"modes per vehicle {min(modes)}-{max(modes)} (mean {np.mean(modes):.1f}, {sum(modes)} in all; lane pieces "
           f"{cfg.paths.piece_length:g} m)")
-    print(f"first call (builds the map's lane pieces): {first:.1f} ms")
+    print(f"first call (builds the map's lane pieces and the agents' search trees): {first:.1f} ms")
     for name, ms in (("wall-clock", wall), ("CPU time", cpu)):
         print(f"{name}: predict() over {args.calls} calls: {_stats(ms['predict'])}")
         print(f"  of which sample building: {_stats(ms['build'])}; network forward (traced): {_stats(ms['net'])}")

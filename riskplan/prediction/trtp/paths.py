@@ -230,10 +230,10 @@ def _regions(
     if not len(used):
         z = np.zeros(0, dtype=int)
         return _Regions(z, z, np.zeros(0), z, z, z, np.zeros(0), 0)
-    offset = np.cumsum(sizes) - sizes
+    node_root = np.repeat(np.cumsum(sizes) - sizes, sizes)  # global id of each node's tree root
     node_piece = np.concatenate([t.piece for t in used])
     local_parent = np.concatenate([t.parent for t in used])
-    node_parent = np.where(local_parent >= 0, local_parent + np.repeat(offset, sizes), -1)
+    node_parent = np.where(local_parent >= 0, local_parent + node_root, -1)
     node_dist = np.concatenate([t.dist for t in used]) - np.repeat(starts.s_local, sizes)
     node_agent = np.repeat(start_agent, sizes)
     d_min, d_max = travel[node_agent, 0], travel[node_agent, 1]
@@ -252,9 +252,8 @@ def _regions(
     rank = np.arange(len(order)) - np.searchsorted(owner[order], owner[order])
     order = order[rank < cfg.max_paths]
     ends = ends[order]
-    root = np.repeat(offset, sizes)[ends]
     max_depth = int(np.concatenate([t.depth for t in used])[ends].max(initial=0))
-    return _Regions(node_piece, node_parent, node_dist, ends, root, owner[order], end_dist[order], max_depth)
+    return _Regions(node_piece, node_parent, node_dist, ends, node_root[ends], owner[order], end_dist[order], max_depth)
 
 
 def path_containing(lane_graph: LaneGraph, paths: PathSet, pose_world: np.ndarray, cfg: PathConfig) -> int:
