@@ -14,9 +14,14 @@ planner:                     # MPCC (method.md §3); N = 80 steps of 0.05 s = 4 
   q_r: 300.0                 # risk weight: higher = more cautious (60 cut in front of crossing traffic)
   q_v: 1.0                   # progress reward: q_v / (2 R[2]) = the speed it alone asks for (0.2: 3.3 m/s)
   risk:
-    a: 6.0                   # field length along a vehicle's heading [m] (4 m: too short a time gap at 12 m/s)
+    a: 3.0                   # field length along a vehicle's heading [m] at standstill ...
+    time_gap_s: 0.4          # ... plus 0.4 s of its predicted speed (about 8 m at 12 m/s)
   max_agents: 3              # nearest agents in the risk field
   max_modes: 6
+safety:                      # plan check against every kept mode + stop-before-conflict fallback (issue 9)
+  enabled: true
+  time_gap_s: 0.5            # predicted boxes stretched forward by speed x this
+  entry_time_gap_s: 1.0      # after a yield the plan needs this gap to go
 render:                      # riskplan render / demo pictures
   key_frames: 4
   frame_stride: 2            # every 2nd step at 10 fps: real time

@@ -17,7 +17,9 @@ import shapely
 from riskplan.experiments.config import SimulationConfig
 from riskplan.experiments.predictors import make_predictor
 from riskplan.experiments.records import EpisodeRecord, StepRecord
-from riskplan.planning.mpcc import MPCCConfig, MPCCPlanner
+from riskplan.planning.base import Planner, PlanningContext
+from riskplan.planning.registry import make_planner
+from riskplan.planning.safety import SafetyFilter
 from riskplan.prediction.base import AgentPrediction, Predictor
 from riskplan.sim.collision import VehicleBox
 from riskplan.sim.scenario import ScenarioSpec, load_scenario
@@ -65,11 +67,6 @@ def nearest_gap(ego: VehicleBox, others: list[VehicleBox]) -> float:
     return float(np.min(shapely.distance(ego_poly, polys)))
 
 
-def planner_config(config: MPCCConfig, sim) -> MPCCConfig:
-    """The planner config with the simulator's wheelbase and step (the plan's first control is applied for dt)."""
-    return config.model_copy(update={"wheelbase": float(sim.wheelbase), "Ts": float(sim.dt)})
-
-
 def scenario_spec(config: SimulationConfig) -> ScenarioSpec:
     """The scenario of ``config`` with its overrides and time limit applied (UserError when unknown/broken)."""
     overrides = dict(config.scenario_overrides)
@@ -86,13 +83,16 @@ class ClosedLoop:
         self.config = config
         self.spec = scenario_spec(config)
         self.predictor = predictor if predictor is not None else make_predictor(config.predictor)
-        self._planner: MPCCPlanner | None = None
+        self._planner: Planner | None = None
         self._planner_key: bytes | None = None
 
-    def _planner_for(self, sim) -> MPCCPlanner:
-        key = sim.reference.xy.tobytes() + np.array([sim.wheelbase, sim.dt]).tobytes()
+    def _planner_for(self, sim) -> Planner:
+        """The planner for this episode's route (built when the route changes), behind the safety layer."""
+        context = PlanningContext.from_sim(sim)
+        key = context.key()
         if self._planner is None or key != self._planner_key:
-            self._planner = MPCCPlanner(planner_config(self.config.planner, sim), sim.reference)
+            planner = make_planner(self.config.planner, context)
+            self._planner = SafetyFilter(planner, self.config.safety, context, self.config.planner.N)
             self._planner_key = key
         self._planner.reset()
         return self._planner
@@ -112,7 +112,8 @@ class ClosedLoop:
                 ego_box, boxes = sim.ego_box(), list(sim.vehicles())
                 predictions, predict_time = schedule.predictions(t, lambda: sim.scene(config.history_s))
                 start = time.perf_counter()
-                plan = planner.plan(ego, predictions, sim.speed_limit(sim.progress()))
+                sizes = {b.id: (b.length, b.width) for b in boxes}
+                plan = planner.plan(ego, predictions, sim.speed_limit(sim.progress()), sizes)
                 planner_time = time.perf_counter() - start
                 control = np.array(plan.controls[0, :2], dtype=float)
                 steps.append(StepRecord(
@@ -131,5 +132,5 @@ class ClosedLoop:
                 t_end=float(result.t), final_ego_state=np.array(sim.ego_state, dtype=float),
                 final_min_distance=nearest_gap(sim.ego_box(), list(sim.vehicles())), steps=steps,
                 collision=result.collision, lane_graph=sim.lane_graph, reference=sim.reference,
-                goal_theta=float(sim.goal_theta), risk_config=planner.config.risk,
+                goal_theta=float(sim.goal_theta), risk_config=getattr(self.config.planner, "risk", None),
             )  # fmt: skip

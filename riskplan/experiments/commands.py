@@ -142,7 +142,7 @@ def demo(
         kept = []
         rows.append(run_experiment(cfg, run_dir, detail_seeds=frozenset({cfg.seed}), on_record=kept.append))
         if kept:
-            files = write_pictures(kept[0], pictures, cfg.render, method_label(name))
+            files = write_pictures(kept[0], pictures, cfg.render, method_label(cfg))
         else:  # resumed: the first episode was simulated earlier
             result = render_episode(run_dir, 0, pictures)
             files = (result.key_frames, result.animation)

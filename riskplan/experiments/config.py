@@ -12,6 +12,7 @@ from pydantic import Field, field_validator
 
 from riskplan.config import StrictModel
 from riskplan.planning.mpcc import MPCCConfig
+from riskplan.planning.safety import SafetyConfig
 from riskplan.risk.field import RiskFieldConfig
 
 
@@ -45,10 +46,12 @@ class RenderConfig(StrictModel):
 
 
 class ClosedLoopRisk(RiskFieldConfig):
-    """The risk field of the closed loop: longer along the heading than the planner's default (4 m), so that at
-    10-13 m/s the field covers about half a second of a vehicle's travel and the ego keeps a time gap to it."""
+    """The risk field of the closed loop: its length along the heading grows with the predicted speed (a time gap:
+    0.4 s at 3 m, about 8 m at 12 m/s, where a fixed 6 m was too short), and around a standing vehicle it is short,
+    so the ego can pass in front of a car that waits for it (a fixed 6 m froze both: timeouts)."""
 
-    a: float = Field(6.0, gt=0.0, description="Gaussian length scale along the agent's predicted heading [m]")
+    a: float = Field(3.0, gt=0.0, description="Gaussian length scale along the agent's predicted heading [m]")
+    time_gap_s: float = Field(0.4, ge=0.0, description="the length grows by this times the predicted speed [s]")
 
 
 class ClosedLoopPlanner(MPCCConfig):
@@ -59,6 +62,7 @@ class ClosedLoopPlanner(MPCCConfig):
     it in its lane: with 2 it swerved metres sideways around predicted vehicles, into a left-turning car's path or
     until it faced away from its route and stood still."""
 
+    name: Literal["mpcc"] = "mpcc"
     q_c: float = Field(10.0, ge=0.0, description="contouring error weight")
     q_r: float = Field(300.0, ge=0.0, description="risk weight")
     q_v: float = Field(1.0, ge=0.0, description="progress reward")
@@ -73,6 +77,9 @@ class SimulationConfig(StrictModel):
     seed: int = Field(0, ge=0)
     predictor: PredictorConfig = PredictorConfig()
     planner: ClosedLoopPlanner = ClosedLoopPlanner()
+    safety: SafetyConfig = SafetyConfig()
+    method: str | None = Field(None, description="label of the results' method column (default: from predictor, "
+                               "planner and safety layer)")
     history_s: float = Field(2.0, gt=0.0, description="seconds of agent history handed to the predictor")
     time_limit_s: float | None = Field(None, gt=0.0, description="replaces the scenario's own time limit")
     scenario_overrides: dict[str, Any] = Field({}, description="keys merged over the scenario yaml (ScenarioSpec)")

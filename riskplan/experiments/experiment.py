@@ -4,6 +4,7 @@ Episodes run in this process or on Ray workers (``riskplan.parallel``); a seed g
 
 from __future__ import annotations
 
+import json
 from collections.abc import Callable
 from pathlib import Path
 
@@ -17,6 +18,7 @@ from riskplan.experiments.records import EpisodeRecord
 from riskplan.experiments.results import RunFolder
 from riskplan.parallel import ParallelConfig, run_jobs
 
+FREE_FLOW_FILE = "free_flow.json"
 _LOOPS: dict[str, ClosedLoop] = {}  # per process: the planner's NLP is built once per config, also on Ray workers
 
 
@@ -31,7 +33,20 @@ def closed_loop_for(config: SimulationConfig) -> ClosedLoop:
 def run_episode(config: SimulationConfig, seed: int) -> EpisodeMetrics:
     """The metrics of episode ``seed`` of ``config`` (what a Ray worker sends back: small, no per-step data)."""
     loop = closed_loop_for(config)
-    return episode_metrics(loop.run(seed), method_label(loop.predictor.name))
+    return episode_metrics(loop.run(seed), method_label(config))
+
+
+def free_flow_time(config: SimulationConfig, folder: RunFolder) -> float | None:
+    """Seconds to the goal in the same scenario with the same method and no traffic (``free_flow.json`` of the run
+    folder; measured once, with the run's seed). None when even that episode fails."""
+    path = folder.path / FREE_FLOW_FILE
+    if path.is_file():
+        return json.loads(path.read_text())["time_s"]
+    empty = config.model_copy(update={"scenario_overrides": {**config.scenario_overrides, "traffic": []}})
+    record = ClosedLoop(empty, predictor=closed_loop_for(config).predictor).run(config.seed)
+    time_s = record.t_end if record.outcome == "success" else None
+    path.write_text(json.dumps({"time_s": time_s, "outcome": record.outcome, "seed": config.seed}) + "\n")
+    return time_s
 
 
 def episode_seeds(config: SimulationConfig) -> list[int]:
@@ -56,7 +71,7 @@ def run_experiment(
     seeds = episode_seeds(config)
     done = folder.done_seeds()
     todo = [s for s in seeds if s not in done]
-    method = method_label(loop.predictor.name)
+    method = method_label(config)
     columns = [TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TextColumn("{task.fields[last]}"),
                TimeElapsedColumn(), TimeRemainingColumn()]  # fmt: skip
     with Progress(*columns, disable=not show_progress, transient=False) as progress:
@@ -76,6 +91,6 @@ def run_experiment(
         for seed, episode in run_jobs(lambda s: run_episode(config, s), plain, parallel):
             finished(seed, episode)
     episodes = [e for e in folder.episodes() if e.seed in set(seeds)]
-    summary = summarize(episodes)
+    summary = summarize(episodes, free_flow_time(config, folder))
     folder.write_summary([summary])
     return summary

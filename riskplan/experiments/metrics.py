@@ -1,6 +1,6 @@
-"""Closed-loop metrics: per episode (outcome, time, average speed, closest approach, fallbacks, planner and
-prediction time)
-and per run (rates, and means with 95 % t-distribution confidence intervals over the successful episodes)."""
+"""Closed-loop metrics: per episode (outcome, time, average speed, closest approach, at-fault verdict, fallbacks,
+safety-layer interventions, planner and prediction time) and per run (rates with 95 % Wilson intervals, means with
+95 % t-distribution intervals over the successful episodes, time over the scenario's free-flow time)."""
 
 from __future__ import annotations
 
@@ -13,6 +13,7 @@ from scipy import stats
 
 from riskplan.config import StrictModel
 from riskplan.experiments.records import EpisodeRecord
+from riskplan.planning.base import SAFETY_STATUSES, SOLVER_FALLBACKS
 from riskplan.sim.collision import Collision
 
 
@@ -32,6 +33,8 @@ class CollisionSummary(ResultModel):
     ego_speed: float
     other_speed: float
     who_moved: str  # "both", "ego" (drove into a standing vehicle), "other" (hit while standing), "neither"
+    kind: str = ""  # riskplan.sim.fault.COLLISION_KINDS
+    at_fault: bool | None = None  # nuPlan's rules; None for records made before attribution existed
 
 
 def who_moved(collision: Collision) -> str:
@@ -57,7 +60,7 @@ class EpisodeMetrics(ResultModel):
     avg_speed_mps: float  # distance_m / time_s
     min_distance_m: float | None  # closest box-to-box approach; None when no other vehicle was ever present
     status_counts: dict[str, int]
-    fallbacks: int  # steps whose plan was not "solved"
+    fallbacks: int  # steps whose solver failed (shifted previous plan or braking)
     steps: int
     planner_time_median_s: float
     planner_time_p95_s: float
@@ -89,7 +92,8 @@ def episode_metrics(record: EpisodeRecord, method: str) -> EpisodeMetrics:
     if record.collision is not None:
         c = record.collision
         collision = CollisionSummary(other_id=c.other_id, t=record.t_end, x=c.x, y=c.y, ego_speed=c.ego_speed,
-                                     other_speed=c.other_speed, who_moved=who_moved(c))
+                                     other_speed=c.other_speed, who_moved=who_moved(c), kind=c.kind,
+                                     at_fault=c.at_fault)
     success = record.outcome == "success"
     return EpisodeMetrics(
         scenario=record.scenario,
@@ -105,7 +109,7 @@ def episode_metrics(record: EpisodeRecord, method: str) -> EpisodeMetrics:
         avg_speed_mps=distance / record.t_end if record.t_end > 0 else 0.0,
         min_distance_m=closest if math.isfinite(closest) else None,
         status_counts=dict(sorted(statuses.items())),
-        fallbacks=sum(n for status, n in statuses.items() if status != "solved"),
+        fallbacks=sum(n for status, n in statuses.items() if status in SOLVER_FALLBACKS),
         steps=len(record.steps),
         planner_time_median_s=planner_median,
         planner_time_p95_s=planner_p95,
@@ -147,6 +151,30 @@ def mean_ci(values: list[float], confidence: float = 0.95) -> MeanCI:
     return MeanCI(n=n, mean=mean, low=float(low), high=float(high))
 
 
+class RateCI(ResultModel):
+    """``k`` of ``n`` with the 95 % Wilson score interval of the rate."""
+
+    k: int
+    n: int
+    low: float
+    high: float
+
+    @property
+    def rate(self) -> float:
+        return self.k / self.n if self.n else math.nan
+
+    def format(self) -> str:
+        return f"{100 * self.rate:.0f} % ({self.k}) [{100 * self.low:.1f}, {100 * self.high:.1f}]"
+
+
+def wilson(k: int, n: int, confidence: float = 0.95) -> RateCI:
+    """The Wilson score interval of ``k`` successes in ``n`` trials (scipy's ``binomtest``)."""
+    if n == 0:
+        return RateCI(k=0, n=0, low=math.nan, high=math.nan)
+    ci = stats.binomtest(k, n).proportion_ci(confidence_level=confidence, method="wilson")
+    return RateCI(k=k, n=n, low=float(ci.low), high=float(ci.high))
+
+
 class RunSummary(ResultModel):
     """One table row: a scenario and method over its episodes."""
 
@@ -158,11 +186,16 @@ class RunSummary(ResultModel):
     timeouts: int
     success_rate: float
     collision_rate: float
+    at_fault_collisions: int = 0
+    success: RateCI | None = None
+    collision: RateCI | None = None
+    at_fault: RateCI | None = None
+    free_flow_time_s: float | None = None  # the same scenario and method without traffic
     time_s: MeanCI  # over successful episodes
     avg_speed_mps: MeanCI  # over successful episodes
     min_distance_m: float | None  # closest approach over all episodes
     median_min_distance_m: float | None  # the median episode's closest approach
-    fallbacks: dict[str, int]  # non-"solved" statuses summed over all steps
+    fallbacks: dict[str, int]  # non-"solved" statuses summed over all steps (solver fallbacks and safety layer)
     solve_time_median_s: float
     solve_time_p95_s: float
     planner_time_median_s: float
@@ -171,7 +204,7 @@ class RunSummary(ResultModel):
     predict_time_p95_s: float = math.nan
 
 
-def summarize(episodes: list[EpisodeMetrics]) -> RunSummary:
+def summarize(episodes: list[EpisodeMetrics], free_flow_time_s: float | None = None) -> RunSummary:
     """Aggregate episodes of one scenario and method (rates over all; time and speed over the successful)."""
     if not episodes:
         raise ValueError("summarize needs at least one episode")
@@ -181,6 +214,7 @@ def summarize(episodes: list[EpisodeMetrics]) -> RunSummary:
     n = len(episodes)
     won = [e for e in episodes if e.success]
     crashed = sum(e.collision is not None for e in episodes)
+    blamed = sum(e.collision is not None and bool(e.collision.at_fault) for e in episodes)
     fallbacks: Counter[str] = Counter()
     for e in episodes:
         fallbacks.update({k: v for k, v in e.status_counts.items() if k != "solved"})
@@ -197,6 +231,11 @@ def summarize(episodes: list[EpisodeMetrics]) -> RunSummary:
         timeouts=sum(e.outcome == "timeout" for e in episodes),
         success_rate=len(won) / n,
         collision_rate=crashed / n,
+        at_fault_collisions=blamed,
+        success=wilson(len(won), n),
+        collision=wilson(crashed, n),
+        at_fault=wilson(blamed, n),
+        free_flow_time_s=free_flow_time_s,
         time_s=mean_ci([e.time_s for e in won]),
         avg_speed_mps=mean_ci([e.avg_speed_mps for e in won]),
         min_distance_m=min(gaps) if gaps else None,

@@ -16,8 +16,9 @@ from riskplan.prediction.base import Predictor
 # The TRTP checkpoint shipped with the package (trained on SUMO traffic), used when none is given.
 DEFAULT_TRTP_CHECKPOINT = Path(riskplan.__file__).parent / "checkpoints" / "trtp_sumo.pt"
 
-# Result tables name a method after its predictor, as the paper does ("TRTP + MPCC").
-METHOD_LABELS = {"csp": "CSP + MPCC", "trtp": "TRTP + MPCC"}
+# Result tables name a method after its predictor and planner, as the paper does ("TRTP + MPCC").
+PREDICTOR_LABELS = {"csp": "CSP", "trtp": "TRTP"}
+PLANNER_LABELS = {"mpcc": "MPCC", "pdm_closed": "PDM-Closed", "gpir_st": "GPIR s-t", "sumo_driver": "SUMO driver"}
 
 
 def _make_csp(config: PredictorConfig) -> Predictor:
@@ -55,6 +56,11 @@ def default_predictor_name() -> str:
     return "trtp" if DEFAULT_TRTP_CHECKPOINT.is_file() else "csp"
 
 
-def method_label(predictor_name: str) -> str:
-    """The method column of result tables for a predictor name."""
-    return METHOD_LABELS.get(predictor_name, f"{predictor_name} + MPCC")
+def method_label(config) -> str:
+    """The method column of result tables: ``config.method`` when set, else "<predictor> + <planner>" (the MPCC
+    without its safety layer is marked "(no safety layer)")."""
+    if config.method:
+        return config.method
+    planner = config.planner.name
+    label = f"{PREDICTOR_LABELS.get(config.predictor.name, config.predictor.name)} + {PLANNER_LABELS.get(planner, planner)}"
+    return label if config.safety.enabled or planner != "mpcc" else f"{label} (no safety layer)"

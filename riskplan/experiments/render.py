@@ -54,5 +54,5 @@ def render_episode(run: str | Path, episode: int, out: str | Path | None = None)
     record = loop.run(seed, keep_details=True)
     stored = {e.seed: e for e in folder.episodes()}.get(seed)
     out = Path(out) if out is not None else folder.path / "render" / f"episode_{episode:03d}"
-    key_frames, animation = write_pictures(record, out, config.render, method_label(loop.predictor.name))
+    key_frames, animation = write_pictures(record, out, config.render, method_label(config))
     return RenderResult(key_frames, animation, record, None if stored is None else matches(stored, record))

@@ -18,6 +18,7 @@ import riskplan
 from riskplan.errors import UserError
 from riskplan.experiments.config import SimulationConfig
 from riskplan.experiments.metrics import EpisodeMetrics, RunSummary
+from riskplan.planning.base import SAFETY_STATUSES, SOLVER_FALLBACKS
 
 EPISODES_FILE = "episodes.jsonl"
 RUN_FILE = "run.json"
@@ -144,28 +145,40 @@ class RunFolder:
         (self.path / SUMMARY_CSV).write_text(csv_table(rows))
 
 
-def _pct(rate: float) -> str:
-    return f"{100 * rate:.0f} %"
-
-
 def _ms(seconds: float) -> str:
     return f"{1000 * seconds:.0f}"
 
 
-def _fallbacks(row: RunSummary) -> str:
-    return ", ".join(f"{k} {v}" for k, v in row.fallbacks.items()) or "0"
+def _statuses(row: RunSummary, kinds: tuple[str, ...]) -> str:
+    return ", ".join(f"{k} {row.fallbacks[k]}" for k in kinds if row.fallbacks.get(k)) or "0"
+
+
+def _ratio(row: RunSummary) -> str:
+    if row.free_flow_time_s is None or row.time_s.n == 0:
+        return "n/a"
+    ff = row.free_flow_time_s
+    low = f"{row.time_s.low / ff:.2f}" if math.isfinite(row.time_s.low) else ""
+    interval = f" [{low}, {row.time_s.high / ff:.2f}]" if low else ""
+    return f"{row.time_s.mean / ff:.2f}{interval} (free flow {ff:.2f} s)"
+
+
+def _rate(ci, fallback: float, count: int) -> str:
+    return ci.format() if ci is not None else f"{100 * fallback:.0f} % ({count})"
 
 
 TABLE_HEADER = [
     "scenario",
     "method",
     "time (s)",
+    "time / free flow",
     "avg speed (m/s)",
-    "collision rate",
-    "success rate",
+    "success",
+    "collisions",
+    "at fault",
     "episodes",
     "closest gap (m, median / min)",
-    "fallback steps",
+    "solver fallbacks",
+    "safety steps",
     "solve ms (median / p95)",
     "predict ms (median / p95)",
 ]
@@ -178,12 +191,15 @@ def table_cells(row: RunSummary) -> list[str]:
         row.scenario,
         row.method,
         row.time_s.format(),
+        _ratio(row),
         row.avg_speed_mps.format(),
-        _pct(row.collision_rate),
-        _pct(row.success_rate),
+        _rate(row.success, row.success_rate, row.successes),
+        _rate(row.collision, row.collision_rate, row.collisions),
+        _rate(row.at_fault, math.nan, row.at_fault_collisions) if row.at_fault is not None else "n/a",
         str(row.episodes),
         gap,
-        _fallbacks(row),
+        _statuses(row, SOLVER_FALLBACKS),
+        _statuses(row, SAFETY_STATUSES),
         f"{_ms(row.solve_time_median_s)} / {_ms(row.solve_time_p95_s)}",
         "n/a" if math.isnan(row.predict_time_median_s)
         else f"{1000 * row.predict_time_median_s:.1f} / {1000 * row.predict_time_p95_s:.1f}",
@@ -192,10 +208,13 @@ def table_cells(row: RunSummary) -> list[str]:
 
 TABLE_NOTE = (
     "time and avg speed: mean over the successful episodes with a 95 % confidence interval (t-distribution) in "
-    "brackets; avg speed = distance driven / time. Rates over all episodes. closest gap: each episode's smallest "
-    "box-to-box distance to any vehicle, median and minimum over the episodes. fallback steps: planner steps "
-    "not solved (shifted previous plan or emergency brake). solve ms: the solver per planner step; predict ms: the "
-    "predictor per prediction made (every predictor.period_s), both wall time."
+    "brackets; avg speed = distance driven / time; time / free flow: that mean (and interval) over the time of the "
+    "same scenario and method without traffic. Rates over all episodes: percentage (count) [95 % Wilson interval]; "
+    "at fault: nuPlan's rules (riskplan.sim.fault). closest gap: each episode's smallest box-to-box distance to any "
+    "vehicle, median and minimum over the episodes. solver fallbacks: steps served by the shifted previous plan or "
+    "braking; safety steps: steps whose plan the safety layer replaced (yield: stop before the conflict, commit: "
+    "clear it, unsafe: no clear candidate). solve ms: the solver per planner step; predict ms: the predictor per "
+    "prediction made (every predictor.period_s), both wall time."
 )
 
 
@@ -219,15 +238,19 @@ def csv_table(rows: list[RunSummary]) -> str:
     buf = io.StringIO()
     writer = csv.writer(buf, lineterminator="\n")
     writer.writerow([
-        "scenario", "method", "episodes", "successes", "collisions", "timeouts", "success_rate", "collision_rate",
+        "scenario", "method", "episodes", "successes", "collisions", "at_fault_collisions", "timeouts",
+        "success_rate", "success_ci_low", "success_ci_high", "collision_rate", "collision_ci_low", "collision_ci_high",
+        "free_flow_time_s",
         "time_s_mean", "time_s_ci_low", "time_s_ci_high", "avg_speed_mps_mean", "avg_speed_mps_ci_low",
         "avg_speed_mps_ci_high", "median_closest_gap_m", "min_closest_gap_m", "fallback_steps", "solve_ms_median",
         "solve_ms_p95", "planner_ms_median", "planner_ms_p95", "predict_ms_median", "predict_ms_p95",
     ])  # fmt: skip
     for r in rows:
         writer.writerow([
-            r.scenario, r.method, r.episodes, r.successes, r.collisions, r.timeouts, f"{r.success_rate:.4f}",
-            f"{r.collision_rate:.4f}", *_rounded(r.time_s.mean, r.time_s.low, r.time_s.high, r.avg_speed_mps.mean,
+            r.scenario, r.method, r.episodes, r.successes, r.collisions, r.at_fault_collisions, r.timeouts,
+            f"{r.success_rate:.4f}", *_optional(*((r.success.low, r.success.high) if r.success else (None, None))),
+            f"{r.collision_rate:.4f}", *_optional(*((r.collision.low, r.collision.high) if r.collision else (None, None))),
+            *_optional(r.free_flow_time_s), *_rounded(r.time_s.mean, r.time_s.low, r.time_s.high, r.avg_speed_mps.mean,
             r.avg_speed_mps.low, r.avg_speed_mps.high), *_optional(r.median_min_distance_m, r.min_distance_m),
             sum(r.fallbacks.values()), *_rounded(1000 * r.solve_time_median_s, 1000 * r.solve_time_p95_s,
             1000 * r.planner_time_median_s, 1000 * r.planner_time_p95_s, 1000 * r.predict_time_median_s,

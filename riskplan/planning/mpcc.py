@@ -16,7 +16,6 @@ import shutil
 import subprocess
 import tempfile
 import time
-from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Literal
 
@@ -27,14 +26,14 @@ from pydantic import Field
 from riskplan.config import StrictModel
 from riskplan.errors import UserError
 from riskplan.maps.reference_path import ReferencePath
+from riskplan.planning.base import Plan
 from riskplan.planning.bicycle import rk4_step
 from riskplan.risk import field as field_module
 from riskplan.prediction.base import AgentPrediction
-from riskplan.risk.field import RiskFieldConfig, RiskParameters, casadi_gaussian_terms, risk_parameters
+from riskplan.risk.field import SLOT_FIELDS, RiskFieldConfig, RiskParameters, casadi_gaussian_terms, risk_parameters
 
 NX, NU = 6, 3  # state [x, y, yaw, delta, v, theta], input [delta_dot, a, v_theta]
 SUCCESS_STATUSES = ("Solve_Succeeded", "Solved_To_Acceptable_Level")
-PlanStatus = Literal["solved", "shifted", "brake"]
 
 
 class MPCCBounds(StrictModel):
@@ -92,21 +91,6 @@ class MPCCConfig(StrictModel):
     solver: SolverOptions = SolverOptions()
 
 
-@dataclass
-class Plan:
-    """One planner answer: ``states [N+1, 6]``, ``controls [N, 3]``, how it was obtained, and what was fed."""
-
-    states: np.ndarray
-    controls: np.ndarray
-    status: PlanStatus
-    solve_time_s: float
-    iterations: int
-    cost: float
-    risk_params: RiskParameters
-    solver_status: str = ""
-    meta: dict = field(default_factory=dict)
-
-
 class MPCCPlanner:
     """Builds the NLP once for a reference path; ``plan`` solves it for the current ego state and predictions."""
 
@@ -114,7 +98,7 @@ class MPCCPlanner:
         self.config = config
         self.reference = reference
         self.num_slots = config.max_agents * config.max_modes
-        self.stage_dim = 1 + 4 * self.num_slots
+        self.stage_dim = 1 + len(SLOT_FIELDS) * self.num_slots
         self.times = config.Ts * np.arange(config.N + 1)
         self._cold_solvers, self._warm_solvers, self._cost_terms = self._build()
         self.reset()
@@ -272,6 +256,11 @@ class MPCCPlanner:
         self._shifts = 0
         self._warm: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
         self._psd_first = 0  # steps left that try the PSD risk Hessian first
+
+    def adopt(self, plan: Plan) -> None:
+        """The plan actually executed this step was ``plan`` (a safety fallback): continue theta and the shifted
+        fallback from it; the solver keeps its own warm start."""
+        self._last_plan = plan
 
     def plan(self, ego_state: np.ndarray, predictions: dict[str, AgentPrediction], speed_limit: float) -> Plan:
         """Plan from ``ego_state [x, y, yaw, delta, v]`` given ``predictions`` (agent id -> prediction) and the

@@ -1,7 +1,9 @@
 """Risk potential field of method.md §2: a sum of oriented Gaussians at the predicted poses of other agents.
 
-``Theta^k(x, y) = gamma^k * sum_i sum_j p_ij exp(-(dx^2 / a^2 + dy^2 / b^2))`` with ``(dx, dy)`` the offset to mode
-``j``'s pose rotated into that pose's heading frame. The discount ``gamma^k`` is applied here, once; the planner adds
+``Theta^k(x, y) = gamma^k * sum_i sum_j p_ij exp(-(dx^2 / a_ij^2 + dy^2 / b^2))`` with ``(dx, dy)`` the offset to
+mode ``j``'s pose rotated into that pose's heading frame and ``a_ij = a + time_gap_s * v_ij`` (the mode's predicted
+speed at that stage), so the field reaches a time gap ahead of fast vehicles and stays short around standing ones
+(``time_gap_s = 0``: the paper's fixed ``a``). The discount ``gamma^k`` is applied here, once; the planner adds
 ``q_r * Theta^k`` without discounting again. One numpy implementation (grids, plots, evaluation) and one CasADi
 implementation (planner stage cost) read the same per-stage parameter vector, so they give the same numbers.
 """
@@ -17,8 +19,8 @@ from pydantic import Field
 from riskplan.config import StrictModel
 from riskplan.prediction.base import AgentPrediction
 
-# Columns of one mode slot in a stage parameter vector: predicted pose and the mode's probability.
-SLOT_FIELDS = ("x", "y", "yaw", "p")
+# Columns of one mode slot in a stage parameter vector: predicted pose, the mode's probability, its field length.
+SLOT_FIELDS = ("x", "y", "yaw", "p", "a")
 
 
 class RiskFieldConfig(StrictModel):
@@ -27,17 +29,20 @@ class RiskFieldConfig(StrictModel):
     a: float = Field(4.0, gt=0.0, description="Gaussian length scale along the agent's predicted heading [m]")
     b: float = Field(1.6, gt=0.0, description="Gaussian length scale across the agent's heading [m]")
     gamma: float = Field(0.98, gt=0.0, le=1.0, description="discount per planner step: stage k is scaled by gamma^k")
+    time_gap_s: float = Field(0.0, ge=0.0, description="the field length grows by this times the predicted speed [s]")
 
 
 @dataclass
 class RiskParameters:
-    """Per-stage field inputs: ``poses [S, M, 3]`` and ``probabilities [S, M]`` of M mode slots (unused slots have
-    probability 0), ``discount [S]`` = gamma^k, and the agent id of every slot ('' when unused)."""
+    """Per-stage field inputs: ``poses [S, M, 3]``, ``probabilities [S, M]`` and field lengths ``lengths [S, M]``
+    (m, along the heading) of M mode slots (unused slots have probability 0), ``discount [S]`` = gamma^k, and the
+    agent id of every slot ('' when unused)."""
 
     poses: np.ndarray
     probabilities: np.ndarray
     discount: np.ndarray
     slot_agents: list[str]
+    lengths: np.ndarray
 
     @property
     def num_stages(self) -> int:
@@ -48,19 +53,28 @@ class RiskParameters:
         return self.poses.shape[1]
 
     def stage_vectors(self) -> np.ndarray:
-        """``[S, 1 + 4 M]`` rows ``[gamma^k, x_1, y_1, yaw_1, p_1, ..., x_M, y_M, yaw_M, p_M]`` (the CasADi layout)."""
-        slots = np.concatenate([self.poses, self.probabilities[..., None]], axis=-1)
+        """``[S, 1 + 5 M]`` rows ``[gamma^k, x_1, y_1, yaw_1, p_1, a_1, ..., x_M, y_M, yaw_M, p_M, a_M]`` (the
+        CasADi layout)."""
+        slots = np.concatenate([self.poses, self.probabilities[..., None], self.lengths[..., None]], axis=-1)
         return np.concatenate([self.discount[:, None], slots.reshape(self.num_stages, -1)], axis=1)
 
     @classmethod
-    def empty(cls, num_stages: int, num_slots: int, gamma: float) -> "RiskParameters":
+    def empty(cls, num_stages: int, num_slots: int, config: RiskFieldConfig) -> "RiskParameters":
         """No agents: every slot has probability 0, so the field is zero everywhere."""
         return cls(
             poses=np.zeros((num_stages, num_slots, 3)),
             probabilities=np.zeros((num_stages, num_slots)),
-            discount=gamma ** np.arange(num_stages, dtype=float),
+            discount=config.gamma ** np.arange(num_stages, dtype=float),
             slot_agents=[""] * num_slots,
+            lengths=np.full((num_stages, num_slots), config.a),
         )
+
+    def subset(self, stages: list[int], slots: np.ndarray) -> "RiskParameters":
+        """The parameters of some stages and slots (a boolean or index array over slots)."""
+        index = np.flatnonzero(slots) if np.asarray(slots).dtype == bool else np.asarray(slots)
+        return RiskParameters(self.poses[stages][:, index], self.probabilities[stages][:, index],
+                              self.discount[stages], [self.slot_agents[i] for i in index],
+                              self.lengths[stages][:, index])
 
 
 def evaluate_field(params: RiskParameters, points: np.ndarray, config: RiskFieldConfig) -> np.ndarray:
@@ -73,7 +87,8 @@ def evaluate_field(params: RiskParameters, points: np.ndarray, config: RiskField
     s = np.sin(params.poses[:, None, :, 2])
     dx = c * d[..., 0] + s * d[..., 1]
     dy = -s * d[..., 0] + c * d[..., 1]
-    gauss = np.exp(-(dx**2 / config.a**2 + dy**2 / config.b**2))
+    lengths = params.lengths[:, None, :]
+    gauss = np.exp(-(dx**2 / lengths**2 + dy**2 / config.b**2))
     return params.discount[:, None] * np.einsum("spm,sm->sp", gauss, params.probabilities)
 
 
@@ -85,7 +100,7 @@ def evaluate_field_grid(params: RiskParameters, xs: np.ndarray, ys: np.ndarray, 
 
 
 def casadi_field_function(num_slots: int, config: RiskFieldConfig, num_points: int = 1) -> ca.Function:
-    """SX function ``risk(xy[2, C], stage[1 + 4 M]) -> Theta[1, C]`` of one stage at C points (the layout of
+    """SX function ``risk(xy[2, C], stage[1 + 5 M]) -> Theta[1, C]`` of one stage at C points (the layout of
     ``stage_vectors``)."""
     xy = ca.SX.sym("xy", 2, num_points)
     stage = ca.SX.sym("stage", 1 + len(SLOT_FIELDS) * num_slots)
@@ -97,9 +112,11 @@ def casadi_gaussian_terms(xy: ca.SX, stage: ca.SX, num_slots: int, config: RiskF
     """The field's Gaussians at points ``xy [2, C]`` as ``(w, q)``, both ``[M, C]``: ``Theta = sum_M w exp(-q)``
     with ``w = gamma^k p_j`` and the quadratic form ``q``; the planner needs ``q`` for its PSD risk Hessian."""
     dx, dy = casadi_rotated_offsets(xy, stage, num_slots)
-    probabilities = ca.vertcat(*(stage[len(SLOT_FIELDS) * (m + 1)] for m in range(num_slots)))
+    width = len(SLOT_FIELDS)
+    probabilities = ca.vertcat(*(stage[width * m + 4] for m in range(num_slots)))
+    lengths = ca.repmat(ca.vertcat(*(stage[width * m + 5] for m in range(num_slots))), 1, xy.shape[1])
     weights = ca.repmat(stage[0] * probabilities, 1, xy.shape[1])
-    return weights, dx**2 / config.a**2 + dy**2 / config.b**2
+    return weights, dx**2 / lengths**2 + dy**2 / config.b**2
 
 
 def casadi_rotated_offsets(xy: ca.SX, stage: ca.SX, num_slots: int) -> tuple[ca.SX, ca.SX]:
@@ -128,7 +145,7 @@ def risk_parameters(
     to ``ego_xy`` now (over their kept modes), each pruned to its likeliest modes covering ``mode_coverage`` (at most
     ``max_modes``)."""
     times = np.asarray(times, dtype=float)
-    params = RiskParameters.empty(len(times), max_agents * max_modes, config.gamma)
+    params = RiskParameters.empty(len(times), max_agents * max_modes, config)
     pruned = {aid: pred.pruned(mode_coverage, max_modes) for aid, pred in predictions.items()}
     poses = {aid: pred.at_times(np.concatenate([[0.0], times])) for aid, pred in pruned.items()}  # one call: now too
     ego = np.asarray(ego_xy)[:2]
@@ -139,5 +156,8 @@ def risk_parameters(
         sl = slice(i * max_modes, i * max_modes + pred.num_modes)
         params.poses[:, sl] = poses[agent_id][:, 1:].transpose(1, 0, 2)
         params.probabilities[:, sl] = pred.probabilities[None, :]
+        if config.time_gap_s > 0 and len(times) > 1:
+            speed = np.linalg.norm(np.gradient(poses[agent_id][:, 1:, :2], times, axis=1), axis=-1)  # [K, S]
+            params.lengths[:, sl] = config.a + config.time_gap_s * speed.T
         params.slot_agents[sl] = [agent_id] * pred.num_modes
     return params

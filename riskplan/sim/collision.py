@@ -39,13 +39,16 @@ class VehicleBox:
 
 @dataclass(frozen=True)
 class Collision:
-    """The ego touched ``other_id``: where (centre of the overlap), at what speeds, and who was moving."""
+    """The ego touched ``other_id``: where (centre of the overlap), at what speeds, who was moving and, once the
+    simulator has judged it (``riskplan.sim.fault``), the kind of contact and whether the ego was at fault."""
 
     other_id: str
     x: float
     y: float
     ego_speed: float
     other_speed: float
+    kind: str = ""
+    at_fault: bool | None = None
 
     @property
     def ego_moving(self) -> bool:

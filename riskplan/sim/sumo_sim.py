@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import tempfile
 from collections import deque
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import libsumo
@@ -24,6 +24,7 @@ from riskplan.maps.sumo_adapter import load_sumo_net
 from riskplan.planning.bicycle import rk4_step
 from riskplan.prediction.base import AgentTrack, Scene
 from riskplan.sim.collision import Collision, VehicleBox, find_collision
+from riskplan.sim.fault import RightOfWay, classify_collision
 from riskplan.sim.scenario import ScenarioSpec
 from riskplan.sim.traffic import EGO_ID, TrafficVehicle, draw_traffic, route_file_xml
 
@@ -84,6 +85,7 @@ class SumoSimulation:
         back = ego.length - ego.rear_overhang
         self._state = np.array([fx - back * np.cos(yaw), fy - back * np.sin(yaw), yaw, 0.0, ego.speed])
         self._build_reference()
+        self._ego_edges = tuple(dict.fromkeys(lid.rsplit("_", 1)[0] for lid in self.ego_route if not lid.startswith(":")))
         self.traffic = draw_traffic(spec, self.seed)
         self._plans = {v.id: v for v in self.traffic}
         self._overridden: set[str] = set()  # vehicles currently driven by a commanded speed
@@ -123,7 +125,7 @@ class SumoSimulation:
         return float(ref.theta[lo] + LineString(ref.xy[lo:hi]).project(Point(x, y)))
 
     def _start_sumo(self, ego_front_s: float) -> None:
-        edges = list(dict.fromkeys(lid.rsplit("_", 1)[0] for lid in self.ego_route if not lid.startswith(":")))
+        edges = self._ego_edges
         first_lane_speed = {v.edges[0]: self.lane_graph[f"{v.edges[0]}_0"].speed_limit for v in self.traffic}
         routes = Path(self._tmp.name) / "episode.rou.xml"
         routes.write_text(route_file_xml(self.spec, edges, ego_front_s, self.traffic, first_lane_speed))
@@ -185,6 +187,12 @@ class SumoSimulation:
         out = self._lane_limits[idx]
         return float(out) if np.ndim(out) == 0 else out
 
+    def junction_intervals(self) -> list[tuple[float, float]]:
+        """``(entry, exit)`` arc lengths along the reference of every junction lane on the ego's route."""
+        ends = list(self._lane_breaks) + [self.reference.length]
+        return [(float(ends[i - 1]), float(ends[i])) for i, lid in enumerate(self.ego_route)
+                if i > 0 and self.lane_graph[lid].is_junction]
+
     def progress(self) -> float:
         """Arc length along the reference of the ego's rear axle (searched near the last value)."""
         return self._project(self._state[0], self._state[1], theta_guess=self._theta)
@@ -227,10 +235,26 @@ class SumoSimulation:
         self._theta = self.progress()
         return StepResult(
             t=self.t,
-            collision=find_collision(self.ego_box(), self._boxes),
+            collision=self._judged(find_collision(self.ego_box(), self._boxes)),
             reached_goal=self._theta >= self.goal_theta,
             timed_out=self.t >= self.spec.time_limit - 1e-9,
         )
+
+    def in_junction(self) -> bool:
+        """Whether any part of the ego lies on a junction lane of its route (by arc length along the reference)."""
+        rear = self._theta - self.spec.ego.rear_overhang
+        front = self._theta + self.ego_length - self.spec.ego.rear_overhang
+        return any(rear <= exit_ and front >= entry for entry, exit_ in self.junction_intervals())
+
+    def _judged(self, collision: Collision | None) -> Collision | None:
+        """``collision`` with its kind and at-fault verdict (nuPlan's rules, right of way from the net)."""
+        if collision is None:
+            return None
+        other = next(b for b in self._boxes if b.id == collision.other_id)
+        plan = self._plans.get(other.id)
+        priority = plan is not None and RightOfWay(self.spec.net_path).has_priority(plan.edges, self._ego_edges)
+        fault = classify_collision(self.ego_box(), other, self.in_junction(), priority)
+        return replace(collision, kind=fault.kind, at_fault=fault.at_fault)
 
     def _place_ego(self) -> None:
         """Put the SUMO ego where our bicycle is (front bumper centre, SUMO angle); applied in the next SUMO step."""

@@ -159,9 +159,7 @@ def risk_image(params: RiskParameters, config, view: View, resolution: float, st
         return np.zeros((len(ys), len(xs)))
     stages = [min(stage, params.num_stages - 1)] if stage is not None else range(0, params.num_stages, 4)
     stages = list(stages)
-    sub = RiskParameters(params.poses[stages][:, used], params.probabilities[stages][:, used],
-                         params.discount[stages], [a for a, u in zip(params.slot_agents, used) if u])  # fmt: skip
-    return evaluate_field_grid(sub, xs, ys, config).max(axis=0)
+    return evaluate_field_grid(params.subset(stages, used), xs, ys, config).max(axis=0)
 
 
 def _box_artists(ax: Axes, box: VehicleBox, face: str, edge: str, zorder: float, alpha: float = 1.0) -> list[Artist]:

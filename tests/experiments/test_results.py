@@ -4,6 +4,7 @@ the summary tables."""
 from __future__ import annotations
 
 import json
+import math
 from pathlib import Path
 
 import pytest
@@ -64,11 +65,16 @@ def test_tables_have_the_paper_columns():
                      episode_line(2, "collision", 2.0, 5.0)])  # fmt: skip
     md = markdown_table([row])
     header, _, line = md.splitlines()[:3]
-    assert header.startswith("| scenario | method | time (s) | avg speed (m/s) | collision rate | success rate |")
+    assert header.startswith("| scenario | method | time (s) | time / free flow | avg speed (m/s) | success | "
+                             "collisions | at fault |")
     cells = [c.strip() for c in line.strip("|").split("|")]
     assert cells[:2] == ["merge", "CSP + MPCC"]
-    assert cells[2].startswith("8.00 [") and cells[3].startswith("3.50 [")
-    assert cells[4] == "33 %" and cells[5] == "67 %"
+    assert cells[2].startswith("8.00 [") and cells[3] == "n/a" and cells[4].startswith("3.50 [")
+    # Wilson score interval of 1 in 3 by its formula: (p + z^2/2n -/+ z sqrt(p(1-p)/n + z^2/4n^2)) / (1 + z^2/n).
+    z, n, p = 1.959963985, 3, 1 / 3
+    centre, half = (p + z**2 / (2 * n)) / (1 + z**2 / n), z * math.sqrt(p * (1 - p) / n + z**2 / (4 * n**2)) / (1 + z**2 / n)
+    assert cells[6] == f"33 % (1) [{100 * (centre - half):.1f}, {100 * (centre + half):.1f}]"
+    assert cells[5] == f"67 % (2) [{100 * (1 - centre - half):.1f}, {100 * (1 - centre + half):.1f}]"
     assert "successful episodes" in md
     csv_lines = csv_table([row]).splitlines()
     values = dict(zip(csv_lines[0].split(","), csv_lines[1].split(",")))

@@ -175,7 +175,7 @@ def test_psd_risk_hessian_hand_case_and_saddle_behind_a_car():
     config = MPCCConfig(N=3, max_agents=1, max_modes=1, ego_circles=(0.0,))
     planner = MPCCPlanner(config, straight_road())
     a2, b2 = config.risk.a ** 2, config.risk.b ** 2
-    stage = [1.0, 0.0, 0.0, 0.0, 1.0]
+    stage = [1.0, 0.0, 0.0, 0.0, 1.0, config.risk.a]
     for x, y in ((-3.0, 0.7), (-3.0, 0.0)):
         terms, psd = (np.array(v) for v in planner._stage_cost()([x, y, 0.3, 0.0, 5.0, 0.0], stage))
         value = math.exp(-(x**2 / a2 + y**2 / b2))

@@ -21,7 +21,7 @@ CFG = RiskFieldConfig(a=4.0, b=1.6, gamma=0.9)
 
 def one_mode_params(x: float, y: float, yaw: float, p: float, stages: int = 3, slots: int = 2) -> RiskParameters:
     """One mode in slot 0 at a fixed pose for every stage; the other slots empty."""
-    params = RiskParameters.empty(stages, slots, CFG.gamma)
+    params = RiskParameters.empty(stages, slots, CFG)
     params.poses[:, 0] = [x, y, yaw]
     params.probabilities[:, 0] = p
     params.slot_agents[0] = "car"
@@ -56,6 +56,7 @@ def test_numpy_and_casadi_agree_on_many_modes_and_points():
         probabilities=rng.dirichlet(np.ones(slots), size=stages),
         discount=CFG.gamma ** np.arange(stages),
         slot_agents=["a"] * slots,
+        lengths=rng.uniform(2.0, 9.0, (stages, slots)),  # speed-dependent lengths differ per slot and stage
     )
     points = rng.uniform(-12, 12, (7, 2))
     ref = evaluate_field(params, points, CFG)
@@ -67,7 +68,7 @@ def test_numpy_and_casadi_agree_on_many_modes_and_points():
 
 
 def test_empty_slots_give_zero():
-    params = RiskParameters.empty(5, 4, CFG.gamma)
+    params = RiskParameters.empty(5, 4, CFG)
     points = np.array([[0.0, 0.0], [1.0, 2.0]])  # at the zero pose of the empty slots
     assert np.all(evaluate_field(params, points, CFG) == 0.0)
     assert np.all(casadi_values(params, points) == 0.0)
@@ -112,8 +113,22 @@ def test_risk_parameters_slots_positions_and_single_discount():
     value = evaluate_field(params, np.array([[25.0, 0.0]]), CFG)[2, 0]
     assert value == pytest.approx(0.81 * (0.6 + 0.4 * math.exp(-1 / 2.56)), rel=1e-12)
     vectors = params.stage_vectors()
-    assert vectors.shape == (3, 1 + 4 * 6) and vectors[2, 0] == pytest.approx(0.81)
-    assert vectors[1, 1:5] == pytest.approx([21.25, 0.0, 0.0, 0.6])
+    assert vectors.shape == (3, 1 + 5 * 6) and vectors[2, 0] == pytest.approx(0.81)
+    assert vectors[1, 1:6] == pytest.approx([21.25, 0.0, 0.0, 0.6, CFG.a])
+
+
+def test_field_length_grows_with_predicted_speed():
+    # time_gap_s 0.5: a car at 5 m/s gets a = a0 + 2.5 m at every stage, a standing one a0; the value one field
+    # length ahead of the car's centre is exp(-1) either way (the Gaussian's own definition).
+    config = RiskFieldConfig(a=3.0, b=1.6, gamma=1.0, time_gap_s=0.5)
+    times = np.array([0.0, 0.5, 1.0])
+    preds = {"fast": prediction("fast", 0.0, 0.0, [1.0], vx=5.0), "standing": prediction("standing", 0.0, 20.0, [1.0], vx=0.0)}
+    params = risk_parameters(preds, times, np.zeros(2), config, max_agents=2, max_modes=1)
+    fast, standing = params.slot_agents.index("fast"), params.slot_agents.index("standing")
+    assert params.lengths[:, fast] == pytest.approx([5.5, 5.5, 5.5])
+    assert params.lengths[:, standing] == pytest.approx([3.0, 3.0, 3.0])
+    ahead = params.poses[1, fast, :2] + [5.5, 0.0]
+    assert evaluate_field(params, ahead[None], config)[1, 0] == pytest.approx(math.exp(-1.0), rel=1e-6)
 
 
 def test_mode_pruning_coverage_max_modes_and_renormalisation():

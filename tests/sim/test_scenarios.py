@@ -16,12 +16,21 @@ from riskplan.sim.scenario import SCENARIO_ROOT, list_scenarios, load_scenario
 
 
 def test_built_in_scenarios_are_listed_and_load():
-    assert list_scenarios() == ["left_turn", "merge"]
+    assert list_scenarios() == ["left_turn", "left_turn_dense", "merge", "merge_dense"]
     for name in list_scenarios():
         spec = load_scenario(name)
         assert spec.name == name and spec.net_path.is_file()
         assert spec.behaviour.p_ignore_leader == 0.5 and spec.behaviour.p_ignore_right_of_way == 1.0
         assert spec.dt == 0.05 and spec.traffic
+
+
+def test_dense_variants_double_the_traffic_of_their_scenario():
+    for name in ("left_turn", "merge"):
+        base, dense = load_scenario(name), load_scenario(f"{name}_dense")
+        assert dense.net_path.resolve() == base.net_path.resolve() and dense.ego == base.ego
+        assert sum(g.count for g in dense.traffic) >= 2 * sum(g.count for g in base.traffic)
+    fastest = max(g.speed[1] for g in load_scenario("left_turn_dense").traffic if g.name.startswith("oncoming"))
+    assert fastest == 14.0
 
 
 def test_merge_ego_starts_parked_11_m_before_the_junction():
@@ -58,7 +67,7 @@ def test_every_traffic_route_is_connected_in_the_net():
 
 
 def test_unknown_scenario_names_the_available_ones():
-    with pytest.raises(UserError, match=r"^unknown scenario 'x'; available: left_turn, merge$"):
+    with pytest.raises(UserError, match=r"^unknown scenario 'x'; available: left_turn, left_turn_dense, merge, merge_dense$"):
         load_scenario("x")
 
 

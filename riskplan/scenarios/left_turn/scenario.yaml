@@ -1,5 +1,5 @@
 # Unprotected left turn at a 4-way junction without traffic lights (paper §4: the ego yields to a fast vehicle,
-# then enters so that a second one gives way). East-west is the priority road; traffic ignores right of way.
+# then enters so that a second one gives way). North-south is the priority road; traffic ignores right of way.
 description: ego from the south turns left (west) across three vehicles arriving together
 net: left_turn.net.xml
 ego:

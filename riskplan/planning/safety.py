@@ -1,0 +1,246 @@
+"""Safety layer over any planner: the chosen plan is checked against every kept predicted mode with the oriented-box
+test at each horizon step; a plan that meets a predicted vehicle is replaced by a reference-following fallback.
+
+The soft risk cost of the MPCC cannot tell "yield now, go later" from "never go" (issue 9); this layer adds the hard
+part. Per step:
+
+1. ``BoxSet`` of the predictions: each agent's modes with probability >= ``probability_floor`` (and its likeliest),
+   at the planner's stage times, each box stretched forward by ``speed * time_gap_s`` (a time gap, not a fixed length).
+2. The planner's plan is swept as ego boxes (grown by ``ego_margin_*``); no overlap at any stage -> it is kept.
+3. Otherwise, along the reference (pure pursuit, ``riskplan.planning.tracking``): a plan that stops
+   ``stop_margin_m`` before the first conflict point (the first reference position a kept box covers), at the
+   junction entry instead when the conflict lies inside a junction and the ego can still stop before it with
+   ``comfortable_decel``; if that stop is feasible and conflict-free it is taken (yield). Else the conflict-free
+   constant-acceleration profile with the most progress (committed: clear the conflict), else the candidate whose
+   first conflict comes latest.
+After a yield the planner's own plan must pass with ``entry_time_gap_s`` (gap acceptance) before it drives again.
+
+Frames: world metres, yaw rad CCW from +x; ego states ``[x, y, yaw, delta, v, theta]`` of the rear axle.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+
+import numpy as np
+from pydantic import Field
+
+from riskplan.config import StrictModel
+from riskplan.maps.reference_path import ReferencePath
+from riskplan.planning.base import EgoGeometry, Plan, PlanningContext
+from riskplan.planning.tracking import constant_accelerations, follow_reference, stopping_accelerations
+from riskplan.prediction.base import AgentPrediction
+
+ALIGNED_YAW = np.pi / 4  # a vehicle behind the ego heading within this of the ego's heading is a follower
+
+
+class SafetyConfig(StrictModel):
+    """The plan check and its fallback (see the module docstring)."""
+
+    enabled: bool = Field(True, description="check every plan against the predictions and replace unsafe ones")
+    probability_floor: float = Field(0.05, ge=0.0, le=1.0, description="modes at least this likely are checked "
+                                     "(each agent's likeliest mode always)")
+    horizon_s: float = Field(4.0, gt=0.0, description="how far ahead plans are checked [s]")
+    time_gap_s: float = Field(0.5, ge=0.0, description="predicted boxes stretched forward by speed * this [s]")
+    entry_time_gap_s: float = Field(1.0, ge=0.0, description="time gap a plan needs to drive on after a yield [s]")
+    ego_margin_front_m: float = Field(1.0, ge=0.0, description="ego box grown ahead of its front bumper [m]")
+    ego_margin_side_m: float = Field(0.3, ge=0.0, description="ego box grown on each side [m]")
+    stop_margin_m: float = Field(2.0, ge=0.0, description="the yield plan stops this far before the conflict [m]")
+    comfortable_decel: float = Field(4.0, gt=0.0, description="stop at the junction entry when this suffices [m/s^2]")
+    accelerations: tuple[float, ...] = Field((2.0, 1.0, 0.0, -1.0, -2.0, -3.0, -4.5, -6.0), min_length=1,
+                                             description="constant-acceleration fallbacks [m/s^2]")
+    conflict_step_m: float = Field(1.0, gt=0.0, description="reference spacing of the conflict-point search [m]")
+
+
+@dataclass
+class BoxSet:
+    """Oriented boxes over time: ``centres [M, S, 2]``, ``yaw [M, S]``, half sizes ``[M, S]``; ``agents [M]``."""
+
+    centres: np.ndarray
+    yaw: np.ndarray
+    half_length: np.ndarray
+    half_width: np.ndarray
+    agents: list[str]
+
+    @property
+    def size(self) -> int:
+        return len(self.agents)
+
+
+def predicted_boxes(predictions: dict[str, AgentPrediction], sizes: dict[str, tuple[float, float]],
+                    times: np.ndarray, probability_floor: float, time_gap_s: float) -> BoxSet:
+    """Boxes of every kept mode at ``times [S]`` (seconds from now), stretched forward by speed * ``time_gap_s``;
+    ``sizes`` maps agent id -> (length, width) (4.5 x 1.8 m when unknown)."""
+    centres, yaws, half_l, half_w, agents = [], [], [], [], []
+    for agent_id, pred in predictions.items():
+        keep = (pred.probabilities >= probability_floor) | (np.arange(pred.num_modes) == np.argmax(pred.probabilities))
+        poses = pred.at_times(times)[keep]  # [K, S, 3]
+        speed = np.linalg.norm(np.gradient(poses[..., :2], times, axis=1), axis=-1) if len(times) > 1 else \
+            np.zeros(poses.shape[:2])
+        stretch = speed * time_gap_s
+        heading = np.stack([np.cos(poses[..., 2]), np.sin(poses[..., 2])], axis=-1)
+        length, width = sizes.get(agent_id, (4.5, 1.8))
+        centres.append(poses[..., :2] + heading * stretch[..., None] / 2)
+        yaws.append(poses[..., 2])
+        half_l.append(length / 2 + stretch / 2)
+        half_w.append(np.full_like(stretch, width / 2))
+        agents += [agent_id] * int(keep.sum())
+    if not agents:
+        empty = np.zeros((0, len(times)))
+        return BoxSet(np.zeros((0, len(times), 2)), empty, empty, empty, [])
+    return BoxSet(np.concatenate(centres), np.concatenate(yaws), np.concatenate(half_l), np.concatenate(half_w), agents)
+
+
+def ego_boxes(states: np.ndarray, ego: EgoGeometry, margin_front: float, margin_side: float) -> BoxSet:
+    """The ego's boxes ``[C, S]`` along plans ``states [C, S, >=3]`` (rear axle poses), grown by the margins."""
+    yaw = states[..., 2]
+    shift = ego.length / 2 - ego.rear_overhang + margin_front / 2
+    centres = states[..., :2] + shift * np.stack([np.cos(yaw), np.sin(yaw)], axis=-1)
+    return BoxSet(centres, yaw, np.full(yaw.shape, ego.length / 2 + margin_front / 2),
+                  np.full(yaw.shape, ego.width / 2 + margin_side), ["ego"] * len(states))
+
+
+def boxes_overlap(a: BoxSet, b: BoxSet) -> np.ndarray:
+    """Separating-axis test of every box of ``a`` ``[C, S]`` against every box of ``b`` ``[M, S]`` at the same
+    stage: ``[C, M, S]`` True where they overlap or touch."""
+    ca_, sa = np.cos(a.yaw)[:, None], np.sin(a.yaw)[:, None]  # [C, 1, S]
+    cb, sb = np.cos(b.yaw)[None], np.sin(b.yaw)[None]  # [1, M, S]
+    d = b.centres[None] - a.centres[:, None]  # [C, M, S, 2]
+    hla, hwa = a.half_length[:, None], a.half_width[:, None]
+    hlb, hwb = b.half_length[None], b.half_width[None]
+    apart = np.zeros(d.shape[:3], dtype=bool)
+    for ux, uy in ((ca_, sa), (-sa, ca_), (cb, sb), (-sb, cb)):  # the four box axes
+        reach_a = hla * np.abs(ca_ * ux + sa * uy) + hwa * np.abs(-sa * ux + ca_ * uy)
+        reach_b = hlb * np.abs(cb * ux + sb * uy) + hwb * np.abs(-sb * ux + cb * uy)
+        apart |= np.abs(d[..., 0] * ux + d[..., 1] * uy) > reach_a + reach_b
+    return ~apart
+
+
+def _followers(ego: BoxSet, others: BoxSet) -> np.ndarray:
+    """``[C, M, S]``: the other box is behind the ego's centre and heads the ego's way (a follower: braking does not
+    avoid it, and hitting it from behind is not the ego's doing)."""
+    d = others.centres[None] - ego.centres[:, None]
+    ahead = d[..., 0] * np.cos(ego.yaw)[:, None] + d[..., 1] * np.sin(ego.yaw)[:, None]
+    aligned = np.abs((others.yaw[None] - ego.yaw[:, None] + np.pi) % (2 * np.pi) - np.pi) < ALIGNED_YAW
+    return (ahead < 0) & aligned
+
+
+def conflicts(states: np.ndarray, others: BoxSet, ego: EgoGeometry, margin_front: float = 0.0,
+              margin_side: float = 0.0) -> np.ndarray:
+    """``[C, M, S]`` overlaps of plans ``states [C, S, >=3]`` with ``others``, followers excluded."""
+    boxes = ego_boxes(states, ego, margin_front, margin_side)
+    return boxes_overlap(boxes, others) & ~_followers(boxes, others)
+
+
+def first_conflict_step(hits: np.ndarray) -> np.ndarray:
+    """Per plan ``[C]``: the first stage with a conflict, ``S`` when there is none (from ``[C, M, S]``)."""
+    any_hit = hits.any(axis=1)
+    return np.where(any_hit.any(axis=1), np.argmax(any_hit, axis=1), hits.shape[2])
+
+
+def conflict_point(reference: ReferencePath, theta0: float, theta_max: float, others: BoxSet, ego: EgoGeometry,
+                   config: SafetyConfig) -> float | None:
+    """Rear-axle arc length of the first reference pose (after ``theta0``, up to ``theta_max``) whose ego box any
+    kept predicted box covers at any checked time (followers excluded); None when none does."""
+    thetas = np.arange(theta0 + config.conflict_step_m, theta_max + 1e-9, config.conflict_step_m)
+    if len(thetas) == 0 or others.size == 0:
+        return None
+    poses = reference.evaluate(thetas)  # [P, 3]
+    S = others.yaw.shape[1]
+    stride = max(1, S // 20)  # every ~0.2 s of the horizon is enough to find where boxes pass
+    flat = BoxSet(others.centres[:, ::stride].reshape(1, -1, 2), others.yaw[:, ::stride].reshape(1, -1),
+                  others.half_length[:, ::stride].reshape(1, -1), others.half_width[:, ::stride].reshape(1, -1), ["all"])
+    states = np.repeat(poses[:, None, :], flat.yaw.shape[1], axis=1)  # [P, S', 3]: one pose against every box
+    hits = conflicts(states, flat, ego, config.ego_margin_front_m, config.ego_margin_side_m)[:, 0]  # [P, S']
+    rows = np.flatnonzero(hits.any(axis=1))
+    return float(thetas[rows[0]]) if len(rows) else None
+
+
+class SafetyFilter:
+    """Wraps a ``Planner``: its plans pass when conflict-free, else a fallback along the reference replaces them
+    (status ``"yield"``, ``"commit"`` or ``"unsafe"``; the planner's own status is kept in ``meta``)."""
+
+    def __init__(self, planner, config: SafetyConfig, context: PlanningContext, N: int):
+        self.planner, self.config, self.context, self.N = planner, config, context, N
+        self.steps = min(N, int(round(config.horizon_s / context.Ts))) + 1
+        self.times = context.Ts * np.arange(self.steps)
+        self.reset()
+
+    def reset(self) -> None:
+        self.planner.reset()
+        self._yielding = False
+
+    def adopt(self, plan: Plan) -> None:
+        self.planner.adopt(plan)
+
+    def plan(self, ego_state: np.ndarray, predictions: dict[str, AgentPrediction], speed_limit: float,
+             sizes: dict[str, tuple[float, float]] | None = None) -> Plan:
+        """The planner's plan if it stays clear of every kept mode, else the fallback; ``sizes``: agent id ->
+        (length, width) of the predicted vehicles."""
+        plan = self.planner.plan(ego_state, predictions, speed_limit)
+        if not self.config.enabled:
+            return plan
+        cfg = self.config
+        gap = cfg.entry_time_gap_s if self._yielding else cfg.time_gap_s
+        soft = predicted_boxes(predictions, sizes or {}, self.times, cfg.probability_floor, gap)
+        first = self._first_conflicts(plan.states[None], soft)[0]
+        if first >= self.steps:
+            self._yielding = False
+            plan.meta["safety"] = "pass"
+            return plan
+        hard = predicted_boxes(predictions, sizes or {}, self.times, cfg.probability_floor, 0.0)
+        chosen = self._fallback(plan, soft, hard, float(plan.states[first, 5]), float(speed_limit))
+        self._yielding = True
+        self.planner.adopt(chosen)
+        return chosen
+
+    def _first_conflicts(self, states: np.ndarray, others: BoxSet, margins: bool = True) -> np.ndarray:
+        """First conflicting stage ``[C]`` of plans ``states [C, >=S, 6]`` within the checked horizon."""
+        cfg = self.config
+        front, side = (cfg.ego_margin_front_m, cfg.ego_margin_side_m) if margins else (0.0, 0.0)
+        return first_conflict_step(conflicts(states[:, : self.steps], others, self.context.ego, front, side))
+
+    def _stop_point(self, theta0: float, v0: float, conflict: float) -> float:
+        """Where the yield plan stops the rear axle: ``stop_margin_m`` before the conflict, or before the junction
+        that holds the conflict when the ego has not entered it and can stop before it comfortably."""
+        cfg, ego = self.config, self.context.ego
+        stop_at = conflict - cfg.stop_margin_m
+        for entry, exit_ in self.context.junctions:
+            inside = entry <= conflict + ego.front_offset <= exit_ + ego.length
+            before = entry - ego.front_offset - 0.5  # front bumper half a metre before the junction
+            if inside and theta0 <= before and v0**2 <= 2 * cfg.comfortable_decel * (before - theta0):
+                stop_at = min(stop_at, before)
+        return stop_at
+
+    def _fallback(self, plan: Plan, soft: BoxSet, hard: BoxSet, theta_conflict: float, speed_limit: float) -> Plan:
+        """Candidates along the reference, first match wins: the yield (stop) plan when feasible and clear of the
+        stretched boxes; the clear constant-acceleration profile with the most progress; the same two against the
+        bare boxes (no time gap, no margins); else the latest first contact with a bare box, then most progress."""
+        cfg, ctx = self.config, self.context
+        x0 = plan.states[0]
+        theta0, v0 = float(x0[5]), float(x0[4])
+        point = conflict_point(ctx.reference, theta0, theta_conflict, soft, ctx.ego, cfg)
+        stop_at = self._stop_point(theta0, v0, point if point is not None else theta_conflict)
+        lim = ctx.limits
+        stop_profile, feasible = stopping_accelerations(v0, stop_at - theta0, self.N, ctx.Ts, lim.a_min)
+        profiles = np.vstack([stop_profile[None], constant_accelerations(cfg.accelerations, self.N)])
+        states, controls = follow_reference(x0, profiles, ctx.reference, ctx.Ts, ctx.wheelbase, speed_limit,
+                                            lim.delta_max, lim.delta_dot_max, lim.a_min)
+        progress = states[:, self.steps - 1, 5]
+        choice = None
+        for boxes, margins, status in ((soft, True, "yield"), (hard, False, "commit")):
+            clear = self._first_conflicts(states, boxes, margins) >= self.steps
+            if feasible and clear[0]:
+                choice = (0, status)
+            elif clear[1:].any():
+                options = np.flatnonzero(clear[1:]) + 1
+                choice = (int(options[np.argmax(progress[options])]), "commit")
+            if choice is not None:
+                break
+        if choice is None:
+            firsts = self._first_conflicts(states, hard, margins=False)
+            latest = np.flatnonzero(firsts == firsts.max())
+            choice = (int(latest[np.argmax(progress[latest])]), "unsafe")
+        index, status = choice
+        return replace(plan, states=states[index], controls=controls[index], status=status, cost=float("nan"),
+                       meta={**plan.meta, "safety": status, "planner_status": plan.status, "stop_at": stop_at})
