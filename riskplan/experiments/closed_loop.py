@@ -92,7 +92,7 @@ class ClosedLoop:
         key = context.key()
         if self._planner is None or key != self._planner_key:
             planner = make_planner(self.config.planner, context)
-            self._planner = SafetyFilter(planner, self.config.safety, context, self.config.planner.N)
+            self._planner = SafetyFilter(planner, self.config.safety, context)
             self._planner_key = key
         self._planner.reset()
         return self._planner

@@ -6,12 +6,13 @@ the file.
 
 from __future__ import annotations
 
-from typing import Any, Literal
+from typing import Annotated, Any, Literal
 
-from pydantic import Field, field_validator
+from pydantic import Field, field_validator, model_validator
 
 from riskplan.config import StrictModel
 from riskplan.planning.mpcc import MPCCConfig
+from riskplan.planning.pdm_closed import PDMClosedConfig
 from riskplan.planning.safety import SafetyConfig
 from riskplan.risk.field import RiskFieldConfig
 
@@ -76,14 +77,31 @@ class SimulationConfig(StrictModel):
     episodes: int = Field(20, ge=1)
     seed: int = Field(0, ge=0)
     predictor: PredictorConfig = PredictorConfig()
-    planner: ClosedLoopPlanner = ClosedLoopPlanner()
-    safety: SafetyConfig = SafetyConfig()
+    planner: Annotated[ClosedLoopPlanner | PDMClosedConfig, Field(discriminator="name")] = ClosedLoopPlanner()
+    safety: SafetyConfig = Field(SafetyConfig(), description="on by default for mpcc, off for the baselines "
+                                 "(they stay as their sources define them) unless safety.enabled is given")
     method: str | None = Field(None, description="label of the results' method column (default: from predictor, "
                                "planner and safety layer)")
     history_s: float = Field(2.0, gt=0.0, description="seconds of agent history handed to the predictor")
     time_limit_s: float | None = Field(None, gt=0.0, description="replaces the scenario's own time limit")
     scenario_overrides: dict[str, Any] = Field({}, description="keys merged over the scenario yaml (ScenarioSpec)")
     render: RenderConfig = RenderConfig()
+
+    @model_validator(mode="before")
+    @classmethod
+    def _planner_defaults(cls, data: Any) -> Any:
+        """``planner.name`` defaults to mpcc; the safety layer defaults to off for the other planners."""
+        if not isinstance(data, dict):
+            return data
+        planner = data.get("planner")
+        planner = {"name": "mpcc"} if planner is None else planner
+        if isinstance(planner, dict):
+            planner = {"name": "mpcc", **planner}
+            safety = data.get("safety") or {}
+            if planner["name"] != "mpcc" and isinstance(safety, dict) and "enabled" not in safety:
+                data = {**data, "safety": {**safety, "enabled": False}}
+            data = {**data, "planner": planner}
+        return data
 
     @field_validator("scenario")
     @classmethod

@@ -36,6 +36,15 @@ class Plan:
     risk_params: RiskParameters | None = None
     solver_status: str = ""
     meta: dict = field(default_factory=dict)
+    dt: float | None = None  # seconds between states; None: the context's Ts
+
+    def states_at(self, times: np.ndarray, Ts: float) -> np.ndarray:
+        """States ``[len(times), 6]`` at ``times`` from now (linear between stored states, the last one held)."""
+        dt = self.dt or Ts
+        stored = dt * np.arange(len(self.states))
+        if len(stored) >= len(times) and abs(dt - Ts) < 1e-12:
+            return self.states[: len(times)]
+        return np.stack([np.interp(times, stored, self.states[:, j]) for j in range(self.states.shape[1])], axis=1)
 
 
 @dataclass(frozen=True)
@@ -98,6 +107,9 @@ class Planner(Protocol):
 
     def reset(self) -> None: ...
 
-    def plan(self, ego_state: np.ndarray, predictions: dict[str, AgentPrediction], speed_limit: float) -> Plan: ...
+    def plan(self, ego_state: np.ndarray, predictions: dict[str, AgentPrediction], speed_limit: float,
+             sizes: dict[str, tuple[float, float]] | None = None) -> Plan:
+        """Plan from ``ego_state [x, y, yaw, delta, v]`` (rear axle) given the predictions, the road's speed limit
+        [m/s] and the predicted vehicles' ``(length, width)`` by id."""
 
     def adopt(self, plan: Plan) -> None: ...

@@ -262,9 +262,11 @@ class MPCCPlanner:
         fallback from it; the solver keeps its own warm start."""
         self._last_plan = plan
 
-    def plan(self, ego_state: np.ndarray, predictions: dict[str, AgentPrediction], speed_limit: float) -> Plan:
+    def plan(self, ego_state: np.ndarray, predictions: dict[str, AgentPrediction], speed_limit: float,
+             sizes: dict[str, tuple[float, float]] | None = None) -> Plan:
         """Plan from ``ego_state [x, y, yaw, delta, v]`` given ``predictions`` (agent id -> prediction) and the
-        road's ``speed_limit`` [m/s]; falls back to the shifted previous plan, then to full braking."""
+        road's ``speed_limit`` [m/s]; falls back to the shifted previous plan, then to full braking. The risk field
+        has no use for the vehicles' ``sizes``."""
         cfg = self.config
         x0 = self._initial_state(np.asarray(ego_state, dtype=float))
         params = risk_parameters(predictions, self.times, x0[:2], cfg.risk, cfg.max_agents, cfg.max_modes,

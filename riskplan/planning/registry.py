@@ -15,7 +15,13 @@ def _make_mpcc(config, context: PlanningContext) -> Planner:
     return MPCCPlanner(config.model_copy(update={"wheelbase": context.wheelbase, "Ts": context.Ts}), context.reference)
 
 
-PLANNERS: dict[str, Callable[..., Planner]] = {"mpcc": _make_mpcc}
+def _make_pdm_closed(config, context: PlanningContext) -> Planner:
+    from riskplan.planning.pdm_closed import PDMClosedPlanner
+
+    return PDMClosedPlanner(config, context)
+
+
+PLANNERS: dict[str, Callable[..., Planner]] = {"mpcc": _make_mpcc, "pdm_closed": _make_pdm_closed}
 
 
 def make_planner(config, context: PlanningContext) -> Planner:

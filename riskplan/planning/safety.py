@@ -7,12 +7,13 @@ part. Per step:
 1. ``BoxSet`` of the predictions: each agent's modes with probability >= ``probability_floor`` (and its likeliest),
    at the planner's stage times, each box stretched forward by ``speed * time_gap_s`` (a time gap, not a fixed length).
 2. The planner's plan is swept as ego boxes (grown by ``ego_margin_*``); no overlap at any stage -> it is kept.
-3. Otherwise, along the reference (pure pursuit, ``riskplan.planning.tracking``): a plan that stops
+3. Otherwise candidates along the reference (pure pursuit, ``riskplan.planning.tracking``): a plan that stops
    ``stop_margin_m`` before the first conflict point (the first reference position a kept box covers), at the
    junction entry instead when the conflict lies inside a junction and the ego can still stop before it with
-   ``comfortable_decel``; if that stop is feasible and conflict-free it is taken (yield). Else the conflict-free
-   constant-acceleration profile with the most progress (committed: clear the conflict), else the candidate whose
-   first conflict comes latest.
+   ``comfortable_decel``, and constant accelerations. Of those clear of every box and still able to stop before
+   the stop point at the horizon's end (or past the conflict), the one with the most progress is taken ("yield":
+   slow down or stop before the conflict); else the clear one with the most progress ("commit": clear it); the
+   same against the bare boxes; else the candidate whose first contact comes latest ("unsafe").
 After a yield the planner's own plan must pass with ``entry_time_gap_s`` (gap acceptance) before it drives again.
 
 Frames: world metres, yaw rad CCW from +x; ego states ``[x, y, yaw, delta, v, theta]`` of the rear axle.
@@ -160,9 +161,10 @@ class SafetyFilter:
     """Wraps a ``Planner``: its plans pass when conflict-free, else a fallback along the reference replaces them
     (status ``"yield"``, ``"commit"`` or ``"unsafe"``; the planner's own status is kept in ``meta``)."""
 
-    def __init__(self, planner, config: SafetyConfig, context: PlanningContext, N: int):
-        self.planner, self.config, self.context, self.N = planner, config, context, N
-        self.steps = min(N, int(round(config.horizon_s / context.Ts))) + 1
+    def __init__(self, planner, config: SafetyConfig, context: PlanningContext):
+        self.planner, self.config, self.context = planner, config, context
+        self.N = int(round(config.horizon_s / context.Ts))  # fallback rollouts: the checked horizon
+        self.steps = self.N + 1
         self.times = context.Ts * np.arange(self.steps)
         self.reset()
 
@@ -177,19 +179,20 @@ class SafetyFilter:
              sizes: dict[str, tuple[float, float]] | None = None) -> Plan:
         """The planner's plan if it stays clear of every kept mode, else the fallback; ``sizes``: agent id ->
         (length, width) of the predicted vehicles."""
-        plan = self.planner.plan(ego_state, predictions, speed_limit)
+        plan = self.planner.plan(ego_state, predictions, speed_limit, sizes)
         if not self.config.enabled:
             return plan
         cfg = self.config
         gap = cfg.entry_time_gap_s if self._yielding else cfg.time_gap_s
         soft = predicted_boxes(predictions, sizes or {}, self.times, cfg.probability_floor, gap)
-        first = self._first_conflicts(plan.states[None], soft)[0]
+        first = self._first_conflicts(plan.states_at(self.times, self.context.Ts)[None], soft)[0]
         if first >= self.steps:
             self._yielding = False
             plan.meta["safety"] = "pass"
             return plan
         hard = predicted_boxes(predictions, sizes or {}, self.times, cfg.probability_floor, 0.0)
-        chosen = self._fallback(plan, soft, hard, float(plan.states[first, 5]), float(speed_limit))
+        theta_conflict = float(plan.states_at(self.times, self.context.Ts)[min(first, self.steps - 1), 5])
+        chosen = self._fallback(plan, soft, hard, theta_conflict, float(speed_limit))
         self._yielding = True
         self.planner.adopt(chosen)
         return chosen
@@ -213,9 +216,11 @@ class SafetyFilter:
         return stop_at
 
     def _fallback(self, plan: Plan, soft: BoxSet, hard: BoxSet, theta_conflict: float, speed_limit: float) -> Plan:
-        """Candidates along the reference, first match wins: the yield (stop) plan when feasible and clear of the
-        stretched boxes; the clear constant-acceleration profile with the most progress; the same two against the
-        bare boxes (no time gap, no margins); else the latest first contact with a bare box, then most progress."""
+        """Candidates along the reference: the stop plan and constant accelerations. Against the stretched boxes,
+        then the bare ones (no time gap, no margins): the clear and admissible candidate (stopped or still able to
+        stop before the stop point at the horizon's end, or past the conflict) with the most progress ("yield" when
+        it stays before the conflict, "commit" when past); else the clear one with the most progress ("commit");
+        else the latest first contact with a bare box, then most progress ("unsafe")."""
         cfg, ctx = self.config, self.context
         x0 = plan.states[0]
         theta0, v0 = float(x0[5]), float(x0[4])
@@ -226,21 +231,28 @@ class SafetyFilter:
         profiles = np.vstack([stop_profile[None], constant_accelerations(cfg.accelerations, self.N)])
         states, controls = follow_reference(x0, profiles, ctx.reference, ctx.Ts, ctx.wheelbase, speed_limit,
                                             lim.delta_max, lim.delta_dot_max, lim.a_min)
-        progress = states[:, self.steps - 1, 5]
+        progress = states[:, -1, 5]
+        # A profile that has not reached the stop point by the horizon's end must still be able to stop before it.
+        v_end, room = states[:, -1, 4], stop_at - progress
+        admissible = (room < -ctx.ego.length) | (v_end**2 <= 2 * cfg.comfortable_decel * np.maximum(room, 0.0))
+        admissible[0] = feasible
         choice = None
         for boxes, margins, status in ((soft, True, "yield"), (hard, False, "commit")):
-            clear = self._first_conflicts(states, boxes, margins) >= self.steps
-            if feasible and clear[0]:
-                choice = (0, status)
-            elif clear[1:].any():
-                options = np.flatnonzero(clear[1:]) + 1
+            clear = (self._first_conflicts(states, boxes, margins) >= self.steps) & admissible
+            if clear.any():
+                options = np.flatnonzero(clear)
+                index = int(options[np.argmax(progress[options])])
+                choice = (index, status if index == 0 or room[index] > -ctx.ego.length else "commit")
+                break
+            clear_any = self._first_conflicts(states, boxes, margins) >= self.steps
+            if clear_any[1:].any():  # nothing admissible: clear the conflict with the most progress
+                options = np.flatnonzero(clear_any[1:]) + 1
                 choice = (int(options[np.argmax(progress[options])]), "commit")
-            if choice is not None:
                 break
         if choice is None:
             firsts = self._first_conflicts(states, hard, margins=False)
             latest = np.flatnonzero(firsts == firsts.max())
             choice = (int(latest[np.argmax(progress[latest])]), "unsafe")
         index, status = choice
-        return replace(plan, states=states[index], controls=controls[index], status=status, cost=float("nan"),
+        return replace(plan, states=states[index], controls=controls[index], status=status, cost=float("nan"), dt=None,
                        meta={**plan.meta, "safety": status, "planner_status": plan.status, "stop_at": stop_at})

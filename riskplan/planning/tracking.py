@@ -8,6 +8,8 @@ reference point nearest the rear axle), controls ``[delta_dot, a, v_theta]``.
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import numpy as np
 
 from riskplan.maps.reference_path import ReferencePath
@@ -31,9 +33,12 @@ def refine_theta(reference: ReferencePath, theta: np.ndarray, x: np.ndarray, y: 
     return np.clip(theta, reference.theta[0], reference.theta[-1])
 
 
+AccelerationPolicy = Callable[[int, np.ndarray], np.ndarray]  # (step k, states [C, 6]) -> desired accelerations [C]
+
+
 def follow_reference(
     x0: np.ndarray,
-    accelerations: np.ndarray,
+    accelerations: np.ndarray | AccelerationPolicy,
     reference: ReferencePath,
     Ts: float,
     wheelbase: float,
@@ -41,22 +46,31 @@ def follow_reference(
     delta_max: float,
     delta_dot_max: float,
     a_min: float,
+    offsets: np.ndarray | None = None,
+    steps: int | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Roll out ``C`` acceleration profiles ``accelerations [C, N]`` (m/s^2, desired) from ``x0 [6]`` along the
-    reference. Accelerations are clipped so the speed stays in ``[0, speed_limit]`` (an ego above the limit brakes
-    no harder than asked) and above ``a_min``; steering follows pure pursuit within the steering bounds.
-    Returns ``states [C, N+1, 6]`` and ``controls [C, N, 3]``."""
-    acc = np.atleast_2d(np.asarray(accelerations, dtype=float))
-    C, N = acc.shape
+    """Roll out ``C`` acceleration profiles ``accelerations [C, N]`` (m/s^2, desired), or a policy called each step
+    with the current states (then ``steps`` = N and ``offsets`` give C), from ``x0 [6]`` along the reference shifted
+    sideways by ``offsets [C]`` (m, left positive; default 0). Accelerations are clipped so the speed stays in
+    ``[0, speed_limit]`` (an ego above the limit brakes no harder than asked) and above ``a_min``; steering follows
+    pure pursuit within the steering bounds. Returns ``states [C, N+1, 6]`` and ``controls [C, N, 3]``."""
+    if callable(accelerations):
+        policy, C, N = accelerations, len(offsets), int(steps)
+    else:
+        table = np.atleast_2d(np.asarray(accelerations, dtype=float))
+        C, N = table.shape
+        policy = lambda k, _states: table[:, k]  # noqa: E731
+    offset = np.zeros(C) if offsets is None else np.asarray(offsets, dtype=float)
     x = np.tile(np.asarray(x0, dtype=float)[:6], (C, 1))
     states, controls = [x.copy()], []
     for k in range(N):
         v, delta = x[:, 4], x[:, 3]
-        a = np.maximum(acc[:, k], a_min)
+        a = np.maximum(policy(k, x), a_min)
         a = np.minimum(a, np.maximum((speed_limit - v) / Ts, np.minimum(a, 0.0)))  # no speeding up past the limit
         a = np.maximum(a, -v / Ts)  # no reversing
         lookahead = np.maximum(MIN_LOOKAHEAD_M, LOOKAHEAD_TIME_S * v)
-        px, py, _ = _reference_at(reference, x[:, 5] + lookahead)
+        px, py, phi = _reference_at(reference, x[:, 5] + lookahead)
+        px, py = px - offset * np.sin(phi), py + offset * np.cos(phi)
         dx, dy = px - x[:, 0], py - x[:, 1]
         alpha = np.arctan2(dy, dx) - x[:, 2]
         distance = np.maximum(np.hypot(dx, dy), 1e-3)

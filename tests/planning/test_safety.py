@@ -1,0 +1,164 @@
+"""Safety layer (issue 9): the separating-axis box test against shapely, the plan check, the stop-before-conflict
+fallback on a hand-made reference and prediction, and the closed MPCC + safety loop against a crossing vehicle with
+right of way (a bicycle plant; every step checked with shapely polygons, independently of the layer's own test)."""
+
+import numpy as np
+import pytest
+import shapely
+
+from riskplan.maps.reference_path import ReferencePath
+from riskplan.planning.base import EgoGeometry, Plan, PlanningContext
+from riskplan.planning.bicycle import rk4_step
+from riskplan.planning.mpcc import MPCCConfig, MPCCPlanner
+from riskplan.planning.safety import (
+    BoxSet,
+    SafetyConfig,
+    SafetyFilter,
+    boxes_overlap,
+    conflicts,
+    first_conflict_step,
+    predicted_boxes,
+)
+from riskplan.planning.tracking import follow_reference
+from riskplan.prediction.base import AgentPrediction
+from riskplan.sim.collision import VehicleBox
+
+EGO = EgoGeometry()
+TS = 0.05
+
+
+def road() -> ReferencePath:
+    return ReferencePath.from_polyline(np.array([[0.0, 0.0], [300.0, 0.0]]))
+
+
+def context(junctions=()) -> PlanningContext:
+    return PlanningContext(reference=road(), Ts=TS, wheelbase=2.7, ego=EGO, junctions=list(junctions))
+
+
+def crossing(x: float, y0: float, speed: float, dt: float = 0.1, steps: int = 60) -> AgentPrediction:
+    """One mode driving north (+y) along x = ``x`` from y0."""
+    t = dt * np.arange(1, steps + 1)
+    poses = np.stack([np.full_like(t, x), y0 + speed * t, np.full_like(t, np.pi / 2)], axis=1)
+    return AgentPrediction("car", poses[None], np.ones(1), dt)
+
+
+def test_separating_axis_test_agrees_with_shapely_on_random_boxes():
+    rng = np.random.default_rng(3)
+    n = 400
+    a = BoxSet(rng.uniform(-4, 4, (n, 1, 2)), rng.uniform(-np.pi, np.pi, (n, 1)), rng.uniform(0.5, 3, (n, 1)),
+               rng.uniform(0.3, 1.5, (n, 1)), ["a"] * n)
+    b = BoxSet(rng.uniform(-4, 4, (1, 1, 2)), rng.uniform(-np.pi, np.pi, (1, 1)), np.array([[2.0]]),
+               np.array([[1.0]]), ["b"])
+    ours = boxes_overlap(a, b)[:, 0, 0]
+
+    def polygon(c, yaw, hl, hw):
+        return VehicleBox("x", c[0], c[1], yaw, 0.0, 2 * hl, 2 * hw).polygon()
+
+    other = polygon(b.centres[0, 0], b.yaw[0, 0], 2.0, 1.0)
+    truth = np.array([polygon(a.centres[i, 0], a.yaw[i, 0], a.half_length[i, 0], a.half_width[i, 0]).intersects(other)
+                      for i in range(n)])
+    assert 0.2 < truth.mean() < 0.8  # both outcomes well represented
+    assert np.array_equal(ours, truth)
+
+
+def test_predicted_boxes_stretch_forward_by_speed_times_gap():
+    pred = crossing(10.0, -20.0, 10.0)
+    times = np.array([0.0, 0.5, 1.0])
+    boxes = predicted_boxes({"car": pred}, {"car": (4.0, 2.0)}, times, 0.05, time_gap_s=0.5)
+    # 10 m/s x 0.5 s = 5 m longer, centred 2.5 m ahead of the car's centre (heading +y).
+    assert boxes.half_length[0] == pytest.approx([4.5, 4.5, 4.5])
+    assert boxes.centres[0, :, 1] == pytest.approx(-20.0 + 10.0 * times + 2.5)
+
+
+def test_plan_check_rejects_a_plan_through_a_predicted_box_and_keeps_one_that_waits():
+    ctx = context()
+    x0 = np.array([0.0, 0.0, 0.0, 0.0, 8.0, 0.0])
+    go, _ = follow_reference(x0, np.zeros((1, 80)), ctx.reference, TS, 2.7, 10.0, 0.6, 1.0, -6.0)
+    stop, _ = follow_reference(x0, np.full((1, 80), -6.0), ctx.reference, TS, 2.7, 10.0, 0.6, 1.0, -6.0)
+    # The car crosses x = 20 m while the go-plan's ego is there (front at 3.6 + 8 t): t in about [1.8, 2.8] s.
+    others = predicted_boxes({"car": crossing(20.0, -22.0, 10.0)}, {}, TS * np.arange(81), 0.05, 0.0)
+    hits = conflicts(np.vstack([go, stop]), others, EGO)
+    first = first_conflict_step(hits)
+    assert first[0] < 81 and first[1] == 81
+    # Independent check of the go-plan's first conflict with shapely.
+    for k in (first[0] - 1, first[0]):
+        ego = VehicleBox("e", go[0, k, 0] + 1.35, go[0, k, 1], go[0, k, 2], 0.0, 4.5, 1.8).polygon()
+        car = VehicleBox("c", *others.centres[0, k], others.yaw[0, k], 0.0, 4.5, 1.8).polygon()
+        assert ego.intersects(car) == (k == first[0])
+
+
+class Straight:
+    """A planner that always drives on at its current speed (the kind of plan the safety layer must catch)."""
+
+    def __init__(self):
+        self.adopted = []
+
+    def reset(self):
+        self.adopted.clear()
+
+    def adopt(self, plan):
+        self.adopted.append(plan)
+
+    def plan(self, ego, predictions, speed_limit, sizes=None):
+        x0 = np.concatenate([ego[:5], [ego[0]]])
+        states, controls = follow_reference(x0, np.zeros((1, 80)), road(), TS, 2.7, speed_limit, 0.6, 1.0, -6.0)
+        return Plan(states[0], controls[0], "solved", 0.0, 0, 0.0)
+
+
+def test_yield_plan_stays_before_the_conflict_point_and_can_stop_there():
+    # Ego at 8 m/s with its rear axle at x = 0; a car stands across the road at x = 30 m, so the straight plan
+    # drives into it. The first reference pose whose (front-grown) ego box meets the car: front at 30 - 0.9 (car
+    # half width) - 1.0 (front margin), rear axle 3.6 m behind; the stop point is stop_margin_m before that.
+    ctx = context()
+    layer = SafetyFilter(Straight(), SafetyConfig(), ctx)
+    pred = {"car": crossing(30.0, 0.0, 0.0)}
+    plan = layer.plan(np.array([0.0, 0.0, 0.0, 0.0, 8.0]), pred, 10.0)
+    assert plan.status == "yield" and layer.planner.adopted == [plan]
+    stop_at = 30.0 - 0.9 - 1.0 - EGO.front_offset - SafetyConfig().stop_margin_m
+    assert plan.meta["stop_at"] == pytest.approx(stop_at, abs=1.0)  # 1 m: the conflict search's spacing
+    end_theta, end_speed = plan.states[-1, 5], plan.states[-1, 4]
+    assert end_theta <= plan.meta["stop_at"] + 1e-6
+    assert end_speed**2 <= 2 * SafetyConfig().comfortable_decel * (plan.meta["stop_at"] - end_theta) + 1e-6
+    # Independent: the ego's front never reaches the car's box (x = 29.1 m) along the plan.
+    assert (plan.states[:, 0] + EGO.front_offset).max() < 29.1
+
+
+def test_stop_goes_to_the_junction_entry_when_the_conflict_is_inside_it():
+    ctx = context(junctions=[(28.0, 40.0)])
+    layer = SafetyFilter(Straight(), SafetyConfig(), ctx)
+    plan = layer.plan(np.array([0.0, 0.0, 0.0, 0.0, 8.0]), {"car": crossing(34.0, 0.0, 0.0)}, 10.0)
+    assert plan.status == "yield"
+    # The car stands inside the junction (28-40 m): the stop point moves to the front bumper 0.5 m before entry.
+    assert plan.meta["stop_at"] == pytest.approx(28.0 - 0.5 - EGO.front_offset)
+    assert (plan.states[:, 0] + EGO.front_offset).max() <= 28.0 - 0.5 + 0.05
+
+
+def test_mpcc_with_safety_yields_to_a_crossing_car_then_reaches_the_goal():
+    """The closed loop: MPCC + safety layer with a bicycle plant; a car with right of way crosses the ego's road
+    at x = 40 m at 10 m/s, timed to arrive with the ego. Predictions: the car's true constant-velocity future."""
+    ctx = context()
+    planner = SafetyFilter(MPCCPlanner(MPCCConfig(q_c=10.0, q_r=300.0), ctx.reference), SafetyConfig(), ctx)
+    planner.reset()
+    ego = np.array([0.0, 0.0, 0.0, 0.0, 8.0])
+    car_y0, car_v = -40.0, 10.0  # reaches the ego's lane (y = 0) at t = 4 s; the ego at 8 m/s would be at x = 32+
+    gaps, statuses, front_at_crossing = [], [], None
+    for k in range(200):
+        t = k * TS
+        car = VehicleBox("car", 40.0, car_y0 + car_v * t, np.pi / 2, car_v, 4.5, 1.8)
+        pred = {"car": crossing(40.0, car.y, car_v)}
+        plan = planner.plan(ego, pred, 10.0, {"car": (4.5, 1.8)})
+        statuses.append(plan.status)
+        ego = rk4_step(ego, np.clip(plan.controls[0, :2], [-1.0, -6.0], [1.0, 3.0]), TS, 2.7)
+        ego[4] = max(ego[4], 0.0)
+        box = VehicleBox("ego", ego[0] + 1.35 * np.cos(ego[2]), ego[1] + 1.35 * np.sin(ego[2]), ego[2], 0.0, 4.5, 1.8)
+        gaps.append(shapely.distance(box.polygon(), car.polygon()))
+        if front_at_crossing is None and ego[0] + EGO.front_offset >= 40.0 - 0.9:
+            front_at_crossing = t + TS
+        if ego[0] > 60.0:
+            break
+    assert min(gaps) > 0.3  # never touched (independent polygon distance)
+    assert "yield" in statuses  # the layer had to act ...
+    # ... and the ego let the car go first: its front reached the car's path only after the car's rear had left
+    # the ego's lane (y = car_y0 + v t - 2.25 > 0.9).
+    assert front_at_crossing > (0.9 + 2.25 - car_y0) / car_v
+    assert ego[0] > 60.0  # then drove on past the crossing
