@@ -19,7 +19,7 @@ from riskplan.experiments.predictors import make_predictor
 from riskplan.experiments.records import EpisodeRecord, StepRecord
 from riskplan.planning.base import Planner, PlanningContext
 from riskplan.planning.registry import make_planner
-from riskplan.planning.safety import SafetyFilter
+from riskplan.planning.safety import BoxSet, SafetyFilter, boxes_overlap
 from riskplan.prediction.base import AgentPrediction, Predictor
 from riskplan.sim.collision import VehicleBox
 from riskplan.sim.scenario import ScenarioSpec, load_scenario
@@ -33,6 +33,25 @@ def aged(prediction: AgentPrediction, age: float) -> AgentPrediction:
     times = age + prediction.dt * np.arange(1, steps + 1)
     return AgentPrediction(prediction.agent_id, prediction.at_times(times), prediction.probabilities, prediction.dt,
                            prediction.meta)
+
+
+def time_to_collision(ego: VehicleBox, others: list[VehicleBox], horizon_s: float = 3.0, step_s: float = 0.1) -> float:
+    """nuPlan's TTC: the ego and every vehicle projected at constant velocity along their headings, every ``step_s``
+    up to ``horizon_s``; the first time their boxes overlap (inf when none does, or the ego stands)."""
+    if not others or ego.v < 0.05:
+        return math.inf
+    taus = step_s * np.arange(1, int(round(horizon_s / step_s)) + 1)
+
+    def swept(boxes: list[VehicleBox]) -> BoxSet:
+        b = np.array([[x.x, x.y, x.yaw, x.v, x.length / 2, x.width / 2] for x in boxes])
+        heading = np.stack([np.cos(b[:, 2]), np.sin(b[:, 2])], axis=1)
+        centres = b[:, None, :2] + (b[:, 3, None] * taus)[..., None] * heading[:, None]
+        shape = (len(b), len(taus))
+        return BoxSet(centres, np.broadcast_to(b[:, 2:3], shape), np.broadcast_to(b[:, 4:5], shape),
+                      np.broadcast_to(b[:, 5:6], shape), [x.id for x in boxes])
+
+    hits = boxes_overlap(swept([ego]), swept(others))[0].any(axis=0)
+    return float(taus[np.argmax(hits)]) if hits.any() else math.inf
 
 
 class PredictionSchedule:
@@ -103,7 +122,8 @@ class ClosedLoop:
         from riskplan.sim.sumo_sim import SumoSimulation
 
         config = self.config
-        with SumoSimulation(self.spec, seed) as sim:
+        sumo_drives_ego = getattr(config.planner, "sumo_drives_ego", False)
+        with SumoSimulation(self.spec, seed, sumo_drives_ego=sumo_drives_ego) as sim:
             planner = self._planner_for(sim)
             schedule = PredictionSchedule(self.predictor, config.predictor.period_s, sim.dt)
             steps: list[StepRecord] = []
@@ -119,7 +139,8 @@ class ClosedLoop:
                 steps.append(StepRecord(
                     t=t, ego_state=ego, ego_box=ego_box, control=control, status=plan.status,
                     solve_time_s=plan.solve_time_s, planner_time_s=planner_time, predict_time_s=predict_time,
-                    min_distance=nearest_gap(ego_box, boxes), plan_states=plan.states if keep_details else None,
+                    min_distance=nearest_gap(ego_box, boxes), ttc_s=time_to_collision(ego_box, boxes),
+                    theta=float(sim.progress()), plan_states=plan.states if keep_details else None,
                     risk_params=plan.risk_params if keep_details else None, vehicles=boxes if keep_details else None,
                     predictions=predictions if keep_details else None,
                 ))  # fmt: skip

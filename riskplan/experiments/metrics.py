@@ -5,6 +5,7 @@ safety-layer interventions, planner and prediction time) and per run (rates with
 from __future__ import annotations
 
 import math
+import os
 from collections import Counter
 
 import numpy as np
@@ -13,7 +14,8 @@ from scipy import stats
 
 from riskplan.config import StrictModel
 from riskplan.experiments.records import EpisodeRecord
-from riskplan.planning.base import SAFETY_STATUSES, SOLVER_FALLBACKS
+from riskplan.planning.base import SOLVER_FALLBACKS
+from riskplan.planning.pdm_closed import COMFORT
 from riskplan.sim.collision import Collision
 
 
@@ -67,6 +69,14 @@ class EpisodeMetrics(ResultModel):
     solve_times_s: list[float]  # per step, for percentiles pooled over a run
     planner_times_s: list[float]
     predict_times_s: list[float] = []  # per prediction made (steps reusing the last one have none)
+    progress: float | None = None  # share of the route to the goal driven (1 at the goal)
+    min_ttc_s: float | None = None  # smallest constant-velocity time to collision over the episode (None: never)
+    ttc_violation: bool = False  # some step had a TTC below 0.95 s (nuPlan's threshold)
+    comfortable: bool | None = None  # every nuPlan comfort bound held over the episode
+    comfort_violations: list[str] = []  # which bounds were exceeded
+    speeds_mps: list[float] = []  # the ego's speed at every step (speed-over-time figures)
+    worker_pid: int | None = None  # the process that ran the episode and its memory afterwards
+    worker_rss_mb: float | None = None
 
 
 def _round_times(values: list[float]) -> list[float]:
@@ -78,6 +88,40 @@ def median_p95(values: list[float]) -> tuple[float, float]:
     if len(values) == 0:
         return math.nan, math.nan
     return float(np.median(values)), float(np.percentile(values, 95))
+
+
+TTC_THRESHOLD_S = 0.95
+
+
+def comfort_violations(states: np.ndarray, dt: float) -> list[str]:
+    """nuPlan's comfort bounds (``ego_is_comfortable``) exceeded by an ego trajectory ``states [S, >=5]``
+    (rear axle x, y, yaw, delta, v): longitudinal acceleration, lateral acceleration, jerk, longitudinal jerk, yaw
+    rate and yaw acceleration, by finite differences."""
+    if len(states) < 4:
+        return []
+    v = states[:, 4]
+    yaw_rate = np.diff(np.unwrap(states[:, 2])) / dt
+    lon_acc = np.diff(v) / dt
+    lat_acc = v[1:] * yaw_rate
+    acc_norm = np.hypot(lon_acc, lat_acc)
+    checks = {
+        "lon_acc": ((lon_acc < COMFORT["lon_acc"][0] - 1e-6) | (lon_acc > COMFORT["lon_acc"][1] + 1e-6)).any(),
+        "lat_acc": (np.abs(lat_acc) > COMFORT["lat_acc"]).any(),
+        "jerk": (np.abs(np.diff(acc_norm) / dt) > COMFORT["jerk"]).any(),
+        "lon_jerk": (np.abs(np.diff(lon_acc) / dt) > COMFORT["lon_jerk"]).any(),
+        "yaw_rate": (np.abs(yaw_rate) > COMFORT["yaw_rate"]).any(),
+        "yaw_acc": (np.abs(np.diff(yaw_rate) / dt) > COMFORT["yaw_acc"]).any(),
+    }
+    return [name for name, bad in checks.items() if bad]
+
+
+def _worker_memory() -> tuple[int, float]:
+    """This process's id and resident memory [MB] (Linux /proc; 0 elsewhere)."""
+    try:
+        pages = int(open("/proc/self/statm").read().split()[1])
+        return os.getpid(), pages * os.sysconf("SC_PAGE_SIZE") / 2**20
+    except (OSError, ValueError):
+        return os.getpid(), 0.0
 
 
 def episode_metrics(record: EpisodeRecord, method: str) -> EpisodeMetrics:
@@ -95,6 +139,15 @@ def episode_metrics(record: EpisodeRecord, method: str) -> EpisodeMetrics:
                                      other_speed=c.other_speed, who_moved=who_moved(c), kind=c.kind,
                                      at_fault=c.at_fault)
     success = record.outcome == "success"
+    ttcs = [s.ttc_s for s in record.steps if math.isfinite(s.ttc_s)]
+    states = np.array([s.ego_state for s in record.steps] + [record.final_ego_state])
+    dt = record.steps[1].t - record.steps[0].t if len(record.steps) > 1 else 0.05
+    violations = comfort_violations(states, dt)
+    thetas = [s.theta for s in record.steps if math.isfinite(s.theta)]
+    progress = None
+    if record.goal_theta and thetas:
+        progress = 1.0 if success else float(np.clip(max(thetas) / record.goal_theta, 0.0, 1.0))
+    pid, rss = _worker_memory()
     return EpisodeMetrics(
         scenario=record.scenario,
         method=method,
@@ -116,6 +169,14 @@ def episode_metrics(record: EpisodeRecord, method: str) -> EpisodeMetrics:
         solve_times_s=_round_times([s.solve_time_s for s in record.steps]),
         planner_times_s=_round_times([s.planner_time_s for s in record.steps]),
         predict_times_s=_round_times([s.predict_time_s for s in record.steps if s.predict_time_s is not None]),
+        progress=progress,
+        min_ttc_s=min(ttcs) if ttcs else None,
+        ttc_violation=bool(ttcs) and min(ttcs) < TTC_THRESHOLD_S,
+        comfortable=not violations,
+        comfort_violations=violations,
+        speeds_mps=[round(float(s.ego_state[4]), 3) for s in record.steps],
+        worker_pid=pid,
+        worker_rss_mb=round(rss, 1),
     )
 
 
@@ -202,6 +263,11 @@ class RunSummary(ResultModel):
     planner_time_p95_s: float
     predict_time_median_s: float = math.nan  # per prediction made; nan for runs recorded without it
     predict_time_p95_s: float = math.nan
+    planner_time_p99_s: float = math.nan
+    progress: MeanCI | None = None  # over all episodes
+    ttc_violations: RateCI | None = None  # episodes with a TTC below 0.95 s
+    min_ttc_s: float | None = None
+    comfortable: RateCI | None = None  # episodes within every nuPlan comfort bound
 
 
 def summarize(episodes: list[EpisodeMetrics], free_flow_time_s: float | None = None) -> RunSummary:
@@ -219,7 +285,8 @@ def summarize(episodes: list[EpisodeMetrics], free_flow_time_s: float | None = N
     for e in episodes:
         fallbacks.update({k: v for k, v in e.status_counts.items() if k != "solved"})
     solve_median, solve_p95 = median_p95([t for e in episodes for t in e.solve_times_s])
-    planner_median, planner_p95 = median_p95([t for e in episodes for t in e.planner_times_s])
+    planner_times = [t for e in episodes for t in e.planner_times_s]
+    planner_median, planner_p95 = median_p95(planner_times)
     predict_median, predict_p95 = median_p95([t for e in episodes for t in e.predict_times_s])
     gaps = [e.min_distance_m for e in episodes if e.min_distance_m is not None]
     return RunSummary(
@@ -247,4 +314,9 @@ def summarize(episodes: list[EpisodeMetrics], free_flow_time_s: float | None = N
         planner_time_p95_s=planner_p95,
         predict_time_median_s=predict_median,
         predict_time_p95_s=predict_p95,
+        planner_time_p99_s=float(np.percentile(planner_times, 99)) if planner_times else math.nan,
+        progress=mean_ci([e.progress for e in episodes if e.progress is not None]),
+        ttc_violations=wilson(sum(e.ttc_violation for e in episodes), n),
+        min_ttc_s=min((e.min_ttc_s for e in episodes if e.min_ttc_s is not None), default=None),
+        comfortable=wilson(sum(bool(e.comfortable) for e in episodes), n),
     )

@@ -33,6 +33,8 @@ class StepRecord:
     planner_time_s: float  # wall time of MPCCPlanner.plan (what the loop waits for)
     predict_time_s: float | None  # wall time of the prediction made this step; None when the last one was reused
     min_distance: float  # ego box to the nearest other box (inf when alone)
+    ttc_s: float = float("inf")  # constant-velocity time to collision (nuPlan's projection; inf: none within 3 s)
+    theta: float = float("nan")  # the ego's arc length along the reference [m]
     plan_states: np.ndarray | None = None  # [N+1, 6]
     risk_params: RiskParameters | None = None  # the risk field the plan was made against
     vehicles: list[VehicleBox] | None = None

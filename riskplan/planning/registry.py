@@ -21,7 +21,15 @@ def _make_pdm_closed(config, context: PlanningContext) -> Planner:
     return PDMClosedPlanner(config, context)
 
 
-PLANNERS: dict[str, Callable[..., Planner]] = {"mpcc": _make_mpcc, "pdm_closed": _make_pdm_closed}
+def _make_sumo_driver(config, context: PlanningContext) -> Planner:
+    from riskplan.planning.sumo_driver import SumoDriverPlanner
+
+    return SumoDriverPlanner(config, context)
+
+
+PLANNERS: dict[str, Callable[..., Planner]] = {
+    "mpcc": _make_mpcc, "pdm_closed": _make_pdm_closed, "sumo_driver": _make_sumo_driver,
+}
 
 
 def make_planner(config, context: PlanningContext) -> Planner:

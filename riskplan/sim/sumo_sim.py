@@ -71,10 +71,13 @@ class SumoSimulation:
 
     _open: "SumoSimulation | None" = None
 
-    def __init__(self, spec: ScenarioSpec, seed: int):
+    def __init__(self, spec: ScenarioSpec, seed: int, sumo_drives_ego: bool = False):
+        """``sumo_drives_ego``: SUMO's own car-following and junction model drives the ego on its route (the
+        human-driver reference) and ``step`` ignores the control; otherwise our bicycle does."""
         if SumoSimulation._open is not None:
             raise RuntimeError("another SumoSimulation is still open (libsumo runs one at a time): close it first")
         self.spec, self.seed, self.dt = spec, int(seed), float(spec.dt)
+        self.sumo_drives_ego = sumo_drives_ego
         ego = spec.ego
         self.wheelbase, self.ego_length, self.ego_width = ego.wheelbase, ego.length, ego.width
         self.lane_graph = load_sumo_net(spec.net_path)
@@ -143,8 +146,9 @@ class SumoSimulation:
             libsumo.simulationStep()  # inserts the ego and every vehicle departing at 0
             if EGO_ID not in libsumo.vehicle.getIDList():
                 raise RuntimeError(f"SUMO did not insert the ego on {self.spec.ego.lane} at {ego_front_s:.1f} m")
-            libsumo.vehicle.setSpeedMode(EGO_ID, 0)
-            libsumo.vehicle.setLaneChangeMode(EGO_ID, 0)
+            if not self.sumo_drives_ego:
+                libsumo.vehicle.setSpeedMode(EGO_ID, 0)
+                libsumo.vehicle.setLaneChangeMode(EGO_ID, 0)
         except Exception:
             self.close()
             raise
@@ -219,16 +223,20 @@ class SumoSimulation:
     # ----- stepping -----------------------------------------------------------------------------------------------
     def step(self, control: np.ndarray) -> StepResult:
         """Apply ``[delta_dot, a]`` for one step (clipped to the bounds), advance SUMO, check collision and goal."""
-        u = self.effective_control(control)
-        new = rk4_step(self._state, u, self.dt, self.wheelbase)
-        bounds = self.state_bounds
-        new[3] = np.clip(new[3], *bounds["delta"])  # already within up to rounding
-        new[4] = np.clip(new[4], *bounds["v"])
-        new[2] = wrap_angle(new[2])
-        self._state = new
-        self._place_ego()
-        libsumo.simulationStep()
-        self._set_ego_speed()
+        if self.sumo_drives_ego:
+            libsumo.simulationStep()
+            u = self._read_sumo_ego()
+        else:
+            u = self.effective_control(control)
+            new = rk4_step(self._state, u, self.dt, self.wheelbase)
+            bounds = self.state_bounds
+            new[3] = np.clip(new[3], *bounds["delta"])  # already within up to rounding
+            new[4] = np.clip(new[4], *bounds["v"])
+            new[2] = wrap_angle(new[2])
+            self._state = new
+            self._place_ego()
+            libsumo.simulationStep()
+            self._set_ego_speed()
         self.t = round(libsumo.simulation.getTime() - self._t0, 9)
         self._record(u)
         self._apply_behaviour()
@@ -255,6 +263,21 @@ class SumoSimulation:
         priority = plan is not None and RightOfWay(self.spec.net_path).has_priority(plan.edges, self._ego_edges)
         fault = classify_collision(self.ego_box(), other, self.in_junction(), priority)
         return replace(collision, kind=fault.kind, at_fault=fault.at_fault)
+
+    def _read_sumo_ego(self) -> np.ndarray:
+        """Take the SUMO-driven ego's new pose and speed as our state (rear axle; steering from the yaw rate);
+        returns the control ``[delta_dot, a]`` that happened. A vehicle that left the network keeps its state."""
+        if EGO_ID not in libsumo.vehicle.getIDList():
+            return np.zeros(2)
+        old = self._state
+        fx, fy = libsumo.vehicle.getPosition(EGO_ID)
+        yaw = yaw_from_sumo(libsumo.vehicle.getAngle(EGO_ID))
+        v = libsumo.vehicle.getSpeed(EGO_ID)
+        front = self.ego_length - self.spec.ego.rear_overhang
+        yaw_rate = float(wrap_angle(yaw - old[2])) / self.dt
+        delta = float(np.arctan(yaw_rate * self.wheelbase / v)) if v > 0.1 else old[3]
+        self._state = np.array([fx - front * np.cos(yaw), fy - front * np.sin(yaw), yaw, delta, v])
+        return np.array([(delta - old[3]) / self.dt, (v - old[4]) / self.dt])
 
     def _place_ego(self) -> None:
         """Put the SUMO ego where our bicycle is (front bumper centre, SUMO angle); applied in the next SUMO step."""

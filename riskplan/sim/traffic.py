@@ -72,10 +72,12 @@ def draw_traffic(spec: ScenarioSpec, seed: int) -> list[TrafficVehicle]:
     return [v for group in spec.traffic for v in _draw_group(group, spec, rng)]
 
 
-def _vtype(parent: ET.Element, type_id: str, t: VehicleTypeSpec, length: float, width: float) -> None:
+def _vtype(parent: ET.Element, type_id: str, t: VehicleTypeSpec, length: float, width: float,
+           max_speed: float = 55.56) -> None:
     ET.SubElement(parent, "vType", id=type_id, vClass="passenger", length=f"{length}", width=f"{width}",
                   accel=f"{t.accel}", decel=f"{t.decel}", emergencyDecel=f"{t.emergency_decel}",
-                  minGap=f"{t.min_gap}", tau=f"{t.tau}", sigma=f"{t.sigma}", speedDev="0")  # fmt: skip
+                  minGap=f"{t.min_gap}", tau=f"{t.tau}", sigma=f"{t.sigma}", speedDev="0",
+                  maxSpeed=f"{max_speed}")  # fmt: skip
 
 
 def route_file_xml(
@@ -87,7 +89,7 @@ def route_file_xml(
     vt, ego = spec.vehicle_type, spec.ego
     root = ET.Element("routes")
     _vtype(root, TRAFFIC_TYPE, vt, vt.length, vt.width)
-    _vtype(root, EGO_TYPE, vt, ego.length, ego.width)
+    _vtype(root, EGO_TYPE, vt, ego.length, ego.width, ego.max_speed)  # binds only when SUMO drives the ego
     ET.SubElement(root, "route", id="ego_route", edges=" ".join(ego_edges))
     ET.SubElement(root, "vehicle", id=EGO_ID, type=EGO_TYPE, route="ego_route", depart="0",
                   departPos=f"{ego_depart_pos:.3f}", departSpeed=f"{ego.speed:.3f}", departLane="first")  # fmt: skip

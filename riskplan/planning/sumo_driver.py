@@ -1,0 +1,41 @@
+"""The "human driver" reference: SUMO's own car-following (Krauss) and junction model drives the ego along the same
+route and obeys right of way (speed mode 31). The planner side only reports what SUMO did; the simulator is started
+with ``sumo_drives_ego`` so that ``step`` ignores the control (``riskplan.sim.sumo_sim``)."""
+
+from __future__ import annotations
+
+from typing import Literal
+
+import numpy as np
+
+from riskplan.config import StrictModel
+from riskplan.planning.base import Plan, PlanningContext
+from riskplan.prediction.base import AgentPrediction
+
+
+class SumoDriverConfig(StrictModel):
+    """No options: the ego's vType is the scenario's (``vehicle_type``, capped at ``ego.max_speed``)."""
+
+    name: Literal["sumo_driver"] = "sumo_driver"
+
+    @property
+    def sumo_drives_ego(self) -> bool:
+        return True
+
+
+class SumoDriverPlanner:
+    """Returns the ego's current state held over one step: the plan is SUMO's and not known in advance."""
+
+    def __init__(self, config: SumoDriverConfig, context: PlanningContext):
+        self.config, self.context = config, context
+
+    def reset(self) -> None:
+        """Nothing is carried between steps."""
+
+    def adopt(self, plan: Plan) -> None:
+        """Nothing is carried between steps."""
+
+    def plan(self, ego_state: np.ndarray, predictions: dict[str, AgentPrediction], speed_limit: float,
+             sizes: dict[str, tuple[float, float]] | None = None) -> Plan:
+        state = np.concatenate([ego_state[:5], [self.context.reference.project(ego_state[0], ego_state[1])]])
+        return Plan(np.stack([state, state]), np.zeros((1, 3)), "solved", 0.0, 0, 0.0)

@@ -1,0 +1,48 @@
+"""The metrics a planning researcher expects (issue 10): constant-velocity TTC and nuPlan's comfort bounds, each
+against a hand-worked case."""
+
+import math
+
+import numpy as np
+import pytest
+
+from riskplan.experiments.closed_loop import time_to_collision
+from riskplan.experiments.metrics import comfort_violations
+from riskplan.sim.collision import VehicleBox
+
+
+def test_ttc_head_on_is_gap_over_closing_speed_rounded_up_to_the_step():
+    # Centres 20 m apart, 4.5 m cars: a 15.5 m gap closing at 5 + 5 m/s -> contact at 1.55 s, found at 1.6 s.
+    ego = VehicleBox("ego", 0.0, 0.0, 0.0, 5.0, 4.5, 1.8)
+    other = VehicleBox("o", 20.0, 0.0, math.pi, 5.0, 4.5, 1.8)
+    assert time_to_collision(ego, [other]) == pytest.approx(1.6)
+
+
+def test_ttc_is_infinite_for_a_standing_ego_parallel_lanes_and_beyond_3_s():
+    ego = VehicleBox("ego", 0.0, 0.0, 0.0, 5.0, 4.5, 1.8)
+    beside = VehicleBox("b", 10.0, 3.5, math.pi, 5.0, 4.5, 1.8)  # opposite lane, passes 1.7 m apart
+    far = VehicleBox("f", 60.0, 0.0, math.pi, 5.0, 4.5, 1.8)  # contact after 5.55 s
+    assert time_to_collision(ego, [beside, far]) == math.inf
+    standing = VehicleBox("ego", 0.0, 0.0, 0.0, 0.0, 4.5, 1.8)
+    assert time_to_collision(standing, [VehicleBox("o", 6.0, 0.0, math.pi, 5.0, 4.5, 1.8)]) == math.inf
+
+
+def straight(speeds: np.ndarray, dt: float = 0.05) -> np.ndarray:
+    x = np.concatenate([[0.0], np.cumsum(speeds[:-1] * dt)])
+    return np.stack([x, np.zeros_like(x), np.zeros_like(x), np.zeros_like(x), speeds], axis=1)
+
+
+def test_comfort_bounds_hand_cases():
+    dt = 0.05
+    assert comfort_violations(straight(np.full(40, 8.0)), dt) == []
+    # Braking at 5 m/s^2 exceeds the -4.05 bound (and the step into it, 100 m/s^3, the jerk bounds).
+    braking = straight(np.maximum(8.0 - 5.0 * dt * np.arange(40), 0.0))
+    assert {"lon_acc", "lon_jerk", "jerk"} <= set(comfort_violations(braking, dt))
+    # Gentle braking at 2 m/s^2 stays within the acceleration bound.
+    gentle = straight(8.0 - 2.0 * dt * np.arange(40))
+    assert "lon_acc" not in comfort_violations(gentle, dt)
+    # Turning at 1.2 rad/s (above 0.95) at 3 m/s: lateral acceleration 3.6 is within 4.89, the yaw rate is not.
+    turning = straight(np.full(40, 3.0))
+    turning[:, 2] = 1.2 * dt * np.arange(40)
+    out = comfort_violations(turning, dt)
+    assert "yaw_rate" in out and "lat_acc" not in out
