@@ -11,7 +11,7 @@ predictor:
 history_s: 2.0               # seconds of history handed to the predictor
 planner:                     # MPCC (method.md §3); N = 80 steps of 0.05 s = 4 s ahead
   q_c: 10.0                  # contouring weight: 2 let the ego swerve metres out of its lane around vehicles
-  q_r: 300.0                 # risk weight: higher = more cautious (60 cut in front of crossing traffic)
+  q_r: 100.0                 # risk weight: higher = more cautious; the safety layer below does the yielding
   q_v: 1.0                   # progress reward: q_v / (2 R[2]) = the speed it alone asks for (0.2: 3.3 m/s)
   risk:
     a: 3.0                   # field length along a vehicle's heading [m] at standstill ...
@@ -21,7 +21,7 @@ planner:                     # MPCC (method.md §3); N = 80 steps of 0.05 s = 4 
 safety:                      # plan check against every kept mode + stop-before-conflict fallback (issue 9)
   enabled: true
   time_gap_s: 0.5            # predicted boxes stretched forward by speed x this
-  entry_time_gap_s: 1.0      # after a yield the plan needs this gap to go
+  entry_time_gap_s: 0.5      # after a yield the plan needs this gap to go
 render:                      # riskplan render / demo pictures
   key_frames: 4
   frame_stride: 2            # every 2nd step at 10 fps: real time

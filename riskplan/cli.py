@@ -25,6 +25,7 @@ _COMMANDS = [
     ("riskplan.experiments.commands", "simulate", "simulate"),
     ("riskplan.experiments.commands", "render", "render"),
     ("riskplan.experiments.commands", "demo", "demo"),
+    ("riskplan.experiments.commands", "campaign", "campaign"),
     ("riskplan.prediction.trtp.commands", "train", "train"),
     ("riskplan.experiments.prediction_eval.commands", "eval_prediction", "eval-prediction"),
 ]

@@ -48,13 +48,26 @@ def read_yaml(path: str | Path) -> dict[str, Any]:
     return data
 
 
+def readable_location(loc: tuple, data: Any) -> str:
+    """An error location as the user wrote the keys: tags pydantic adds for tagged unions (``planner.mpcc.q_rr``
+    for a ``planner: {q_rr: ...}``) are parts that the data does not hold, so they are left out."""
+    parts, node = [], data
+    for i, part in enumerate(loc):
+        if isinstance(node, dict) and part not in node and i < len(loc) - 1:
+            continue
+        parts.append(str(part))
+        node = node.get(part) if isinstance(node, dict) else (
+            node[part] if isinstance(node, list) and isinstance(part, int) and part < len(node) else None)
+    return ".".join(parts)
+
+
 def build_config(model: type[M], data: dict[str, Any], source: str = "config") -> M:
     """Validate ``data`` against ``model``; a validation error becomes one readable line."""
     try:
         return model.model_validate(data)
     except ValidationError as exc:
         first = exc.errors()[0]
-        loc = ".".join(str(p) for p in first["loc"]) or "<root>"
+        loc = readable_location(first["loc"], data) or "<root>"
         raise UserError(f"{source}: key '{loc}': {first['msg']} ({exc.error_count()} problem(s) in total)") from exc
 
 

@@ -151,3 +151,32 @@ def demo(
     (out / "summary.md").write_text(markdown_table(rows))
     _print_table(rows)
     typer.echo(f"table in {out / 'summary.md'}")
+
+
+def campaign(
+    config: Path = typer.Option(..., "--config", "-c", help="Campaign YAML: scenarios, methods, seeds "
+                                "(example: configs/campaign_paper.yaml)."),
+    out: Optional[Path] = typer.Option(None, "--out", "-o", help="Campaign folder. (default: runs/campaign_<name>)"),
+    episodes: Optional[int] = typer.Option(None, "--episodes", "-n", min=1, help="Episodes per cell, replacing the "
+                                           "file's (a larger number extends a finished campaign)."),
+    workers: int = typer.Option(1, "--workers", min=1, help="Episodes in parallel on a local Ray instance (1: no Ray)."),
+    ray_address: Optional[str] = typer.Option(
+        None, "--ray-address", help="Run the episodes on this Ray cluster ('auto' or host:port); riskplan[cluster]."
+    ),
+    quiet: bool = typer.Option(False, "--quiet", "-q", help="No progress bar."),
+) -> None:
+    """Run a comparison campaign (methods x scenarios x seeds) and write its report.
+
+    Every (scenario, method) cell is a run folder under OUT/runs/; episodes are appended as they finish, so a rerun
+    after a crash only runs what is missing. OUT/report/ holds one table per scenario in the paper's format with the
+    planning metrics (markdown + CSV), tests against the reference method, speed-over-time curves, box plots,
+    key frames of one seed per method and the workers' memory.
+    """
+    from riskplan.experiments.campaign import load_campaign, run_campaign
+    from riskplan.parallel import ParallelConfig
+
+    name = load_campaign(config, episodes)[0].name  # every cell validated: bad input fails before anything runs
+    out = out or Path("runs") / f"campaign_{name}"
+    run_campaign(config, out, ParallelConfig(workers=workers, ray_address=ray_address), show_progress=not quiet,
+                 episodes=episodes)
+    typer.echo(f"report in {out / 'report' / 'report.md'}")

@@ -57,16 +57,17 @@ class ClosedLoopRisk(RiskFieldConfig):
 
 
 class ClosedLoopPlanner(MPCCConfig):
-    """MPCC weights tuned in closed loop (README "Closed-loop results"). ``q_v / (2 R[2])`` is the speed the
-    progress term alone asks for (1.0 / 0.06 = 17 m/s: the road's limit binds); ``q_r`` = 300 makes one vehicle's
-    field at touching distance outweigh that reward. With ``q_r`` = 60 the ego cut in front of crossing traffic
-    (3/20 left-turn collisions); with ``q_v`` = 0.2 it crawled at 3.3 m/s. ``q_c`` = 10 (planner default 2) keeps
-    it in its lane: with 2 it swerved metres sideways around predicted vehicles, into a left-turning car's path or
-    until it faced away from its route and stood still."""
+    """MPCC weights tuned in closed loop on tuning seeds 1000+ (README "Closed-loop results"). ``q_v / (2 R[2])`` is
+    the speed the progress term alone asks for (1.0 / 0.06 = 17 m/s: the road's limit binds). ``q_r`` = 100: with
+    the safety layer doing the yielding, the soft risk only shapes the path; 300 (the setting without the layer)
+    made the ego creep behind crossing traffic (left turn 10.2 -> 8.5 s mean over seeds 1000-1029, no collision
+    either way). With ``q_v`` = 0.2 it crawled at 3.3 m/s. ``q_c`` = 10 (planner default 2) keeps it in its lane:
+    with 2 it swerved metres sideways around predicted vehicles, into a left-turning car's path or until it faced
+    away from its route and stood still."""
 
     name: Literal["mpcc"] = "mpcc"
     q_c: float = Field(10.0, ge=0.0, description="contouring error weight")
-    q_r: float = Field(300.0, ge=0.0, description="risk weight")
+    q_r: float = Field(100.0, ge=0.0, description="risk weight")
     q_v: float = Field(1.0, ge=0.0, description="progress reward")
     risk: ClosedLoopRisk = ClosedLoopRisk()
 

@@ -16,10 +16,11 @@ from riskplan.experiments.metrics import EpisodeMetrics, RunSummary, episode_met
 from riskplan.experiments.predictors import method_label
 from riskplan.experiments.records import EpisodeRecord
 from riskplan.experiments.results import RunFolder
-from riskplan.parallel import ParallelConfig, run_jobs
+from riskplan.parallel import ParallelConfig, ray_session, run_jobs
 
 FREE_FLOW_FILE = "free_flow.json"
-_LOOPS: dict[str, ClosedLoop] = {}  # per process: the planner's NLP is built once per config, also on Ray workers
+_LOOPS: dict[str, ClosedLoop] = {}
+_COUNT = [0]  # episodes run by this process (memory records are ordered by it)  # per process: the planner's NLP is built once per config, also on Ray workers
 
 
 def closed_loop_for(config: SimulationConfig) -> ClosedLoop:
@@ -33,7 +34,10 @@ def closed_loop_for(config: SimulationConfig) -> ClosedLoop:
 def run_episode(config: SimulationConfig, seed: int) -> EpisodeMetrics:
     """The metrics of episode ``seed`` of ``config`` (what a Ray worker sends back: small, no per-step data)."""
     loop = closed_loop_for(config)
-    return episode_metrics(loop.run(seed), method_label(config))
+    episode = episode_metrics(loop.run(seed), method_label(config))
+    _COUNT[0] += 1
+    episode.worker_episodes = _COUNT[0]
+    return episode
 
 
 def free_flow_time(config: SimulationConfig, folder: RunFolder) -> float | None:
@@ -66,6 +70,13 @@ def run_experiment(
     Episodes whose seed is in ``detail_seeds`` run here, keep per-step details and are handed to ``on_record``
     (pictures); the others run here or on Ray as ``parallel`` says."""
     loop = closed_loop_for(config)  # unknown scenario, broken yaml or missing checkpoint fail before anything is written
+    with ray_session(parallel):  # an unreachable Ray cluster fails before anything is written too
+        return _run(config, out, loop, show_progress, detail_seeds, on_record, parallel)
+
+
+def _run(config: SimulationConfig, out: str | Path, loop: ClosedLoop, show_progress: bool,
+         detail_seeds: frozenset[int], on_record: Callable[[EpisodeRecord], None] | None,
+         parallel: ParallelConfig) -> RunSummary:
     folder = RunFolder(out)
     folder.start(config)
     seeds = episode_seeds(config)

@@ -11,6 +11,7 @@ from collections import Counter
 import numpy as np
 from pydantic import ConfigDict
 from scipy import stats
+from scipy.signal import savgol_filter
 
 from riskplan.config import StrictModel
 from riskplan.experiments.records import EpisodeRecord
@@ -77,6 +78,7 @@ class EpisodeMetrics(ResultModel):
     speeds_mps: list[float] = []  # the ego's speed at every step (speed-over-time figures)
     worker_pid: int | None = None  # the process that ran the episode and its memory afterwards
     worker_rss_mb: float | None = None
+    worker_episodes: int | None = None  # episodes this process had run when it finished this one
 
 
 def _round_times(values: list[float]) -> list[float]:
@@ -93,24 +95,28 @@ def median_p95(values: list[float]) -> tuple[float, float]:
 TTC_THRESHOLD_S = 0.95
 
 
-def comfort_violations(states: np.ndarray, dt: float) -> list[str]:
+def comfort_violations(states: np.ndarray, dt: float, window: int = 15) -> list[str]:
     """nuPlan's comfort bounds (``ego_is_comfortable``) exceeded by an ego trajectory ``states [S, >=5]``
-    (rear axle x, y, yaw, delta, v): longitudinal acceleration, lateral acceleration, jerk, longitudinal jerk, yaw
-    rate and yaw acceleration, by finite differences."""
-    if len(states) < 4:
+    (rear axle x, y, yaw, delta, v): longitudinal and lateral acceleration, jerk, longitudinal jerk, yaw rate and
+    yaw acceleration. Derivatives by Savitzky-Golay filters (``window`` samples, quadratic), as nuPlan takes them,
+    so that one-step differences of a 0.05 s trajectory do not count as jerks."""
+    if len(states) < 5:
         return []
-    v = states[:, 4]
-    yaw_rate = np.diff(np.unwrap(states[:, 2])) / dt
-    lon_acc = np.diff(v) / dt
-    lat_acc = v[1:] * yaw_rate
-    acc_norm = np.hypot(lon_acc, lat_acc)
+    n = min(window, len(states) - (1 - len(states) % 2))  # odd and no longer than the trajectory
+    v, yaw = states[:, 4], np.unwrap(states[:, 2])
+
+    def derivative(x: np.ndarray, order: int) -> np.ndarray:
+        return savgol_filter(x, n, polyorder=2, deriv=order, delta=dt, mode="interp")
+
+    lon_acc, yaw_rate = derivative(v, 1), derivative(yaw, 1)
+    lat_acc = v * yaw_rate
     checks = {
-        "lon_acc": ((lon_acc < COMFORT["lon_acc"][0] - 1e-6) | (lon_acc > COMFORT["lon_acc"][1] + 1e-6)).any(),
+        "lon_acc": ((lon_acc < COMFORT["lon_acc"][0]) | (lon_acc > COMFORT["lon_acc"][1])).any(),
         "lat_acc": (np.abs(lat_acc) > COMFORT["lat_acc"]).any(),
-        "jerk": (np.abs(np.diff(acc_norm) / dt) > COMFORT["jerk"]).any(),
-        "lon_jerk": (np.abs(np.diff(lon_acc) / dt) > COMFORT["lon_jerk"]).any(),
+        "jerk": (np.abs(derivative(np.hypot(lon_acc, lat_acc), 1)) > COMFORT["jerk"]).any(),
+        "lon_jerk": (np.abs(derivative(v, 2) if n < 3 else derivative(lon_acc, 1)) > COMFORT["lon_jerk"]).any(),
         "yaw_rate": (np.abs(yaw_rate) > COMFORT["yaw_rate"]).any(),
-        "yaw_acc": (np.abs(np.diff(yaw_rate) / dt) > COMFORT["yaw_acc"]).any(),
+        "yaw_acc": (np.abs(derivative(yaw, 2)) > COMFORT["yaw_acc"]).any(),
     }
     return [name for name, bad in checks.items() if bad]
 

@@ -9,6 +9,7 @@ import json
 import math
 import os
 import platform
+import re
 import subprocess
 from datetime import datetime, timezone
 from pathlib import Path
@@ -27,6 +28,11 @@ SUMMARY_CSV = "summary.csv"
 
 # Keys of the config that may change between a run and its resumption (more episodes, other pictures).
 RESUMABLE_KEYS = ("episodes", "render")
+
+
+def slug(label: str) -> str:
+    """A folder name for a method label ("TRTP + MPCC" -> "trtp_mpcc")."""
+    return re.sub(r"[^a-z0-9]+", "_", label.lower()).strip("_") or "method"
 
 
 def git_commit() -> str | None:

@@ -43,7 +43,7 @@ class SafetyConfig(StrictModel):
                                      "(each agent's likeliest mode always)")
     horizon_s: float = Field(4.0, gt=0.0, description="how far ahead plans are checked [s]")
     time_gap_s: float = Field(0.5, ge=0.0, description="predicted boxes stretched forward by speed * this [s]")
-    entry_time_gap_s: float = Field(1.0, ge=0.0, description="time gap a plan needs to drive on after a yield [s]")
+    entry_time_gap_s: float = Field(0.5, ge=0.0, description="time gap a plan needs to drive on after a yield [s]")
     ego_margin_front_m: float = Field(1.0, ge=0.0, description="ego box grown ahead of its front bumper [m]")
     ego_margin_side_m: float = Field(0.3, ge=0.0, description="ego box grown on each side [m]")
     stop_margin_m: float = Field(2.0, ge=0.0, description="the yield plan stops this far before the conflict [m]")

@@ -40,3 +40,27 @@ def test_user_errors_are_one_line(tmp_path, args, words):
     (tmp_path / "bad.yaml").write_text("planner:\n  q_rr: 3.0\n")
     assert_one_line_error(run_cli(*args, cwd=tmp_path), *words)
     assert not (tmp_path / "out").exists()  # nothing written for a run that could not start
+
+
+CAMPAIGN = """name: t
+scenarios: [{scenario}]
+episodes: 1
+methods:
+  - label: A
+    overrides: {{planner: {planner}}}
+"""
+
+
+@pytest.mark.parametrize(
+    ("scenario", "planner", "extra", "words"),
+    [
+        ("left_turn", "{name: teleport}", [], ["method 'A'", "planner", "teleport"]),
+        ("left_turn", "{name: pdm_closed, q_r: 3}", [], ["method 'A'", "planner.q_r"]),
+        ("nowhere", "{name: mpcc}", [], ["unknown scenario 'nowhere'"]),
+        ("left_turn", "{name: mpcc}", ["--ray-address", "127.0.0.1:1"], ["not reachable", "127.0.0.1:1"]),
+    ],
+)
+def test_campaign_user_errors_are_one_line_and_write_nothing(tmp_path, scenario, planner, extra, words):
+    (tmp_path / "c.yaml").write_text(CAMPAIGN.format(scenario=scenario, planner=planner))
+    assert_one_line_error(run_cli("campaign", "-c", "c.yaml", "-o", "out", *extra, cwd=tmp_path), *words)
+    assert not (tmp_path / "out").exists()

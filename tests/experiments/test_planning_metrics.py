@@ -34,15 +34,18 @@ def straight(speeds: np.ndarray, dt: float = 0.05) -> np.ndarray:
 
 def test_comfort_bounds_hand_cases():
     dt = 0.05
-    assert comfort_violations(straight(np.full(40, 8.0)), dt) == []
-    # Braking at 5 m/s^2 exceeds the -4.05 bound (and the step into it, 100 m/s^3, the jerk bounds).
-    braking = straight(np.maximum(8.0 - 5.0 * dt * np.arange(40), 0.0))
-    assert {"lon_acc", "lon_jerk", "jerk"} <= set(comfort_violations(braking, dt))
-    # Gentle braking at 2 m/s^2 stays within the acceleration bound.
-    gentle = straight(8.0 - 2.0 * dt * np.arange(40))
-    assert "lon_acc" not in comfort_violations(gentle, dt)
+    t = dt * np.arange(60)
+    assert comfort_violations(straight(np.full(60, 8.0)), dt) == []
+    assert comfort_violations(straight(12.0 - 2.0 * t), dt) == []  # braking at 2 m/s^2: within every bound
+    assert comfort_violations(straight(12.0 - 5.0 * t), dt) == ["lon_acc"]  # 5 m/s^2 exceeds the -4.05 bound
+    # Acceleration ramping from -0.5 to -4 m/s^2 over 1.4 s (2.5 m/s^3, within both jerk bounds), then held, and
+    # the same change within 0.5 s (7 m/s^3: above the 4.13 longitudinal bound, below 8.37); -4 stays in -4.05.
+    for ramp_s, expected in ((1.4, []), (0.5, ["lon_jerk"])):
+        j = 3.5 / ramp_s
+        v_end = 12.0 - 0.5 * ramp_s - j * ramp_s**2 / 2
+        ramp = np.where(t <= ramp_s, 12.0 - 0.5 * t - j * t**2 / 2, v_end - 4.0 * (t - ramp_s))
+        assert comfort_violations(straight(ramp), dt) == expected
     # Turning at 1.2 rad/s (above 0.95) at 3 m/s: lateral acceleration 3.6 is within 4.89, the yaw rate is not.
-    turning = straight(np.full(40, 3.0))
-    turning[:, 2] = 1.2 * dt * np.arange(40)
-    out = comfort_violations(turning, dt)
-    assert "yaw_rate" in out and "lat_acc" not in out
+    turning = straight(np.full(60, 3.0))
+    turning[:, 2] = 1.2 * t
+    assert comfort_violations(turning, dt) == ["yaw_rate"]

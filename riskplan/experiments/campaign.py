@@ -1,0 +1,153 @@
+"""Campaigns: methods x scenarios x seeds from one YAML, every episode of every cell as one job (here or on Ray),
+each cell a resumable run folder, then one report (``riskplan.experiments.report``).
+
+Layout of ``OUT``: ``campaign.json`` (the campaign config, version, commit, machine), ``runs/<scenario>/<method>/``
+(run folders of ``riskplan simulate``: ``episodes.jsonl`` appended as episodes end, ``run.json``, ``summary.*``,
+``free_flow.json``) and ``report/``. A rerun skips the episodes already written, so a crash loses at most the
+episodes in flight and the tables come out the same.
+"""
+
+from __future__ import annotations
+
+import json
+from datetime import datetime, timezone
+from pathlib import Path
+from typing import Any
+
+from pydantic import Field, model_validator
+from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
+
+import riskplan
+from riskplan.config import StrictModel, build_config, deep_merge, load_config, read_yaml
+from riskplan.errors import UserError
+from riskplan.experiments.config import SimulationConfig
+from riskplan.experiments.experiment import free_flow_time, run_episode
+from riskplan.experiments.metrics import RunSummary, summarize
+from riskplan.experiments.results import RunFolder, git_commit, machine_info, slug
+from riskplan.parallel import ParallelConfig, ray_session, run_jobs
+
+CAMPAIGN_FILE = "campaign.json"
+
+
+class MethodSpec(StrictModel):
+    """One method: a label for the tables and a SimulationConfig (a YAML file and/or keys merged over it)."""
+
+    label: str = Field(min_length=1)
+    config: str | None = Field(None, description="SimulationConfig YAML (relative to the campaign file's folder)")
+    overrides: dict[str, Any] = Field({}, description="SimulationConfig keys merged over the file")
+
+
+class CampaignConfig(StrictModel):
+    """Which methods on which scenarios with which seeds; the first method is the one the others are tested
+    against unless ``reference`` names another."""
+
+    name: str = "campaign"
+    scenarios: list[str] = Field(min_length=1)
+    methods: list[MethodSpec] = Field(min_length=1)
+    seed: int = Field(0, ge=0, description="seed of the first episode; episode i uses seed + i")
+    episodes: int = Field(100, ge=1)
+    reference: str | None = Field(None, description="label of the method the others are compared with")
+    key_frame_seed: int | None = Field(None, description="the seed whose key frames are drawn for every method")
+
+    @model_validator(mode="after")
+    def _check(self) -> "CampaignConfig":
+        labels = [m.label for m in self.methods]
+        if len(set(labels)) != len(labels):
+            raise ValueError(f"method labels must be unique, got {labels}")
+        if self.reference is not None and self.reference not in labels:
+            raise ValueError(f"reference {self.reference!r} is not a method label ({', '.join(labels)})")
+        return self
+
+    @property
+    def reference_label(self) -> str:
+        return self.reference or self.methods[0].label
+
+    @property
+    def seeds(self) -> list[int]:
+        return [self.seed + i for i in range(self.episodes)]
+
+
+def load_campaign(path: str | Path, episodes: int | None = None
+                  ) -> tuple[CampaignConfig, dict[tuple[str, str], SimulationConfig]]:
+    """The campaign at ``path`` (``episodes`` replacing its own) and every cell's SimulationConfig, all validated
+    (unknown scenario, planner, predictor, option or a missing checkpoint is a UserError) before anything runs or
+    is written."""
+    from riskplan.experiments.predictors import make_predictor
+    from riskplan.sim.scenario import load_scenario
+
+    path = Path(path)
+    campaign = load_config(CampaignConfig, path, None if episodes is None else {"episodes": episodes})
+    cells: dict[tuple[str, str], SimulationConfig] = {}
+    for scenario in campaign.scenarios:
+        load_scenario(scenario)
+    for method in campaign.methods:
+        base: dict[str, Any] = {}
+        if method.config is not None:
+            file = Path(method.config)
+            file = file if file.is_absolute() or file.is_file() else path.parent / file
+            base = read_yaml(file)
+        for scenario in campaign.scenarios:
+            data = deep_merge(deep_merge(base, method.overrides), {
+                "scenario": scenario, "seed": campaign.seed, "episodes": campaign.episodes, "method": method.label})
+            cells[(scenario, method.label)] = build_config(SimulationConfig, data, f"{path}: method {method.label!r}")
+        make_predictor(cells[(campaign.scenarios[0], method.label)].predictor)  # missing checkpoints fail here
+    return campaign, cells
+
+
+def _job(cells: dict[tuple[str, str], SimulationConfig]):
+    def run(job: tuple[str, str, int]):
+        scenario, label, seed = job
+        return run_episode(cells[(scenario, label)], seed)
+
+    return run
+
+
+def run_campaign(path: str | Path, out: str | Path, parallel: ParallelConfig = ParallelConfig(),
+                 show_progress: bool = True, episodes: int | None = None) -> dict[tuple[str, str], RunSummary]:
+    """Run every episode of the campaign at ``path`` (``episodes`` per cell when given) not yet in ``out``, then
+    write its report; returns the summary of every (scenario, method) cell."""
+    campaign, cells = load_campaign(path, episodes)
+    with ray_session(parallel):  # an unreachable cluster fails before anything is written
+        return _run(campaign, cells, Path(out), parallel, show_progress)
+
+
+def _run(campaign: CampaignConfig, cells: dict[tuple[str, str], SimulationConfig], out: Path,
+         parallel: ParallelConfig, show_progress: bool) -> dict[tuple[str, str], RunSummary]:
+    folders = {key: RunFolder(out / "runs" / key[0] / slug(key[1])) for key in cells}
+    _write_campaign_file(out, campaign)
+    for key, folder in folders.items():
+        folder.start(cells[key])
+    jobs = [(s, m, seed) for (s, m), folder in folders.items() for seed in
+            sorted(set(campaign.seeds) - folder.done_seeds())]
+    total = len(cells) * campaign.episodes
+    columns = [TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TextColumn("{task.fields[last]}"),
+               TimeElapsedColumn(), TimeRemainingColumn()]  # fmt: skip
+    with Progress(*columns, disable=not show_progress) as progress:
+        task = progress.add_task(campaign.name, total=total, completed=total - len(jobs), last="")
+        for (scenario, label, seed), episode in run_jobs(_job(cells), jobs, parallel):
+            folders[(scenario, label)].append(episode)
+            progress.update(task, advance=1, last=f"{scenario} / {label} / seed {seed}: {episode.outcome}")
+    summaries = {}
+    for key, folder in folders.items():
+        episodes = [e for e in folder.episodes() if e.seed in set(campaign.seeds)]
+        summaries[key] = summarize(episodes, free_flow_time(cells[key], folder))
+        folder.write_summary([summaries[key]])
+    from riskplan.experiments.report import write_report
+
+    write_report(out / "report", campaign, cells, folders, summaries)
+    return summaries
+
+
+def _write_campaign_file(out: Path, campaign: CampaignConfig) -> None:
+    """``campaign.json``: an existing campaign folder must hold the same campaign (up to the episode count)."""
+    out.mkdir(parents=True, exist_ok=True)
+    file = out / CAMPAIGN_FILE
+    new = campaign.model_dump(mode="json")
+    if file.is_file():
+        old = json.loads(file.read_text())["campaign"]
+        if {k: v for k, v in old.items() if k != "episodes"} != {k: v for k, v in new.items() if k != "episodes"}:
+            raise UserError(f"{out} holds another campaign: choose another --out or delete the folder")
+    file.write_text(json.dumps({"campaign": new, "riskplan_version": riskplan.__version__, "git_commit": git_commit(),
+                                "machine": machine_info(),
+                                "updated": datetime.now(timezone.utc).isoformat(timespec="seconds")}, indent=2) + "\n")
+

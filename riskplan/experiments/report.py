@@ -1,0 +1,177 @@
+"""A campaign's report folder: per scenario the paper's table with the planning metrics (markdown + CSV), tests of
+every method against the reference method (Fisher's exact test on rates, Welch's t-test on times), speed-over-time
+curves, box plots of time and closest gap, one key-frame strip per method for the same seed, and the workers'
+memory over the campaign."""
+
+from __future__ import annotations
+
+import csv
+import io
+import math
+from collections import defaultdict
+from pathlib import Path
+
+import numpy as np
+from scipy import stats
+
+from riskplan.experiments.metrics import EpisodeMetrics, RunSummary
+from riskplan.experiments.results import TABLE_HEADER, RunFolder, markdown_table, slug, table_cells
+
+EXTRA_HEADER = ["method", "progress", "min TTC (s)", "TTC < 0.95 s", "comfortable", "planner ms (median / p95 / p99)"]
+
+
+def extra_cells(row: RunSummary) -> list[str]:
+    """The planning metrics beyond the paper's table, as strings of ``EXTRA_HEADER``."""
+    ttc = "n/a" if row.min_ttc_s is None else f"{row.min_ttc_s:.2f}"
+    return [row.method, row.progress.format(3) if row.progress else "n/a", ttc,
+            row.ttc_violations.format() if row.ttc_violations else "n/a",
+            row.comfortable.format() if row.comfortable else "n/a",
+            f"{1000 * row.planner_time_median_s:.1f} / {1000 * row.planner_time_p95_s:.1f} / "
+            f"{1000 * row.planner_time_p99_s:.1f}"]
+
+
+def comparisons(reference: list[EpisodeMetrics], other: list[EpisodeMetrics]) -> dict[str, float]:
+    """Two-sided p-values of ``other`` against ``reference``: Fisher's exact test on collision, at-fault and success
+    counts, Welch's t-test on the successful episodes' times (nan with fewer than two times on a side)."""
+    def fisher(flag) -> float:
+        a, b = sum(map(flag, reference)), sum(map(flag, other))
+        return float(stats.fisher_exact([[a, len(reference) - a], [b, len(other) - b]]).pvalue)
+
+    times_ref = [e.time_s for e in reference if e.success]
+    times_other = [e.time_s for e in other if e.success]
+    welch = math.nan
+    if len(times_ref) >= 2 and len(times_other) >= 2 and (np.std(times_ref) > 0 or np.std(times_other) > 0):
+        welch = float(stats.ttest_ind(times_other, times_ref, equal_var=False).pvalue)
+    return {"collisions": fisher(lambda e: e.collision is not None),
+            "at_fault": fisher(lambda e: e.collision is not None and bool(e.collision.at_fault)),
+            "success": fisher(lambda e: e.success), "time": welch}
+
+
+def _p(value: float) -> str:
+    return "n/a" if math.isnan(value) else (f"{value:.3f}" if value >= 0.001 else "< 0.001")
+
+
+def write_report(out: Path, campaign, cells, folders: dict[tuple[str, str], RunFolder],
+                 summaries: dict[tuple[str, str], RunSummary]) -> Path:
+    """Write ``out/`` (``report.md`` indexes the rest); returns the path of ``report.md``."""
+    out.mkdir(parents=True, exist_ok=True)
+    episodes = {key: [e for e in folder.episodes() if e.seed in set(campaign.seeds)] for key, folder in folders.items()}
+    labels = [m.label for m in campaign.methods]
+    lines = [f"# Campaign {campaign.name}", "", f"Seeds {campaign.seed}-{campaign.seed + campaign.episodes - 1}, "
+             f"{len(labels)} methods, tests against **{campaign.reference_label}**.", ""]
+    for scenario in campaign.scenarios:
+        rows = [summaries[(scenario, label)] for label in labels]
+        (out / f"{scenario}.md").write_text(markdown_table(rows))
+        (out / f"{scenario}.csv").write_text(_csv(rows))
+        lines += [f"## {scenario}", "", markdown_table(rows), "", "| " + " | ".join(EXTRA_HEADER) + " |",
+                  "|" + " --- |" * len(EXTRA_HEADER)]
+        lines += ["| " + " | ".join(extra_cells(r)) + " |" for r in rows]
+        lines += ["", f"p-values against {campaign.reference_label} (Fisher's exact test on rates, Welch's t-test "
+                  "on times of successful episodes):", "", "| method | collisions | at fault | success | time |",
+                  "| --- | --- | --- | --- | --- |"]
+        reference = episodes[(scenario, campaign.reference_label)]
+        for label in labels:
+            if label != campaign.reference_label:
+                p = comparisons(reference, episodes[(scenario, label)])
+                lines.append(f"| {label} | {_p(p['collisions'])} | {_p(p['at_fault'])} | {_p(p['success'])} | "
+                             f"{_p(p['time'])} |")
+        figures = [_speed_curves(out, scenario, labels, episodes), _box_plots(out, scenario, labels, episodes)]
+        figures += _key_frames(out, scenario, labels, cells, campaign)
+        lines += [""] + [f"![{f.stem}]({f.name})" for f in figures] + [""]
+    lines += ["## Worker memory", "", _memory(episodes), ""]
+    report = out / "report.md"
+    report.write_text("\n".join(lines))
+    return report
+
+
+def _csv(rows: list[RunSummary]) -> str:
+    buf = io.StringIO()
+    writer = csv.writer(buf, lineterminator="\n")
+    writer.writerow(TABLE_HEADER + EXTRA_HEADER[1:])
+    for row in rows:
+        writer.writerow(table_cells(row) + extra_cells(row)[1:])
+    return buf.getvalue()
+
+
+def _speed_curves(out: Path, scenario: str, labels: list[str], episodes) -> Path:
+    """Mean ego speed over time per method with its 25-75 % band (episodes that ended hold no value)."""
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(7, 3.5))
+    for label in labels:
+        runs = [e.speeds_mps for e in episodes[(scenario, label)] if e.speeds_mps]
+        if not runs:
+            continue
+        length = max(map(len, runs))
+        table = np.full((len(runs), length), np.nan)
+        for i, run in enumerate(runs):
+            table[i, : len(run)] = run
+        t = 0.05 * np.arange(length)
+        counts = np.sum(np.isfinite(table), axis=0)
+        keep = counts >= max(1, len(runs) // 4)  # drop the tail that only a few long episodes reach
+        with np.errstate(all="ignore"):
+            mean = np.nanmean(table, axis=0)
+            low, high = np.nanpercentile(table, 25, axis=0), np.nanpercentile(table, 75, axis=0)
+        ax.plot(t[keep], mean[keep], label=label)
+        ax.fill_between(t[keep], low[keep], high[keep], alpha=0.2)
+    ax.set(xlabel="time (s)", ylabel="ego speed (m/s)", title=f"{scenario}: speed over time (mean, 25-75 %)")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    path = out / f"{scenario}_speed.png"
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return path
+
+
+def _box_plots(out: Path, scenario: str, labels: list[str], episodes) -> Path:
+    """Time of the successful episodes and closest gap of all episodes, per method."""
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(1, 2, figsize=(10, 3.8))
+    times = [[e.time_s for e in episodes[(scenario, m)] if e.success] or [np.nan] for m in labels]
+    gaps = [[e.min_distance_m for e in episodes[(scenario, m)] if e.min_distance_m is not None] or [np.nan]
+            for m in labels]
+    for ax, data, title in ((axes[0], times, "time to goal (s), successful"), (axes[1], gaps, "closest gap (m)")):
+        ax.boxplot(data, tick_labels=labels)
+        ax.set_title(title, fontsize=10)
+        ax.tick_params(axis="x", labelsize=7, rotation=20)
+    fig.suptitle(scenario)
+    fig.tight_layout()
+    path = out / f"{scenario}_boxes.png"
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return path
+
+
+def _key_frames(out: Path, scenario: str, labels: list[str], cells, campaign) -> list[Path]:
+    """One key-frame strip per method of the same seed (re-simulated with details kept)."""
+    from riskplan.experiments.experiment import closed_loop_for
+    from riskplan.viz.frames import key_frame_strip
+
+    seed = campaign.key_frame_seed if campaign.key_frame_seed is not None else campaign.seed
+    paths = []
+    for label in labels:
+        config = cells[(scenario, label)]
+        path = out / f"{scenario}_{slug(label)}_seed{seed}.png"
+        if not path.is_file():
+            record = closed_loop_for(config).run(seed, keep_details=True)
+            key_frame_strip(record, path, config.render, label)
+        paths.append(path)
+    return paths
+
+
+def _memory(episodes) -> str:
+    """Per worker process: episodes run, resident memory after its first and last episode, and the growth."""
+    by_worker: dict[int, list[EpisodeMetrics]] = defaultdict(list)
+    for runs in episodes.values():
+        for e in runs:
+            if e.worker_pid is not None and e.worker_rss_mb:
+                by_worker[e.worker_pid].append(e)
+    if not by_worker:
+        return "no memory records"
+    rows = ["| worker pid | episodes | RSS first (MB) | RSS last (MB) | max (MB) | growth |", "| --- | --- | --- | --- | --- | --- |"]
+    for pid, runs in sorted(by_worker.items()):
+        rss = [e.worker_rss_mb for e in sorted(runs, key=lambda e: e.worker_episodes or 0)]
+        rows.append(f"| {pid} | {len(runs)} | {rss[0]:.0f} | {rss[-1]:.0f} | {max(rss):.0f} | "
+                    f"{100 * (rss[-1] - rss[0]) / rss[0]:+.1f} % |")
+    return "\n".join(rows)

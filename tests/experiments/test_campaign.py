@@ -1,0 +1,70 @@
+"""Campaigns: a crash in the middle (a cell with a half-written episode line and missing episodes) is resumed
+without repeating or losing episodes and gives the same tables; the comparison tests against hand values."""
+
+from __future__ import annotations
+
+import csv
+import json
+
+import pytest
+from scipy import stats
+
+from riskplan.experiments.campaign import run_campaign
+from riskplan.experiments.metrics import CollisionSummary
+from riskplan.experiments.report import comparisons
+from tests.experiments.records_fixture import episode_line
+
+CAMPAIGN = """name: resume
+scenarios: [left_turn]
+seed: 7
+episodes: 3
+methods:
+  - label: SUMO driver
+    overrides: {planner: {name: sumo_driver}, time_limit_s: 9.0}
+  - label: CSP + PDM-Closed
+    overrides: {predictor: {name: csp}, planner: {name: pdm_closed}, time_limit_s: 9.0}
+"""
+
+
+def outcome_columns(path) -> list[list[str]]:
+    """The table without its wall-time columns (solver, planner and predictor milliseconds differ per run)."""
+    rows = list(csv.reader(path.open()))
+    keep = [i for i, name in enumerate(rows[0]) if " ms" not in name]
+    return [[row[i] for i in keep] for row in rows]
+
+
+@pytest.mark.slow
+def test_campaign_resumes_after_a_crash_with_identical_tables(tmp_path):
+    path = tmp_path / "campaign.yaml"
+    path.write_text(CAMPAIGN)
+    out = tmp_path / "out"
+    run_campaign(path, out, show_progress=False)
+    table = outcome_columns(out / "report" / "left_turn.csv")
+    episodes = out / "runs" / "left_turn" / "csp_pdm_closed" / "episodes.jsonl"
+    lines = episodes.read_text().splitlines(keepends=True)
+    assert [json.loads(line)["seed"] for line in lines] == [7, 8, 9]
+    # Crash: the second episode half written, the third never started; the report gone.
+    episodes.write_text(lines[0] + lines[1][: len(lines[1]) // 2])
+    for file in (out / "report").iterdir():
+        file.unlink()
+    run_campaign(path, out, show_progress=False)
+    again = episodes.read_text().splitlines()
+    assert sorted(json.loads(line)["seed"] for line in again) == [7, 8, 9]  # nothing lost, nothing twice
+    assert outcome_columns(out / "report" / "left_turn.csv") == table  # wall-time columns aside, the same table
+    report = (out / "report" / "report.md").read_text()
+    assert "p-values against SUMO driver" in report and "left_turn_speed.png" in report
+    assert (out / "report" / "left_turn_sumo_driver_seed7.png").is_file()
+
+
+def test_comparisons_match_scipy_on_hand_counts():
+    crash = CollisionSummary(other_id="x", t=1.0, x=0, y=0, ego_speed=1, other_speed=1, who_moved="both",
+                             at_fault=True)
+    ref = [episode_line(i, "success", 6.0 + 0.1 * i, 5.0) for i in range(10)]
+    other = [episode_line(i, "collision", 2.0, 5.0).model_copy(update={"collision": crash}) for i in range(4)]
+    other += [episode_line(i, "success", 7.0 + 0.2 * i, 5.0) for i in range(4, 10)]
+    p = comparisons(ref, other)
+    assert p["collisions"] == pytest.approx(stats.fisher_exact([[0, 10], [4, 6]]).pvalue)
+    assert p["at_fault"] == p["collisions"] and p["success"] == p["collisions"]
+    welch = stats.ttest_ind([7.0 + 0.2 * i for i in range(4, 10)], [6.0 + 0.1 * i for i in range(10)], equal_var=False)
+    assert p["time"] == pytest.approx(welch.pvalue)
+    assert 0.0 < p["collisions"] < 0.1  # 4 of 10 against none is a real difference at 10 %
