@@ -1,7 +1,7 @@
 """Campaigns: methods x scenarios x seeds from one YAML, every episode of every cell as one job (here or on Ray),
 each cell a resumable run folder, then one report (``riskplan.experiments.report``).
 
-Layout of ``OUT``: ``campaign.json`` (the campaign config, version, commit, machine), ``runs/<scenario>/<method>/``
+Layout of ``OUT``: ``campaign.json`` (the campaign config as last run, version, commit, machine), ``runs/<scenario>/<method>/``
 (run folders of ``riskplan simulate``: ``episodes.jsonl`` appended as episodes end, ``run.json``, ``summary.*``,
 ``free_flow.json``) and ``report/``. A rerun skips the episodes already written, so a crash loses at most the
 episodes in flight and the tables come out the same.
@@ -19,7 +19,6 @@ from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, T
 
 import riskplan
 from riskplan.config import StrictModel, build_config, deep_merge, load_config, read_yaml
-from riskplan.errors import UserError
 from riskplan.experiments.config import SimulationConfig
 from riskplan.experiments.experiment import free_flow_time, run_episode
 from riskplan.experiments.metrics import RunSummary, summarize
@@ -114,6 +113,9 @@ def run_campaign(path: str | Path, out: str | Path, parallel: ParallelConfig = P
 def _run(campaign: CampaignConfig, cells: dict[tuple[str, str], SimulationConfig], out: Path,
          parallel: ParallelConfig, show_progress: bool) -> dict[tuple[str, str], RunSummary]:
     folders = {key: RunFolder(out / "runs" / key[0] / slug(key[1])) for key in cells}
+    for key, folder in folders.items():  # a changed cell config fails here, before anything is written
+        if (folder.path / "run.json").is_file():
+            folder.start(cells[key])
     _write_campaign_file(out, campaign)
     for key, folder in folders.items():
         folder.start(cells[key])
@@ -139,14 +141,11 @@ def _run(campaign: CampaignConfig, cells: dict[tuple[str, str], SimulationConfig
 
 
 def _write_campaign_file(out: Path, campaign: CampaignConfig) -> None:
-    """``campaign.json``: an existing campaign folder must hold the same campaign (up to the episode count)."""
+    """``campaign.json``: the campaign as last run. Methods or scenarios may be added to a campaign folder later
+    (their cells run, the others resume); a cell whose config changed is refused by its run folder."""
     out.mkdir(parents=True, exist_ok=True)
     file = out / CAMPAIGN_FILE
     new = campaign.model_dump(mode="json")
-    if file.is_file():
-        old = json.loads(file.read_text())["campaign"]
-        if {k: v for k, v in old.items() if k != "episodes"} != {k: v for k, v in new.items() if k != "episodes"}:
-            raise UserError(f"{out} holds another campaign: choose another --out or delete the folder")
     file.write_text(json.dumps({"campaign": new, "riskplan_version": riskplan.__version__, "git_commit": git_commit(),
                                 "machine": machine_info(),
                                 "updated": datetime.now(timezone.utc).isoformat(timespec="seconds")}, indent=2) + "\n")

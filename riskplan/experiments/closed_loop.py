@@ -17,7 +17,7 @@ import shapely
 from riskplan.experiments.config import SimulationConfig
 from riskplan.experiments.predictors import make_predictor
 from riskplan.experiments.records import EpisodeRecord, StepRecord
-from riskplan.planning.base import Planner, PlanningContext
+from riskplan.planning.base import AgentState, Planner, PlanningContext
 from riskplan.planning.registry import make_planner
 from riskplan.planning.safety import BoxSet, SafetyFilter, boxes_overlap
 from riskplan.prediction.base import AgentPrediction, Predictor
@@ -132,8 +132,8 @@ class ClosedLoop:
                 ego_box, boxes = sim.ego_box(), list(sim.vehicles())
                 predictions, predict_time = schedule.predictions(t, lambda: sim.scene(config.history_s))
                 start = time.perf_counter()
-                sizes = {b.id: (b.length, b.width) for b in boxes}
-                plan = planner.plan(ego, predictions, sim.speed_limit(sim.progress()), sizes)
+                observed = {b.id: AgentState(b.length, b.width, b.v) for b in boxes}
+                plan = planner.plan(ego, predictions, sim.speed_limit(sim.progress()), observed)
                 planner_time = time.perf_counter() - start
                 control = np.array(plan.controls[0, :2], dtype=float)
                 steps.append(StepRecord(

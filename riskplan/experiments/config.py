@@ -11,6 +11,7 @@ from typing import Annotated, Any, Literal
 from pydantic import Field, field_validator, model_validator
 
 from riskplan.config import StrictModel
+from riskplan.planning.gpir_st import GPIRConfig
 from riskplan.planning.mpcc import MPCCConfig
 from riskplan.planning.pdm_closed import PDMClosedConfig
 from riskplan.planning.safety import SafetyConfig
@@ -79,8 +80,8 @@ class SimulationConfig(StrictModel):
     episodes: int = Field(20, ge=1)
     seed: int = Field(0, ge=0)
     predictor: PredictorConfig = PredictorConfig()
-    planner: Annotated[ClosedLoopPlanner | PDMClosedConfig | SumoDriverConfig, Field(discriminator="name")] = (
-        ClosedLoopPlanner())
+    planner: Annotated[ClosedLoopPlanner | PDMClosedConfig | GPIRConfig | SumoDriverConfig,
+                       Field(discriminator="name")] = ClosedLoopPlanner()
     safety: SafetyConfig = Field(SafetyConfig(), description="on by default for mpcc, off for the baselines "
                                  "(they stay as their sources define them) unless safety.enabled is given")
     method: str | None = Field(None, description="label of the results' method column (default: from predictor, "

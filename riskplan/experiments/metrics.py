@@ -172,7 +172,7 @@ def episode_metrics(record: EpisodeRecord, method: str) -> EpisodeMetrics:
         steps=len(record.steps),
         planner_time_median_s=planner_median,
         planner_time_p95_s=planner_p95,
-        solve_times_s=_round_times([s.solve_time_s for s in record.steps]),
+        solve_times_s=_round_times([s.solve_time_s for s in record.steps if math.isfinite(s.solve_time_s)]),
         planner_times_s=_round_times([s.planner_time_s for s in record.steps]),
         predict_times_s=_round_times([s.predict_time_s for s in record.steps if s.predict_time_s is not None]),
         progress=progress,

@@ -48,6 +48,15 @@ class Plan:
 
 
 @dataclass(frozen=True)
+class AgentState:
+    """Another vehicle as observed now: its box size [m] and speed [m/s] (what predictions do not carry)."""
+
+    length: float = 4.5
+    width: float = 1.8
+    speed: float = 0.0
+
+
+@dataclass(frozen=True)
 class EgoGeometry:
     """The ego's body relative to its rear axle (metres)."""
 
@@ -108,8 +117,8 @@ class Planner(Protocol):
     def reset(self) -> None: ...
 
     def plan(self, ego_state: np.ndarray, predictions: dict[str, AgentPrediction], speed_limit: float,
-             sizes: dict[str, tuple[float, float]] | None = None) -> Plan:
+             agents: dict[str, AgentState] | None = None) -> Plan:
         """Plan from ``ego_state [x, y, yaw, delta, v]`` (rear axle) given the predictions, the road's speed limit
-        [m/s] and the predicted vehicles' ``(length, width)`` by id."""
+        [m/s] and the observed vehicles (``AgentState`` by id)."""
 
     def adopt(self, plan: Plan) -> None: ...

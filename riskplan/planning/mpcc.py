@@ -26,7 +26,7 @@ from pydantic import Field
 from riskplan.config import StrictModel
 from riskplan.errors import UserError
 from riskplan.maps.reference_path import ReferencePath
-from riskplan.planning.base import Plan
+from riskplan.planning.base import AgentState, Plan
 from riskplan.planning.bicycle import rk4_step
 from riskplan.risk import field as field_module
 from riskplan.prediction.base import AgentPrediction
@@ -263,10 +263,10 @@ class MPCCPlanner:
         self._last_plan = plan
 
     def plan(self, ego_state: np.ndarray, predictions: dict[str, AgentPrediction], speed_limit: float,
-             sizes: dict[str, tuple[float, float]] | None = None) -> Plan:
+             agents: dict[str, AgentState] | None = None) -> Plan:
         """Plan from ``ego_state [x, y, yaw, delta, v]`` given ``predictions`` (agent id -> prediction) and the
         road's ``speed_limit`` [m/s]; falls back to the shifted previous plan, then to full braking. The risk field
-        has no use for the vehicles' ``sizes``."""
+        has no use for the observed ``agents``."""
         cfg = self.config
         x0 = self._initial_state(np.asarray(ego_state, dtype=float))
         params = risk_parameters(predictions, self.times, x0[:2], cfg.risk, cfg.max_agents, cfg.max_modes,

@@ -21,7 +21,7 @@ import numpy as np
 from pydantic import Field
 
 from riskplan.config import StrictModel
-from riskplan.planning.base import Plan, PlanningContext
+from riskplan.planning.base import AgentState, Plan, PlanningContext
 from riskplan.planning.safety import BoxSet, boxes_overlap, conflicts, ego_boxes, predicted_boxes
 from riskplan.planning.tracking import follow_reference, refine_theta
 from riskplan.prediction.base import AgentPrediction
@@ -88,14 +88,14 @@ class PDMClosedPlanner:
         """Nothing is carried between steps."""
 
     def plan(self, ego_state: np.ndarray, predictions: dict[str, AgentPrediction], speed_limit: float,
-             sizes: dict[str, tuple[float, float]] | None = None) -> Plan:
-        """The best-scored proposal from ``ego_state [x, y, yaw, delta, v]``; ``sizes`` agent id -> (length, width)."""
+             agents: dict[str, AgentState] | None = None) -> Plan:
+        """The best-scored proposal from ``ego_state [x, y, yaw, delta, v]``; ``agents``: observed sizes by id."""
         start = time.perf_counter()
         cfg, ctx = self.config, self.context
         theta = refine_theta(ctx.reference, np.array([ctx.reference.project(ego_state[0], ego_state[1])]),
                              np.array([ego_state[0]]), np.array([ego_state[1]]))
         x0 = np.concatenate([ego_state[:5], theta])
-        others = predicted_boxes(predictions, sizes or {}, self.times, cfg.probability_floor, 0.0)
+        others = predicted_boxes(predictions, agents or {}, self.times, cfg.probability_floor, 0.0)
         speeds = _box_speeds(others, self.times)
         along, across, phi = _on_reference(ctx, others, x0[5])
         lim = ctx.limits

@@ -27,8 +27,14 @@ def _make_sumo_driver(config, context: PlanningContext) -> Planner:
     return SumoDriverPlanner(config, context)
 
 
+def _make_gpir_st(config, context: PlanningContext) -> Planner:
+    from riskplan.planning.gpir_st import GPIRPlanner
+
+    return GPIRPlanner(config, context)
+
+
 PLANNERS: dict[str, Callable[..., Planner]] = {
-    "mpcc": _make_mpcc, "pdm_closed": _make_pdm_closed, "sumo_driver": _make_sumo_driver,
+    "mpcc": _make_mpcc, "pdm_closed": _make_pdm_closed, "gpir_st": _make_gpir_st, "sumo_driver": _make_sumo_driver,
 }
 
 

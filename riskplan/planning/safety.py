@@ -14,7 +14,11 @@ part. Per step:
    the stop point at the horizon's end (or past the conflict), the one with the most progress is taken ("yield":
    slow down or stop before the conflict); else the clear one with the most progress ("commit": clear it); the
    same against the bare boxes; else the candidate whose first contact comes latest ("unsafe").
-After a yield the planner's own plan must pass with ``entry_time_gap_s`` (gap acceptance) before it drives again.
+After a yield the planner's own plan must pass with ``entry_time_gap_s`` (gap acceptance) before it drives again; while
+yielding the planner is consulted every ``replan_while_yielding_steps`` steps (its solves dominate a waiting ego's
+cost), the fallback is rebuilt every step. Plans that enter a junction and would stand in it are replaced like
+conflicting ones (waiting inside a junction makes crossing traffic wait for the ego and the ego for it), and an ego
+and a vehicle that have both stood for ``standing_after_s`` check that vehicle as standing (mutual waiting).
 
 Frames: world metres, yaw rad CCW from +x; ego states ``[x, y, yaw, delta, v, theta]`` of the rear axle.
 """
@@ -28,8 +32,8 @@ from pydantic import Field
 
 from riskplan.config import StrictModel
 from riskplan.maps.reference_path import ReferencePath
-from riskplan.planning.base import EgoGeometry, Plan, PlanningContext
-from riskplan.planning.tracking import constant_accelerations, follow_reference, stopping_accelerations
+from riskplan.planning.base import AgentState, EgoGeometry, Plan, PlanningContext
+from riskplan.planning.tracking import constant_accelerations, follow_reference, refine_theta, stopping_accelerations
 from riskplan.prediction.base import AgentPrediction
 
 ALIGNED_YAW = np.pi / 4  # a vehicle behind the ego heading within this of the ego's heading is a follower
@@ -51,6 +55,13 @@ class SafetyConfig(StrictModel):
     accelerations: tuple[float, ...] = Field((2.0, 1.0, 0.0, -1.0, -2.0, -3.0, -4.5, -6.0), min_length=1,
                                              description="constant-acceleration fallbacks [m/s^2]")
     conflict_step_m: float = Field(1.0, gt=0.0, description="reference spacing of the conflict-point search [m]")
+    standing_after_s: float = Field(2.0, gt=0.0, description="ego and a vehicle both standing this long: the "
+                                    "vehicle is checked as standing (breaks mutual waiting) [s]")
+    standing_speed: float = Field(0.3, ge=0.0, description="slower than this counts as standing [m/s]")
+    replan_while_yielding_steps: int = Field(4, ge=1, description="while yielding, the planner is consulted every "
+                                             "this many steps (the fallback is rebuilt every step) [steps]")
+    junction_speed: float = Field(2.0, ge=0.0, description="a plan entering a junction and slower than this at the "
+                                  "horizon's end would stand in it: replaced by one that waits before it [m/s]")
 
 
 @dataclass
@@ -68,11 +79,11 @@ class BoxSet:
         return len(self.agents)
 
 
-def predicted_boxes(predictions: dict[str, AgentPrediction], sizes: dict[str, tuple[float, float]],
+def predicted_boxes(predictions: dict[str, AgentPrediction], agents: dict[str, AgentState],
                     times: np.ndarray, probability_floor: float, time_gap_s: float) -> BoxSet:
     """Boxes of every kept mode at ``times [S]`` (seconds from now), stretched forward by speed * ``time_gap_s``;
-    ``sizes`` maps agent id -> (length, width) (4.5 x 1.8 m when unknown)."""
-    centres, yaws, half_l, half_w, agents = [], [], [], [], []
+    sizes from ``agents`` (4.5 x 1.8 m when unknown)."""
+    centres, yaws, half_l, half_w, ids = [], [], [], [], []
     for agent_id, pred in predictions.items():
         keep = (pred.probabilities >= probability_floor) | (np.arange(pred.num_modes) == np.argmax(pred.probabilities))
         poses = pred.at_times(times)[keep]  # [K, S, 3]
@@ -80,16 +91,17 @@ def predicted_boxes(predictions: dict[str, AgentPrediction], sizes: dict[str, tu
             np.zeros(poses.shape[:2])
         stretch = speed * time_gap_s
         heading = np.stack([np.cos(poses[..., 2]), np.sin(poses[..., 2])], axis=-1)
-        length, width = sizes.get(agent_id, (4.5, 1.8))
+        observed = agents.get(agent_id, AgentState())
+        length, width = observed.length, observed.width
         centres.append(poses[..., :2] + heading * stretch[..., None] / 2)
         yaws.append(poses[..., 2])
         half_l.append(length / 2 + stretch / 2)
         half_w.append(np.full_like(stretch, width / 2))
-        agents += [agent_id] * int(keep.sum())
-    if not agents:
+        ids += [agent_id] * int(keep.sum())
+    if not ids:
         empty = np.zeros((0, len(times)))
         return BoxSet(np.zeros((0, len(times), 2)), empty, empty, empty, [])
-    return BoxSet(np.concatenate(centres), np.concatenate(yaws), np.concatenate(half_l), np.concatenate(half_w), agents)
+    return BoxSet(np.concatenate(centres), np.concatenate(yaws), np.concatenate(half_l), np.concatenate(half_w), ids)
 
 
 def ego_boxes(states: np.ndarray, ego: EgoGeometry, margin_front: float, margin_side: float) -> BoxSet:
@@ -171,31 +183,99 @@ class SafetyFilter:
     def reset(self) -> None:
         self.planner.reset()
         self._yielding = False
+        self._held = 0  # yielding steps since the planner was last consulted
+        self._last: Plan | None = None  # the last fallback
+        self._conflict = 0.0  # its conflict arc length
+        self._standing: dict[str, int] = {}  # steps each agent (and "" the ego) has been standing
+
+    def _deadlock_aware(self, predictions: dict[str, AgentPrediction], agents: dict[str, AgentState],
+                        ego_speed: float) -> dict[str, AgentPrediction]:
+        """Mutual waiting: when the ego and a vehicle have both stood for ``standing_after_s``, that vehicle is
+        checked as standing where it is (SUMO's drivers wait for an ego on the junction; a predictor that keeps
+        predicting them to go would freeze both)."""
+        cfg = self.config
+        for agent_id in [*agents, ""]:
+            speed = ego_speed if agent_id == "" else agents[agent_id].speed
+            self._standing[agent_id] = self._standing.get(agent_id, 0) + 1 if speed < cfg.standing_speed else 0
+        limit = int(round(cfg.standing_after_s / self.context.Ts))
+        if self._standing[""] < limit:
+            return predictions
+        out = dict(predictions)
+        for agent_id, pred in predictions.items():
+            if self._standing.get(agent_id, 0) >= limit:
+                now = pred.at_times(np.zeros(1))[np.argmax(pred.probabilities), 0]
+                out[agent_id] = AgentPrediction(agent_id, np.tile(now, (1, pred.trajectories.shape[1], 1)),
+                                                np.ones(1), pred.dt, pred.meta)
+        return out
 
     def adopt(self, plan: Plan) -> None:
         self.planner.adopt(plan)
 
     def plan(self, ego_state: np.ndarray, predictions: dict[str, AgentPrediction], speed_limit: float,
-             sizes: dict[str, tuple[float, float]] | None = None) -> Plan:
-        """The planner's plan if it stays clear of every kept mode, else the fallback; ``sizes``: agent id ->
-        (length, width) of the predicted vehicles."""
-        plan = self.planner.plan(ego_state, predictions, speed_limit, sizes)
+             agents: dict[str, AgentState] | None = None) -> Plan:
+        """The planner's plan if it stays clear of every kept mode, else the fallback; ``agents``: the observed
+        vehicles by id (sizes, and speeds for the deadlock rule)."""
         if not self.config.enabled:
-            return plan
+            return self.planner.plan(ego_state, predictions, speed_limit, agents)
         cfg = self.config
+        agents = agents or {}
+        predictions = self._deadlock_aware(predictions, agents, float(ego_state[4]))
+        if self._yielding and self._held < cfg.replan_while_yielding_steps - 1:
+            self._held += 1
+            return self._hold(ego_state, predictions, agents, float(speed_limit))
+        self._held = 0
+        plan = self.planner.plan(ego_state, predictions, speed_limit, agents)
         gap = cfg.entry_time_gap_s if self._yielding else cfg.time_gap_s
-        soft = predicted_boxes(predictions, sizes or {}, self.times, cfg.probability_floor, gap)
-        first = self._first_conflicts(plan.states_at(self.times, self.context.Ts)[None], soft)[0]
-        if first >= self.steps:
+        soft = predicted_boxes(predictions, agents, self.times, cfg.probability_floor, gap)
+        states = plan.states_at(self.times, self.context.Ts)
+        first = self._first_conflicts(states[None], soft)[0]
+        entry = self._stands_in_junction(states)
+        if first >= self.steps and entry is None:
             self._yielding = False
             plan.meta["safety"] = "pass"
             return plan
-        hard = predicted_boxes(predictions, sizes or {}, self.times, cfg.probability_floor, 0.0)
-        theta_conflict = float(plan.states_at(self.times, self.context.Ts)[min(first, self.steps - 1), 5])
-        chosen = self._fallback(plan, soft, hard, theta_conflict, float(speed_limit))
+        hard = predicted_boxes(predictions, agents, self.times, cfg.probability_floor, 0.0)
+        self._conflict = float(states[min(first, self.steps - 1), 5]) if first < self.steps else entry
+        return self._replace(plan, soft, hard, float(speed_limit))
+
+    def _replace(self, plan: Plan, soft: BoxSet, hard: BoxSet, speed_limit: float) -> Plan:
+        chosen = self._fallback(plan, soft, hard, self._conflict, speed_limit)
         self._yielding = True
+        self._last = chosen
         self.planner.adopt(chosen)
         return chosen
+
+    def _hold(self, ego_state: np.ndarray, predictions: dict[str, AgentPrediction], agents: dict[str, AgentState],
+              speed_limit: float) -> Plan:
+        """A yielding step without consulting the planner: the fallback from the current state against the last
+        conflict (the planner is asked again every ``replan_while_yielding_steps`` steps)."""
+        cfg, last = self.config, self._last
+        theta = refine_theta(self.context.reference, np.array([last.states[1, 5]]), ego_state[:1], ego_state[1:2])
+        x0 = np.concatenate([ego_state[:5], theta])
+        plan = Plan(x0[None], np.zeros((0, 3)), last.meta.get("planner_status", "solved"), float("nan"), 0,
+                    float("nan"), last.risk_params, meta={"held": True})
+        soft = predicted_boxes(predictions, agents, self.times, cfg.probability_floor, cfg.entry_time_gap_s)
+        hard = predicted_boxes(predictions, agents, self.times, cfg.probability_floor, 0.0)
+        return self._replace(plan, soft, hard, speed_limit)
+
+    def _stands_in_junction(self, states: np.ndarray) -> float | None:
+        """The rear-axle arc length at which the ego would enter a junction that the plan ``states [S, 6]`` enters
+        from outside and ends in below ``junction_speed`` (stopping inside a junction where it could stop before
+        it: crossing traffic waits for it and it waits for them); None when the plan does not."""
+        entries = self._junction_stands(states[None])
+        return None if np.isnan(entries[0]) else float(entries[0])
+
+    def _junction_stands(self, states: np.ndarray) -> np.ndarray:
+        """Per plan of ``states [C, S, 6]``: the rear-axle arc length of the junction entry it would stand behind
+        (see ``_stands_in_junction``), nan when it does not."""
+        ego, cfg = self.context.ego, self.config
+        front0, front_end = states[:, 0, 5] + ego.front_offset, states[:, -1, 5] + ego.front_offset
+        rear_end = states[:, -1, 5] - ego.rear_overhang
+        out = np.full(len(states), np.nan)
+        for entry, exit_ in self.context.junctions:
+            hit = (front0 < entry) & (entry < front_end) & (rear_end < exit_) & (states[:, -1, 4] < cfg.junction_speed)
+            out = np.where(np.isnan(out) & hit, entry - ego.front_offset, out)
+        return out
 
     def _first_conflicts(self, states: np.ndarray, others: BoxSet, margins: bool = True) -> np.ndarray:
         """First conflicting stage ``[C]`` of plans ``states [C, >=S, 6]`` within the checked horizon."""
@@ -205,13 +285,13 @@ class SafetyFilter:
 
     def _stop_point(self, theta0: float, v0: float, conflict: float) -> float:
         """Where the yield plan stops the rear axle: ``stop_margin_m`` before the conflict, or before the junction
-        that holds the conflict when the ego has not entered it and can stop before it comfortably."""
+        that holds the conflict when the ego has not entered it and can still stop before it."""
         cfg, ego = self.config, self.context.ego
         stop_at = conflict - cfg.stop_margin_m
         for entry, exit_ in self.context.junctions:
             inside = entry <= conflict + ego.front_offset <= exit_ + ego.length
             before = entry - ego.front_offset - 0.5  # front bumper half a metre before the junction
-            if inside and theta0 <= before and v0**2 <= 2 * cfg.comfortable_decel * (before - theta0):
+            if inside and theta0 <= before and v0**2 <= 2 * -self.context.limits.a_min * (before - theta0):
                 stop_at = min(stop_at, before)
         return stop_at
 
@@ -236,6 +316,9 @@ class SafetyFilter:
         v_end, room = states[:, -1, 4], stop_at - progress
         admissible = (room < -ctx.ego.length) | (v_end**2 <= 2 * cfg.comfortable_decel * np.maximum(room, 0.0))
         admissible[0] = feasible
+        admissible &= np.isnan(self._junction_stands(states[:, : self.steps]))  # never stand in a junction ...
+        if not admissible.any() and feasible:  # ... unless standing before it is impossible
+            admissible[0] = True
         choice = None
         for boxes, margins, status in ((soft, True, "yield"), (hard, False, "commit")):
             clear = (self._first_conflicts(states, boxes, margins) >= self.steps) & admissible

@@ -9,7 +9,7 @@ from typing import Literal
 import numpy as np
 
 from riskplan.config import StrictModel
-from riskplan.planning.base import Plan, PlanningContext
+from riskplan.planning.base import AgentState, Plan, PlanningContext
 from riskplan.prediction.base import AgentPrediction
 
 
@@ -36,6 +36,6 @@ class SumoDriverPlanner:
         """Nothing is carried between steps."""
 
     def plan(self, ego_state: np.ndarray, predictions: dict[str, AgentPrediction], speed_limit: float,
-             sizes: dict[str, tuple[float, float]] | None = None) -> Plan:
+             agents: dict[str, AgentState] | None = None) -> Plan:
         state = np.concatenate([ego_state[:5], [self.context.reference.project(ego_state[0], ego_state[1])]])
         return Plan(np.stack([state, state]), np.zeros((1, 3)), "solved", 0.0, 0, 0.0)

@@ -160,7 +160,7 @@ def test_stagewise_hessian_equals_casadis_hessian_of_the_whole_lagrangian():
     rng = np.random.default_rng(3)
     w = rng.normal(size=oracle.numel_in(0))
     w[5:6 * 7:6] = np.linspace(2.0, 12.0, 7)  # theta inside the reference
-    p = np.concatenate([rng.normal(size=6), np.tile([0.9, 3.0, 0.5, 0.3, 0.6, 1.0, -0.4, 0.1, 0.4], 7)])
+    p = np.concatenate([rng.normal(size=6), np.tile([0.9, 3.0, 0.5, 0.3, 0.6, 4.0, 1.0, -0.4, 0.1, 0.4, 6.5], 7)])
     lam_f, lam_g = 0.7, rng.normal(size=oracle.numel_out(1))
     ws, ps = ca.SX.sym("w", w.size), ca.SX.sym("p", p.size)
     f, g = oracle(ws, ps)[:2]

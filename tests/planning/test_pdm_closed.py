@@ -8,7 +8,7 @@ import pytest
 
 from riskplan.maps.lane_graph import Lane, LaneGraph
 from riskplan.maps.reference_path import ReferencePath
-from riskplan.planning.base import PlanningContext
+from riskplan.planning.base import AgentState, PlanningContext
 from riskplan.planning.bicycle import rk4_step
 from riskplan.planning.pdm_closed import IDMParameters, PDMClosedConfig, PDMClosedPlanner, idm_acceleration
 from riskplan.prediction.base import AgentPrediction
@@ -48,7 +48,7 @@ def drive(pdm: PDMClosedPlanner, ego: np.ndarray, lead_x: float, lead_v: float, 
     """Closed loop with a bicycle plant; the leader's constant-velocity future is the prediction."""
     for k in range(int(seconds / TS)):
         x = lead_x + lead_v * k * TS
-        plan = pdm.plan(ego, {"lead": straight_prediction(x, lead_v)}, 10.0, {"lead": (4.5, 1.8)})
+        plan = pdm.plan(ego, {"lead": straight_prediction(x, lead_v)}, 10.0, {"lead": AgentState(4.5, 1.8, lead_v)})
         ego = rk4_step(ego, plan.controls[0, :2], TS, 2.7)
         ego[4] = max(ego[4], 0.0)
     return ego, lead_x + lead_v * int(seconds / TS) * TS, plan

@@ -7,7 +7,7 @@ import pytest
 import shapely
 
 from riskplan.maps.reference_path import ReferencePath
-from riskplan.planning.base import EgoGeometry, Plan, PlanningContext
+from riskplan.planning.base import AgentState, EgoGeometry, Plan, PlanningContext
 from riskplan.planning.bicycle import rk4_step
 from riskplan.planning.mpcc import MPCCConfig, MPCCPlanner
 from riskplan.planning.safety import (
@@ -64,7 +64,7 @@ def test_separating_axis_test_agrees_with_shapely_on_random_boxes():
 def test_predicted_boxes_stretch_forward_by_speed_times_gap():
     pred = crossing(10.0, -20.0, 10.0)
     times = np.array([0.0, 0.5, 1.0])
-    boxes = predicted_boxes({"car": pred}, {"car": (4.0, 2.0)}, times, 0.05, time_gap_s=0.5)
+    boxes = predicted_boxes({"car": pred}, {"car": AgentState(4.0, 2.0, 10.0)}, times, 0.05, time_gap_s=0.5)
     # 10 m/s x 0.5 s = 5 m longer, centred 2.5 m ahead of the car's centre (heading +y).
     assert boxes.half_length[0] == pytest.approx([4.5, 4.5, 4.5])
     assert boxes.centres[0, :, 1] == pytest.approx(-20.0 + 10.0 * times + 2.5)
@@ -99,7 +99,7 @@ class Straight:
     def adopt(self, plan):
         self.adopted.append(plan)
 
-    def plan(self, ego, predictions, speed_limit, sizes=None):
+    def plan(self, ego, predictions, speed_limit, agents=None):
         x0 = np.concatenate([ego[:5], [ego[0]]])
         states, controls = follow_reference(x0, np.zeros((1, 80)), road(), TS, 2.7, speed_limit, 0.6, 1.0, -6.0)
         return Plan(states[0], controls[0], "solved", 0.0, 0, 0.0)
@@ -146,7 +146,7 @@ def test_mpcc_with_safety_yields_to_a_crossing_car_then_reaches_the_goal():
         t = k * TS
         car = VehicleBox("car", 40.0, car_y0 + car_v * t, np.pi / 2, car_v, 4.5, 1.8)
         pred = {"car": crossing(40.0, car.y, car_v)}
-        plan = planner.plan(ego, pred, 10.0, {"car": (4.5, 1.8)})
+        plan = planner.plan(ego, pred, 10.0, {"car": AgentState(4.5, 1.8, car_v)})
         statuses.append(plan.status)
         ego = rk4_step(ego, np.clip(plan.controls[0, :2], [-1.0, -6.0], [1.0, 3.0]), TS, 2.7)
         ego[4] = max(ego[4], 0.0)

@@ -1,0 +1,14 @@
+# Dense variants of the paper's scenarios (issue 9: twice the traffic, oncoming cars up to 14 m/s), reporting seeds.
+name: dense
+scenarios: [left_turn_dense, merge_dense]
+seed: 0
+episodes: 100
+reference: TRTP + MPCC
+key_frame_seed: 0
+methods:
+  - label: TRTP + MPCC
+    config: simulate_trtp.yaml
+  - label: CSP + MPCC
+    config: simulate_csp.yaml
+  - label: SUMO driver
+    overrides: {planner: {name: sumo_driver}}
