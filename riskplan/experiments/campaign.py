@@ -119,8 +119,9 @@ def _run(campaign: CampaignConfig, cells: dict[tuple[str, str], SimulationConfig
     _write_campaign_file(out, campaign)
     for key, folder in folders.items():
         folder.start(cells[key])
-    jobs = [(s, m, seed) for (s, m), folder in folders.items() for seed in
-            sorted(set(campaign.seeds) - folder.done_seeds())]
+    done = {key: folder.done_seeds() for key, folder in folders.items()}
+    # Seed by seed over every cell, so that a campaign stopped early has every method on the same seeds.
+    jobs = [(s, m, seed) for seed in campaign.seeds for (s, m) in folders if seed not in done[(s, m)]]
     total = len(cells) * campaign.episodes
     columns = [TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TextColumn("{task.fields[last]}"),
                TimeElapsedColumn(), TimeRemainingColumn()]  # fmt: skip

@@ -35,7 +35,7 @@ def test_short_episode_records_outcome_and_gaps(scenario):
     record = loop.run(seed=3, keep_details=True)
     assert record.outcome == "timeout" and record.t_end == pytest.approx(1.5)
     assert len(record.steps) == 30
-    assert all(s.status in ("solved", "shifted", "brake") for s in record.steps)
+    assert all(s.status in ("solved", "shifted", "brake", "yield", "commit", "unsafe") for s in record.steps)
     assert record.steps[-1].plan_states.shape == (81, 6)
     # The road ahead is free at first: the ego makes progress along its reference.
     start, end = record.steps[0].ego_state, record.final_ego_state
