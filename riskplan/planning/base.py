@@ -122,3 +122,13 @@ class Planner(Protocol):
         [m/s] and the observed vehicles (``AgentState`` by id)."""
 
     def adopt(self, plan: Plan) -> None: ...
+
+
+class StatelessPlanner:
+    """Base of the planners that carry nothing from one step to the next (the sampling baselines)."""
+
+    def reset(self) -> None:
+        """Nothing is carried between steps."""
+
+    def adopt(self, plan: Plan) -> None:
+        """Nothing is carried between steps."""

@@ -30,9 +30,9 @@ from pydantic import Field
 from scipy import sparse
 
 from riskplan.config import StrictModel
-from riskplan.planning.base import AgentState, Plan, PlanningContext
+from riskplan.planning.base import AgentState, Plan, PlanningContext, StatelessPlanner
 from riskplan.planning.safety import BoxSet, boxes_overlap, predicted_boxes
-from riskplan.planning.tracking import follow_reference, refine_theta
+from riskplan.planning.tracking import follow_reference, on_reference
 from riskplan.prediction.base import AgentPrediction
 
 ACCELERATIONS = tuple([0.0] + [2.0 * k / 6 for k in range(1, 7)] + [-4.0 * k / 6 for k in range(1, 7)])
@@ -64,7 +64,7 @@ class GPIRConfig(StrictModel):
     probability_floor: float = Field(0.05, ge=0.0, le=1.0)
 
 
-class GPIRPlanner:
+class GPIRPlanner(StatelessPlanner):
     """``plan`` builds the s-t graph, searches it, smooths the result with the QP and tracks it along the path."""
 
     def __init__(self, config: GPIRConfig, context: PlanningContext):
@@ -73,20 +73,12 @@ class GPIRPlanner:
         self._kappa = np.abs(np.gradient(context.reference.phi, context.reference.theta))
         self._qp = self._qp_matrices()
 
-    def reset(self) -> None:
-        """Nothing is carried between steps."""
-
-    def adopt(self, plan: Plan) -> None:
-        """Nothing is carried between steps."""
-
     def plan(self, ego_state: np.ndarray, predictions: dict[str, AgentPrediction], speed_limit: float,
              agents: dict[str, AgentState] | None = None) -> Plan:
         start = time.perf_counter()
         cfg, ctx = self.config, self.context
-        theta = refine_theta(ctx.reference, np.array([ctx.reference.project(ego_state[0], ego_state[1])]),
-                             ego_state[:1], ego_state[1:2])
-        x0 = np.concatenate([ego_state[:5], theta])
-        s0, v0 = float(theta[0]), float(ego_state[4])
+        x0 = on_reference(ctx.reference, ego_state)
+        s0, v0 = float(x0[5]), float(ego_state[4])
         blocked = self.blocked_intervals(predictions, agents or {}, s0, speed_limit)
         search = self.search(s0, v0, blocked, speed_limit)
         status = "solved"

@@ -21,9 +21,9 @@ import numpy as np
 from pydantic import Field
 
 from riskplan.config import StrictModel
-from riskplan.planning.base import AgentState, Plan, PlanningContext
+from riskplan.planning.base import AgentState, Plan, PlanningContext, StatelessPlanner
 from riskplan.planning.safety import BoxSet, boxes_overlap, conflicts, ego_boxes, predicted_boxes
-from riskplan.planning.tracking import follow_reference, refine_theta
+from riskplan.planning.tracking import follow_reference, on_reference
 from riskplan.prediction.base import AgentPrediction
 
 # nuPlan's comfort bounds (ego_is_comfortable): lon acc [-4.05, 2.40], |lat acc| 4.89, |jerk| 8.37, |lon jerk| 4.13,
@@ -71,7 +71,7 @@ def idm_acceleration(v: np.ndarray, v0: np.ndarray, gap: np.ndarray, v_leader: n
     return p.accel * (free - interaction)
 
 
-class PDMClosedPlanner:
+class PDMClosedPlanner(StatelessPlanner):
     """``plan`` scores the proposals and returns the best (or the emergency brake); stateless between steps."""
 
     def __init__(self, config: PDMClosedConfig, context: PlanningContext):
@@ -81,20 +81,12 @@ class PDMClosedPlanner:
         offsets, fractions = np.meshgrid(config.offsets_m, config.speed_fractions, indexing="ij")
         self.offsets, self.fractions = offsets.ravel(), fractions.ravel()
 
-    def reset(self) -> None:
-        """Nothing is carried between steps."""
-
-    def adopt(self, plan: Plan) -> None:
-        """Nothing is carried between steps."""
-
     def plan(self, ego_state: np.ndarray, predictions: dict[str, AgentPrediction], speed_limit: float,
              agents: dict[str, AgentState] | None = None) -> Plan:
         """The best-scored proposal from ``ego_state [x, y, yaw, delta, v]``; ``agents``: observed sizes by id."""
         start = time.perf_counter()
         cfg, ctx = self.config, self.context
-        theta = refine_theta(ctx.reference, np.array([ctx.reference.project(ego_state[0], ego_state[1])]),
-                             np.array([ego_state[0]]), np.array([ego_state[1]]))
-        x0 = np.concatenate([ego_state[:5], theta])
+        x0 = on_reference(ctx.reference, ego_state)
         others = predicted_boxes(predictions, agents or {}, self.times, cfg.probability_floor, 0.0)
         speeds = _box_speeds(others, self.times)
         along, across, phi = _on_reference(ctx, others, x0[5])

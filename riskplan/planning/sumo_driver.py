@@ -9,7 +9,8 @@ from typing import Literal
 import numpy as np
 
 from riskplan.config import StrictModel
-from riskplan.planning.base import AgentState, Plan, PlanningContext
+from riskplan.planning.base import AgentState, Plan, PlanningContext, StatelessPlanner
+from riskplan.planning.tracking import on_reference
 from riskplan.prediction.base import AgentPrediction
 
 
@@ -23,19 +24,13 @@ class SumoDriverConfig(StrictModel):
         return True
 
 
-class SumoDriverPlanner:
+class SumoDriverPlanner(StatelessPlanner):
     """Returns the ego's current state held over one step: the plan is SUMO's and not known in advance."""
 
     def __init__(self, config: SumoDriverConfig, context: PlanningContext):
         self.config, self.context = config, context
 
-    def reset(self) -> None:
-        """Nothing is carried between steps."""
-
-    def adopt(self, plan: Plan) -> None:
-        """Nothing is carried between steps."""
-
     def plan(self, ego_state: np.ndarray, predictions: dict[str, AgentPrediction], speed_limit: float,
              agents: dict[str, AgentState] | None = None) -> Plan:
-        state = np.concatenate([ego_state[:5], [self.context.reference.project(ego_state[0], ego_state[1])]])
+        state = on_reference(self.context.reference, ego_state)
         return Plan(np.stack([state, state]), np.zeros((1, 3)), "solved", 0.0, 0, 0.0)

@@ -36,6 +36,14 @@ def refine_theta(reference: ReferencePath, theta: np.ndarray, x: np.ndarray, y: 
 AccelerationPolicy = Callable[[int, np.ndarray], np.ndarray]  # (step k, states [C, 6]) -> desired accelerations [C]
 
 
+def on_reference(reference: ReferencePath, ego_state: np.ndarray) -> np.ndarray:
+    """``[x, y, yaw, delta, v, theta]``: the ego state ``[5]`` with the arc length of its rear axle's nearest
+    reference point."""
+    x, y = np.array([ego_state[0]]), np.array([ego_state[1]])
+    theta = refine_theta(reference, np.array([reference.project(ego_state[0], ego_state[1])]), x, y)
+    return np.concatenate([np.asarray(ego_state[:5], dtype=float), theta])
+
+
 def follow_reference(
     x0: np.ndarray,
     accelerations: np.ndarray | AccelerationPolicy,
