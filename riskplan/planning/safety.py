@@ -321,19 +321,18 @@ class SafetyFilter:
             admissible[0] = True
         choice = None
         for boxes, margins, status in ((soft, True, "yield"), (hard, False, "commit")):
-            clear = (self._first_conflicts(states, boxes, margins) >= self.steps) & admissible
+            firsts = self._first_conflicts(states, boxes, margins)
+            clear = (firsts >= self.steps) & admissible
             if clear.any():
                 options = np.flatnonzero(clear)
                 index = int(options[np.argmax(progress[options])])
                 choice = (index, status if index == 0 or room[index] > -ctx.ego.length else "commit")
                 break
-            clear_any = self._first_conflicts(states, boxes, margins) >= self.steps
-            if clear_any[1:].any():  # nothing admissible: clear the conflict with the most progress
-                options = np.flatnonzero(clear_any[1:]) + 1
+            if (firsts[1:] >= self.steps).any():  # nothing admissible: clear the conflict with the most progress
+                options = np.flatnonzero(firsts[1:] >= self.steps) + 1
                 choice = (int(options[np.argmax(progress[options])]), "commit")
                 break
-        if choice is None:
-            firsts = self._first_conflicts(states, hard, margins=False)
+        if choice is None:  # firsts: against the bare boxes, from the last pass
             latest = np.flatnonzero(firsts == firsts.max())
             choice = (int(latest[np.argmax(progress[latest])]), "unsafe")
         index, status = choice
