@@ -181,6 +181,7 @@ class SafetyFilter:
         self.reset()
 
     def reset(self) -> None:
+        """Start of an episode: the planner's and the layer's memory forgotten."""
         self.planner.reset()
         self._yielding = False
         self._held = 0  # yielding steps since the planner was last consulted
@@ -191,8 +192,8 @@ class SafetyFilter:
     def _deadlock_aware(self, predictions: dict[str, AgentPrediction], agents: dict[str, AgentState],
                         ego_speed: float) -> dict[str, AgentPrediction]:
         """Mutual waiting: when the ego and a vehicle have both stood for ``standing_after_s``, that vehicle is
-        checked as standing where it is (SUMO's drivers wait for an ego on the junction; a predictor that keeps
-        predicting them to go would freeze both)."""
+        checked and planned against as standing where it is (SUMO's drivers wait for an ego on the junction; a
+        predictor that keeps predicting them to go would freeze both)."""
         cfg = self.config
         for agent_id in [*agents, ""]:
             speed = ego_speed if agent_id == "" else agents[agent_id].speed
@@ -209,6 +210,7 @@ class SafetyFilter:
         return out
 
     def adopt(self, plan: Plan) -> None:
+        """Passed on to the wrapped planner."""
         self.planner.adopt(plan)
 
     def plan(self, ego_state: np.ndarray, predictions: dict[str, AgentPrediction], speed_limit: float,
@@ -239,6 +241,7 @@ class SafetyFilter:
         return self._replace(plan, soft, hard, float(speed_limit))
 
     def _replace(self, plan: Plan, soft: BoxSet, hard: BoxSet, speed_limit: float) -> Plan:
+        """The fallback for ``plan``, remembered and handed to the planner as the executed plan."""
         chosen = self._fallback(plan, soft, hard, self._conflict, speed_limit)
         self._yielding = True
         self._last = chosen

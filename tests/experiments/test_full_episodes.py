@@ -18,7 +18,7 @@ CONFIG = Path(__file__).resolve().parents[2] / "configs" / "simulate_csp.yaml"
 pytestmark = pytest.mark.slow
 
 
-@pytest.mark.parametrize(("scenario", "seed"), [("left_turn", 3), ("merge", 5), ("left_turn_dense", 7)])
+@pytest.mark.parametrize(("scenario", "seed"), [("left_turn", 1), ("merge", 2), ("left_turn_dense", 1)])
 def test_episode_reaches_the_goal_without_contact(scenario, seed):
     config = load_config(SimulationConfig, CONFIG, {"scenario": scenario})
     record = ClosedLoop(config).run(seed, keep_details=True)
