@@ -14,7 +14,8 @@ from riskplan.parallel import ParallelConfig
 def _episodes(out) -> dict[int, dict]:
     """Episode rows by seed without the compute timings (they differ between processes; nothing else may)."""
     rows = [json.loads(line) for line in (out / "episodes.jsonl").read_text().splitlines()]
-    wall_clock = lambda key: "time" in key and key not in ("time_s", "time_to_goal_s")  # noqa: E731
+    # Wall-clock times and the worker's process id / memory differ between runs by nature.
+    wall_clock = lambda key: ("time" in key and key not in ("time_s", "time_to_goal_s")) or key.startswith("worker_")  # noqa: E731
     return {row["seed"]: {k: v for k, v in row.items() if not wall_clock(k)} for row in rows}
 
 
