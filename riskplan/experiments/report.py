@@ -161,7 +161,9 @@ def _key_frames(out: Path, scenario: str, labels: list[str], cells, campaign) ->
 
 
 def _memory(episodes) -> str:
-    """Per worker process: episodes run, resident memory after its first and last episode, and the growth."""
+    """Per worker process: episodes run, resident memory after its first episode, after the warm-up (its first
+    episode of every cell, where each cell's planner and predictor are built once) and after its last, and the
+    growth over the campaign after the warm-up."""
     by_worker: dict[int, list[EpisodeMetrics]] = defaultdict(list)
     for runs in episodes.values():
         for e in runs:
@@ -169,9 +171,13 @@ def _memory(episodes) -> str:
                 by_worker[e.worker_pid].append(e)
     if not by_worker:
         return "no memory records"
-    rows = ["| worker pid | episodes | RSS first (MB) | RSS last (MB) | max (MB) | growth |", "| --- | --- | --- | --- | --- | --- |"]
+    warm_up = len(episodes)
+    rows = ["| worker pid | episodes | RSS first (MB) | RSS after warm-up (MB) | RSS last (MB) | growth after warm-up |",
+            "| --- | --- | --- | --- | --- | --- |"]
     for pid, runs in sorted(by_worker.items()):
         rss = [e.worker_rss_mb for e in sorted(runs, key=lambda e: e.worker_episodes or 0)]
-        rows.append(f"| {pid} | {len(runs)} | {rss[0]:.0f} | {rss[-1]:.0f} | {max(rss):.0f} | "
-                    f"{100 * (rss[-1] - rss[0]) / rss[0]:+.1f} % |")
+        warm = rss[min(warm_up, len(rss) - 1)]
+        rows.append(f"| {pid} | {len(runs)} | {rss[0]:.0f} | {warm:.0f} | {rss[-1]:.0f} | "
+                    f"{100 * (rss[-1] - warm) / warm:+.1f} % over {len(rss) - 1 - min(warm_up, len(rss) - 1)} "
+                    "episodes |")
     return "\n".join(rows)
