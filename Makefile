@@ -28,6 +28,7 @@ test-fast: $(STAMP)
 
 bench: $(STAMP)
 	$(BIN)/python benchmarks/mpcc_solve_time.py
+	$(BIN)/python benchmarks/safety_layer_cost.py
 
 clean:
 	rm -rf $(VENV) runs
