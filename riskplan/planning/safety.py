@@ -9,8 +9,8 @@ part. Per step:
 2. The planner's plan is swept as ego boxes (grown by ``ego_margin_*``); no overlap at any stage -> it is kept.
 3. Otherwise candidates along the reference (pure pursuit, ``riskplan.planning.tracking``): a plan that stops
    ``stop_margin_m`` before the first conflict point (the first reference position a kept box covers), at the
-   junction entry instead when the conflict lies inside a junction and the ego can still stop before it with
-   ``comfortable_decel``, and constant accelerations. Of those clear of every box and still able to stop before
+   junction entry instead when the conflict lies inside a junction and the ego can still stop before it, and
+   constant accelerations. Of those clear of every box and still able to stop before
    the stop point at the horizon's end (or past the conflict), the one with the most progress is taken ("yield":
    slow down or stop before the conflict); else the clear one with the most progress ("commit": clear it); the
    same against the bare boxes; else the candidate whose first contact comes latest ("unsafe").
@@ -51,7 +51,8 @@ class SafetyConfig(StrictModel):
     ego_margin_front_m: float = Field(1.0, ge=0.0, description="ego box grown ahead of its front bumper [m]")
     ego_margin_side_m: float = Field(0.3, ge=0.0, description="ego box grown on each side [m]")
     stop_margin_m: float = Field(2.0, ge=0.0, description="the yield plan stops this far before the conflict [m]")
-    comfortable_decel: float = Field(4.0, gt=0.0, description="stop at the junction entry when this suffices [m/s^2]")
+    comfortable_decel: float = Field(4.0, gt=0.0, description="a fallback must still be able to stop before the stop "
+                                     "point with this at the horizon's end [m/s^2]")
     accelerations: tuple[float, ...] = Field((2.0, 1.0, 0.0, -1.0, -2.0, -3.0, -4.5, -6.0), min_length=1,
                                              description="constant-acceleration fallbacks [m/s^2]")
     conflict_step_m: float = Field(1.0, gt=0.0, description="reference spacing of the conflict-point search [m]")
