@@ -31,7 +31,7 @@ from scipy import sparse
 
 from riskplan.config import StrictModel
 from riskplan.planning.base import AgentState, Plan, PlanningContext, StatelessPlanner
-from riskplan.planning.safety import BoxSet, boxes_overlap, predicted_boxes
+from riskplan.planning.safety import boxes_overlap, ego_boxes, predicted_boxes
 from riskplan.planning.tracking import follow_reference, on_reference
 from riskplan.prediction.base import AgentPrediction
 
@@ -100,20 +100,15 @@ class GPIRPlanner(StatelessPlanner):
         cfg, ctx = self.config, self.context
         reach = min(cfg.path_length_m, max(speed_limit, 1.0) * cfg.horizon_s + 20.0)
         s = s0 + np.arange(0.0, reach + 1e-9, cfg.sweep_step_m)
-        poses = ctx.reference.evaluate(s)
-        ego = ctx.ego
-        shift = ego.length / 2 - ego.rear_overhang
-        T, P = len(self.times), len(s)
-        ego_boxes = BoxSet(np.broadcast_to((poses[:, :2] + shift * np.stack([np.cos(poses[:, 2]), np.sin(poses[:, 2])],
-                                                                          -1))[:, None], (P, T, 2)),
-                           np.broadcast_to(poses[:, 2:3], (P, T)), np.full((P, T), ego.length / 2),
-                           np.full((P, T), cfg.width_inflation * ego.width / 2), ["ego"] * P)
+        poses = ctx.reference.evaluate(s)  # rear-axle poses on the path
+        widen = ctx.ego.width * (cfg.width_inflation - 1.0) / 2  # 1.2 x width = 0.1 x width more on each side
+        ego = ego_boxes(np.broadcast_to(poses[:, None], (len(s), len(self.times), 3)), ctx.ego, 0.0, widen)
         others = predicted_boxes(predictions, agents, self.times, cfg.probability_floor, 0.0)
-        intervals: list[list[tuple[float, float]]] = [[] for _ in range(T)]
+        intervals: list[list[tuple[float, float]]] = [[] for _ in range(len(self.times))]
         if others.size == 0:
             return intervals
         others.half_width = others.half_width * cfg.width_inflation
-        hits = boxes_overlap(ego_boxes, others)  # [P, M, T]
+        hits = boxes_overlap(ego, others)  # [P, M, T]
         for m in range(others.size):
             times = np.flatnonzero(hits[:, m].any(axis=0))
             if len(times) == 0 or hits[0, m, times[0]]:  # it reaches the ego's own spot first: a follower
