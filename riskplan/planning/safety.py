@@ -18,7 +18,8 @@ After a yield the planner's own plan must pass with ``entry_time_gap_s`` (gap ac
 yielding the planner is consulted every ``replan_while_yielding_steps`` steps (its solves dominate a waiting ego's
 cost), the fallback is rebuilt every step. Plans that enter a junction and would stand in it are replaced like
 conflicting ones (waiting inside a junction makes crossing traffic wait for the ego and the ego for it), and an ego
-and a vehicle that have both stood for ``standing_after_s`` check that vehicle as standing (mutual waiting).
+and a vehicle that have both stood for ``standing_after_s`` check that vehicle as standing until it moves (mutual
+waiting).
 
 Frames: world metres, yaw rad CCW from +x; ego states ``[x, y, yaw, delta, v, theta]`` of the rear axle.
 """
@@ -57,7 +58,7 @@ class SafetyConfig(StrictModel):
                                              description="constant-acceleration fallbacks [m/s^2]")
     conflict_step_m: float = Field(1.0, gt=0.0, description="reference spacing of the conflict-point search [m]")
     standing_after_s: float = Field(2.0, gt=0.0, description="ego and a vehicle both standing this long: the "
-                                    "vehicle is checked as standing (breaks mutual waiting) [s]")
+                                    "vehicle is checked as standing until it moves (breaks mutual waiting) [s]")
     standing_speed: float = Field(0.3, ge=0.0, description="slower than this counts as standing [m/s]")
     replan_while_yielding_steps: int = Field(4, ge=1, description="while yielding, the planner is consulted every "
                                              "this many steps (the fallback is rebuilt every step) [steps]")
@@ -189,22 +190,28 @@ class SafetyFilter:
         self._last: Plan | None = None  # the last fallback
         self._conflict = 0.0  # its conflict arc length
         self._standing: dict[str, int] = {}  # steps each agent (and "" the ego) has been standing
+        self._waiting: set[str] = set()  # agents found waiting for the ego: checked as standing until they move
 
     def _deadlock_aware(self, predictions: dict[str, AgentPrediction], agents: dict[str, AgentState],
                         ego_speed: float) -> dict[str, AgentPrediction]:
         """Mutual waiting: when the ego and a vehicle have both stood for ``standing_after_s``, that vehicle is
         checked and planned against as standing where it is (SUMO's drivers wait for an ego on the junction; a
-        predictor that keeps predicting them to go would freeze both)."""
+        predictor that keeps predicting them to go would freeze both) until it moves again, also once the ego
+        drives off (without that latch the ego's first metre brought the vehicle's modes back: it crept forward
+        and stopped again for ever, tuning seeds 1021 and 1039 of left_turn_dense)."""
         cfg = self.config
         for agent_id in [*agents, ""]:
             speed = ego_speed if agent_id == "" else agents[agent_id].speed
             self._standing[agent_id] = self._standing.get(agent_id, 0) + 1 if speed < cfg.standing_speed else 0
         limit = int(round(cfg.standing_after_s / self.context.Ts))
-        if self._standing[""] < limit:
+        self._waiting = {a for a in self._waiting if self._standing.get(a, 0) > 0}  # moving again: predicted again
+        if self._standing[""] >= limit:
+            self._waiting |= {a for a in agents if self._standing[a] >= limit}
+        if not self._waiting:
             return predictions
         out = dict(predictions)
         for agent_id, pred in predictions.items():
-            if self._standing.get(agent_id, 0) >= limit:
+            if agent_id in self._waiting:
                 now = pred.at_times(np.zeros(1))[np.argmax(pred.probabilities), 0]
                 out[agent_id] = AgentPrediction(agent_id, np.tile(now, (1, pred.trajectories.shape[1], 1)),
                                                 np.ones(1), pred.dt, pred.meta)

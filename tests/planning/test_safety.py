@@ -88,10 +88,12 @@ def test_plan_check_rejects_a_plan_through_a_predicted_box_and_keeps_one_that_wa
 
 
 class Straight:
-    """A planner that always drives on at its current speed (the kind of plan the safety layer must catch)."""
+    """A planner that always drives on with ``acceleration`` (0: at its current speed; the kind of plan the safety
+    layer must catch)."""
 
-    def __init__(self):
+    def __init__(self, acceleration: float = 0.0):
         self.adopted = []
+        self.acceleration = acceleration
 
     def reset(self):
         self.adopted.clear()
@@ -101,7 +103,8 @@ class Straight:
 
     def plan(self, ego, predictions, speed_limit, agents=None):
         x0 = np.concatenate([ego[:5], [ego[0]]])
-        states, controls = follow_reference(x0, np.zeros((1, 80)), road(), TS, 2.7, speed_limit, 0.6, 1.0, -6.0)
+        profile = np.full((1, 80), self.acceleration)
+        states, controls = follow_reference(x0, profile, road(), TS, 2.7, speed_limit, 0.6, 1.0, -6.0)
         return Plan(states[0], controls[0], "solved", 0.0, 0, 0.0)
 
 
@@ -162,3 +165,30 @@ def test_mpcc_with_safety_yields_to_a_crossing_car_then_reaches_the_goal():
     # the ego's lane (y = car_y0 + v t - 2.25 > 0.9).
     assert front_at_crossing > (0.9 + 2.25 - car_y0) / car_v
     assert ego[0] > 60.0  # then drove on past the crossing
+
+
+def test_a_vehicle_found_waiting_for_the_ego_stays_standing_until_it_moves():
+    """Mutual waiting: a car stands at its stop line beside the ego's road (x = 6 m, 6 m to the right) but is
+    predicted to cross it at 5 m/s; the standing ego yields. Once both have stood 2 s the car counts as standing,
+    and it must keep counting so while the ego drives off (otherwise the ego's first metre brings the car's crossing
+    mode back and it stops again: the creeping deadlock). When the car moves, its prediction is checked again."""
+    ctx = context()
+    layer = SafetyFilter(Straight(acceleration=2.0), SafetyConfig(), ctx)
+    layer.reset()
+    ego = np.array([0.0, 0.0, 0.0, 0.0, 0.0])
+    pred = {"car": crossing(6.0, -6.0, 5.0)}
+    statuses, speeds = [], []
+    for _ in range(60):
+        plan = layer.plan(ego, pred, 10.0, {"car": AgentState(4.5, 1.8, 0.0)})
+        statuses.append(plan.meta.get("safety"))
+        ego = rk4_step(ego, np.clip(plan.controls[0, :2], [-1.0, -6.0], [1.0, 3.0]), TS, 2.7)
+        ego[4] = max(ego[4], 0.0)
+        speeds.append(ego[4])
+    limit = int(round(SafetyConfig().standing_after_s / TS))
+    first_pass = statuses.index("pass")
+    assert statuses[0] == "yield" and limit - 1 <= first_pass <= limit + 1  # waited the 2 s, no longer
+    assert set(statuses[first_pass:]) == {"pass"}  # then drove on without stopping again ...
+    assert min(speeds[first_pass + 5:]) > 0.3 and ego[0] > 0.5  # ... and really moved
+    # The car moves again: its crossing mode is checked again and the accelerating plan is replaced.
+    plan = layer.plan(ego, pred, 10.0, {"car": AgentState(4.5, 1.8, 1.0)})
+    assert plan.meta["safety"] != "pass"
