@@ -1,6 +1,7 @@
 # Default SUMO traffic dataset for TRTP: `riskplan data build --source sumo --config configs/data_sumo.yaml
-#   --out /work/data_cache/sumo --seed 0`. Splits are by network: val/test networks are never trained on.
-# CARLA towns are read from ../shared/maps/carla (beside the checkout; paths are relative to the working dir).
+#   --out runs/data/sumo --seed 0`. Splits are by network: val/test networks are never trained on.
+# CARLA towns are read from data/maps/carla (in the repository, CC-BY, see its README; paths are relative to the
+# working directory: run from the repository root).
 samples:
   stride: 2.0            # one window per target every 2 s (2 s history + 6 s future at 2 Hz)
   min_future_steps: 12   # full 6 s futures only (vehicles that leave the network mid-window are not targets)
@@ -23,9 +24,9 @@ networks:
   - {name: rand-a, kind: rand, size: 40, length: 150, net_seed: 1, junction_type: priority}
   - {name: rand-b, kind: rand, size: 60, length: 120, net_seed: 2, lanes: 3, random_lanes: true, junction_type: traffic_light}
   - {name: rand-c, kind: rand, size: 30, length: 200, net_seed: 4, junction_type: right_before_left, speed: 16.7}
-  - {name: Town01, kind: opendrive, path: ../shared/maps/carla/Town01.xodr}
-  - {name: Town04, kind: opendrive, path: ../shared/maps/carla/Town04.xodr}
-  - {name: Town06, kind: opendrive, path: ../shared/maps/carla/Town06.xodr}
+  - {name: Town01, kind: opendrive, path: data/maps/carla/Town01.xodr}
+  - {name: Town04, kind: opendrive, path: data/maps/carla/Town04.xodr}
+  - {name: Town06, kind: opendrive, path: data/maps/carla/Town06.xodr}
   # validation networks
   - {name: grid3-val, kind: grid, size: 3, length: 90, lanes: 2, junction_type: priority}
   - {name: rand-val, kind: rand, size: 40, length: 140, net_seed: 11, junction_type: traffic_light}
@@ -34,6 +35,6 @@ networks:
   - {name: grid5-test, kind: grid, size: 5, length: 110, lanes: 1, junction_type: traffic_light}
   - {name: spider4-test, kind: spider, size: 4, circles: 3, length: 90, lanes: 1, junction_type: right_before_left}
   - {name: rand-test, kind: rand, size: 50, length: 160, net_seed: 21, lanes: 2, random_lanes: true, junction_type: priority}
-  - {name: Town02, kind: opendrive, path: ../shared/maps/carla/Town02.xodr}
+  - {name: Town02, kind: opendrive, path: data/maps/carla/Town02.xodr}
 val_networks: [grid3-val, rand-val, spider5-val]
 test_networks: [grid5-test, spider4-test, rand-test, Town02]
