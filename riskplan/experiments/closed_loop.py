@@ -154,4 +154,5 @@ class ClosedLoop:
                 final_min_distance=nearest_gap(sim.ego_box(), list(sim.vehicles())), steps=steps,
                 collision=result.collision, lane_graph=sim.lane_graph, reference=sim.reference,
                 goal_theta=float(sim.goal_theta), risk_config=getattr(self.config.planner, "risk", None),
+                insertions=sim.insertions(),
             )  # fmt: skip

@@ -76,6 +76,7 @@ class EpisodeMetrics(ResultModel):
     comfortable: bool | None = None  # every nuPlan comfort bound held over the episode
     comfort_violations: list[str] = []  # which bounds were exceeded
     speeds_mps: list[float] = []  # the ego's speed at every step (speed-over-time figures)
+    traffic_not_as_specified: list[str] = []  # vehicles SUMO inserted late or never (Insertion.describe)
     worker_pid: int | None = None  # the process that ran the episode and its memory afterwards
     worker_rss_mb: float | None = None
     worker_episodes: int | None = None  # episodes this process had run when it finished this one
@@ -181,6 +182,7 @@ def episode_metrics(record: EpisodeRecord, method: str) -> EpisodeMetrics:
         comfortable=not violations,
         comfort_violations=violations,
         speeds_mps=[round(float(s.ego_state[4]), 3) for s in record.steps],
+        traffic_not_as_specified=[i.describe() for i in record.insertions if not i.as_specified],
         worker_pid=pid,
         worker_rss_mb=round(rss, 1),
     )
@@ -274,15 +276,26 @@ class RunSummary(ResultModel):
     ttc_violations: RateCI | None = None  # episodes with a TTC below 0.95 s
     min_ttc_s: float | None = None
     comfortable: RateCI | None = None  # episodes within every nuPlan comfort bound
+    invalid_traffic: int = 0  # episodes left out: traffic not inserted as specified
+
+
+def valid_episodes(episodes: list[EpisodeMetrics]) -> list[EpisodeMetrics]:
+    """The episodes whose traffic SUMO inserted as the scenario specifies (the others are easier than described
+    and are reported apart)."""
+    return [e for e in episodes if not e.traffic_not_as_specified]
 
 
 def summarize(episodes: list[EpisodeMetrics], free_flow_time_s: float | None = None) -> RunSummary:
-    """Aggregate episodes of one scenario and method (rates over all; time and speed over the successful)."""
+    """Aggregate episodes of one scenario and method (rates over all valid ones; time and speed over the
+    successful). Episodes whose traffic was not inserted as specified are counted apart, in nothing else."""
     if not episodes:
         raise ValueError("summarize needs at least one episode")
     keys = {(e.scenario, e.method) for e in episodes}
     if len(keys) != 1:
         raise ValueError(f"summarize one scenario and method at a time, got {sorted(keys)}")
+    (scenario, method), = keys
+    invalid = len(episodes) - len(valid_episodes(episodes))
+    episodes = valid_episodes(episodes)
     n = len(episodes)
     won = [e for e in episodes if e.success]
     crashed = sum(e.collision is not None for e in episodes)
@@ -296,14 +309,14 @@ def summarize(episodes: list[EpisodeMetrics], free_flow_time_s: float | None = N
     predict_median, predict_p95 = median_p95([t for e in episodes for t in e.predict_times_s])
     gaps = [e.min_distance_m for e in episodes if e.min_distance_m is not None]
     return RunSummary(
-        scenario=episodes[0].scenario,
-        method=episodes[0].method,
+        scenario=scenario,
+        method=method,
         episodes=n,
         successes=len(won),
         collisions=crashed,
         timeouts=sum(e.outcome == "timeout" for e in episodes),
-        success_rate=len(won) / n,
-        collision_rate=crashed / n,
+        success_rate=len(won) / n if n else math.nan,
+        collision_rate=crashed / n if n else math.nan,
         at_fault_collisions=blamed,
         success=wilson(len(won), n),
         collision=wilson(crashed, n),
@@ -325,4 +338,5 @@ def summarize(episodes: list[EpisodeMetrics], free_flow_time_s: float | None = N
         ttc_violations=wilson(sum(e.ttc_violation for e in episodes), n),
         min_ttc_s=min((e.min_ttc_s for e in episodes if e.min_ttc_s is not None), default=None),
         comfortable=wilson(sum(bool(e.comfortable) for e in episodes), n),
+        invalid_traffic=invalid,
     )

@@ -14,6 +14,7 @@ from riskplan.maps.reference_path import ReferencePath
 from riskplan.prediction.base import AgentPrediction
 from riskplan.risk.field import RiskFieldConfig, RiskParameters
 from riskplan.sim.collision import Collision, VehicleBox
+from riskplan.sim.traffic import Insertion
 
 OUTCOMES = ("success", "collision", "timeout")
 
@@ -59,6 +60,7 @@ class EpisodeRecord:
     reference: ReferencePath | None = None
     goal_theta: float | None = None  # arc length along the reference where the goal is reached
     risk_config: RiskFieldConfig | None = None
+    insertions: list[Insertion] = field(default_factory=list)  # every vehicle due by the end, when SUMO inserted it
 
     def __post_init__(self) -> None:
         if self.outcome not in OUTCOMES:

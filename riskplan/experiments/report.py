@@ -14,7 +14,7 @@ from pathlib import Path
 import numpy as np
 from scipy import stats
 
-from riskplan.experiments.metrics import EpisodeMetrics, RunSummary
+from riskplan.experiments.metrics import EpisodeMetrics, RunSummary, valid_episodes
 from riskplan.experiments.results import TABLE_HEADER, RunFolder, markdown_table, slug, table_cells
 
 EXTRA_HEADER = ["method", "progress", "min TTC (s)", "TTC < 0.95 s", "comfortable", "planner ms (median / p95 / p99)"]
@@ -55,7 +55,8 @@ def write_report(out: Path, campaign, cells, folders: dict[tuple[str, str], RunF
                  summaries: dict[tuple[str, str], RunSummary]) -> Path:
     """Write ``out/`` (``report.md`` indexes the rest); returns the path of ``report.md``."""
     out.mkdir(parents=True, exist_ok=True)
-    episodes = {key: [e for e in folder.episodes() if e.seed in set(campaign.seeds)] for key, folder in folders.items()}
+    episodes = {key: valid_episodes([e for e in folder.episodes() if e.seed in set(campaign.seeds)])
+                for key, folder in folders.items()}
     labels = [m.label for m in campaign.methods]
     lines = [f"# Campaign {campaign.name}", "", f"Seeds {campaign.seed}-{campaign.seed + campaign.episodes - 1}, "
              f"{len(labels)} methods, tests against **{campaign.reference_label}**.", ""]

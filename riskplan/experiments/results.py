@@ -202,7 +202,7 @@ def table_cells(row: RunSummary) -> list[str]:
         _rate(row.success, row.success_rate, row.successes),
         _rate(row.collision, row.collision_rate, row.collisions),
         _rate(row.at_fault, math.nan, row.at_fault_collisions) if row.at_fault is not None else "n/a",
-        str(row.episodes),
+        str(row.episodes) + (f" (+{row.invalid_traffic} invalid traffic)" if row.invalid_traffic else ""),
         gap,
         _statuses(row, SOLVER_FALLBACKS),
         _statuses(row, SAFETY_STATUSES),
@@ -216,7 +216,9 @@ TABLE_NOTE = (
     "time and avg speed: mean over the successful episodes with a 95 % confidence interval (t-distribution) in "
     "brackets; avg speed = distance driven / time; time / free flow: that mean (and interval) over the time of the "
     "same scenario and method without traffic. Rates over all episodes: percentage (count) [95 % Wilson interval]; "
-    "at fault: nuPlan's rules (riskplan.sim.fault). closest gap: each episode's smallest box-to-box distance to any "
+    "at fault: nuPlan's rules (riskplan.sim.fault). episodes: those whose traffic SUMO inserted as specified (each "
+    "vehicle within 0.5 s of its depart time); invalid traffic: episodes left out of every figure because a vehicle "
+    "was inserted late or never (episodes.jsonl names it). closest gap: each episode's smallest box-to-box distance to any "
     "vehicle, median and minimum over the episodes. solver fallbacks: steps served by the shifted previous plan or "
     "braking; safety steps: steps whose plan the safety layer replaced (yield: stop before the conflict, commit: "
     "clear it, unsafe: no clear candidate). solve ms: the solver per planner step; predict ms: the predictor per "
@@ -244,7 +246,7 @@ def csv_table(rows: list[RunSummary]) -> str:
     buf = io.StringIO()
     writer = csv.writer(buf, lineterminator="\n")
     writer.writerow([
-        "scenario", "method", "episodes", "successes", "collisions", "at_fault_collisions", "timeouts",
+        "scenario", "method", "episodes", "invalid_traffic_episodes", "successes", "collisions", "at_fault_collisions", "timeouts",
         "success_rate", "success_ci_low", "success_ci_high", "collision_rate", "collision_ci_low", "collision_ci_high",
         "free_flow_time_s",
         "time_s_mean", "time_s_ci_low", "time_s_ci_high", "avg_speed_mps_mean", "avg_speed_mps_ci_low",
@@ -253,7 +255,7 @@ def csv_table(rows: list[RunSummary]) -> str:
     ])  # fmt: skip
     for r in rows:
         writer.writerow([
-            r.scenario, r.method, r.episodes, r.successes, r.collisions, r.at_fault_collisions, r.timeouts,
+            r.scenario, r.method, r.episodes, r.invalid_traffic, r.successes, r.collisions, r.at_fault_collisions, r.timeouts,
             f"{r.success_rate:.4f}", *_optional(*((r.success.low, r.success.high) if r.success else (None, None))),
             f"{r.collision_rate:.4f}", *_optional(*((r.collision.low, r.collision.high) if r.collision else (None, None))),
             *_optional(r.free_flow_time_s), *_rounded(r.time_s.mean, r.time_s.low, r.time_s.high, r.avg_speed_mps.mean,

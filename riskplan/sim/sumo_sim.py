@@ -26,7 +26,7 @@ from riskplan.prediction.base import AgentTrack, Scene
 from riskplan.sim.collision import Collision, VehicleBox, find_collision
 from riskplan.sim.fault import RightOfWay, classify_collision
 from riskplan.sim.scenario import ScenarioSpec
-from riskplan.sim.traffic import EGO_ID, TrafficVehicle, draw_traffic, route_file_xml
+from riskplan.sim.traffic import EGO_ID, Insertion, TrafficVehicle, draw_traffic, route_file_xml
 
 SPEED_MODE_DEFAULT = 31  # every check on: safe speed, max accel/decel, right of way, red lights
 SAFE_SPEED_BIT = 1  # keep a safe speed w.r.t. leaders and junction foes
@@ -91,6 +91,7 @@ class SumoSimulation:
         self._ego_edges = tuple(dict.fromkeys(lid.rsplit("_", 1)[0] for lid in self.ego_route if not lid.startswith(":")))
         self.traffic = draw_traffic(spec, self.seed)
         self._plans = {v.id: v for v in self.traffic}
+        self._inserted: dict[str, float] = {}  # vehicle id -> episode time SUMO inserted it
         self._overridden: set[str] = set()  # vehicles currently driven by a commanded speed
         self._configured: set[str] = set()  # vehicles whose base speed mode is set
         self._history: dict[str, deque] = {}
@@ -154,6 +155,7 @@ class SumoSimulation:
             raise
         self._t0 = libsumo.simulation.getTime()
         self.t = 0.0
+        self._note_insertions()
         self._record(np.zeros(2))
         self._apply_behaviour()
 
@@ -238,6 +240,7 @@ class SumoSimulation:
             libsumo.simulationStep()
             self._set_ego_speed()
         self.t = round(libsumo.simulation.getTime() - self._t0, 9)
+        self._note_insertions()
         self._record(u)
         self._apply_behaviour()
         self._theta = self.progress()
@@ -247,6 +250,18 @@ class SumoSimulation:
             reached_goal=self._theta >= self.goal_theta,
             timed_out=self.t >= self.spec.time_limit - 1e-9,
         )
+
+    def _note_insertions(self) -> None:
+        """Remember when SUMO inserted each scheduled vehicle (it delays or refuses a depart without room)."""
+        for vid in libsumo.simulation.getDepartedIDList():
+            if vid in self._plans:
+                self._inserted.setdefault(vid, self.t)
+
+    def insertions(self) -> list[Insertion]:
+        """Every drawn vehicle scheduled to depart by now: when it was due and when SUMO inserted it (None: not
+        yet, SUMO found no room for it)."""
+        return [Insertion(v.id, v.depart_time, self._inserted.get(v.id)) for v in self.traffic
+                if v.depart_time <= self.t + 1e-9]
 
     def in_junction(self) -> bool:
         """Whether any part of the ego lies on a junction lane of its route (by arc length along the reference)."""

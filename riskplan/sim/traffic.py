@@ -35,6 +35,28 @@ class TrafficVehicle:
     aggressive: bool = False
 
 
+INSERTION_TOLERANCE_S = 0.5  # a vehicle inserted later than this after its depart time is not as specified
+
+
+@dataclass(frozen=True)
+class Insertion:
+    """When a scheduled vehicle was due (``due_s``, episode seconds) and when SUMO inserted it (``inserted_s``;
+    None: never, SUMO found no room)."""
+
+    vehicle_id: str
+    due_s: float
+    inserted_s: float | None
+
+    @property
+    def as_specified(self) -> bool:
+        return self.inserted_s is not None and self.inserted_s - self.due_s <= INSERTION_TOLERANCE_S
+
+    def describe(self) -> str:
+        """``"from_east.1: due 0.80 s, never inserted"`` or ``"...: due 0.80 s, inserted 2.30 s"``."""
+        when = "never inserted" if self.inserted_s is None else f"inserted {self.inserted_s:.2f} s"
+        return f"{self.vehicle_id}: due {self.due_s:.2f} s, {when}"
+
+
 def _uniform(rng: np.random.Generator, bounds: tuple[float, float]) -> float:
     return float(rng.uniform(bounds[0], bounds[1]))
 

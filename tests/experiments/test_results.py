@@ -87,3 +87,14 @@ def test_shipped_simulation_configs_are_valid():
     for path in configs:
         config = load_config(SimulationConfig, path)
         assert config.episodes >= 1 and config.predictor.name in ("csp", "trtp")
+
+
+def test_episodes_with_traffic_not_as_specified_are_reported_apart():
+    good = [episode_line(s, "success", 7.0 + s, 5.0) for s in range(3)]
+    late = episode_line(3, "collision", 4.0, 5.0)
+    late.traffic_not_as_specified = ["pair.1: due 0.00 s, inserted 1.85 s"]
+    row = summarize(good + [late])
+    # Hand count: three valid episodes, all successful; the late-traffic collision is in no rate or mean.
+    assert (row.episodes, row.invalid_traffic, row.collisions, row.successes) == (3, 1, 0, 3)
+    assert row.time_s.mean == pytest.approx(8.0)
+    assert "3 (+1 invalid traffic)" in markdown_table([row])
