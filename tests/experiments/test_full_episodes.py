@@ -27,6 +27,7 @@ def test_episode_reaches_the_goal_without_contact(scenario, seed):
     assert min(gaps) > 0.0
     # The traffic was really there and came close: the episode is not won on an empty road.
     assert min(gaps) < 10.0
+    assert record.insertions and all(i.as_specified for i in record.insertions)
     for step in record.steps[::20]:
         if step.vehicles:
             ego = shapely.Polygon(step.ego_box.corners())
