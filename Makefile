@@ -3,16 +3,21 @@ PY ?= python3
 VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
+CASADI := $(shell grep -o '"casadi==[0-9.]*"' pyproject.toml | tr -d '"')
 export OMP_NUM_THREADS ?= 1
 export MPLBACKEND := Agg
 
 .PHONY: venv demo test test-fast bench clean
 
+# The acados extra (comma-deps-acados) ships a slim casadi as the top-level package 'casadi': the pinned full
+# casadi (IPOPT, interpolants) is put back over it.
 $(STAMP): pyproject.toml
 	$(PY) -m venv $(VENV)
 	$(BIN)/pip install -q --upgrade pip
 	$(BIN)/pip install -q "torch==2.13.0"
-	$(BIN)/pip install -q -e ".[test]"
+	$(BIN)/pip install -q -e ".[test,acados]"
+	$(BIN)/pip install -q --force-reinstall --no-deps "$(CASADI)"
+	$(BIN)/python -c "import casadi; assert casadi.has_nlpsol('ipopt'), casadi.__file__"
 	touch $(STAMP)
 
 venv: $(STAMP)

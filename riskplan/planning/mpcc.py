@@ -28,12 +28,16 @@ from riskplan.errors import UserError
 from riskplan.maps.reference_path import ReferencePath
 from riskplan.planning.base import AgentState, Plan
 from riskplan.planning.bicycle import rk4_step
+from riskplan.planning.mpcc_acados import AcadosMPCC, AcadosOptions
 from riskplan.risk import field as field_module
 from riskplan.prediction.base import AgentPrediction
 from riskplan.risk.field import SLOT_FIELDS, RiskFieldConfig, RiskParameters, casadi_gaussian_terms, risk_parameters
 
 NX, NU = 6, 3  # state [x, y, yaw, delta, v, theta], input [delta_dot, a, v_theta]
 SUCCESS_STATUSES = ("Solve_Succeeded", "Solved_To_Acceptable_Level")
+ACADOS_STATUSES = {0: "ACADOS_SUCCESS", 1: "ACADOS_NAN_DETECTED", 2: "ACADOS_MAXITER", 3: "ACADOS_MINSTEP",
+                   4: "ACADOS_QP_FAILURE"}
+COST_TERMS = ("contouring", "lag", "risk", "input", "progress")
 
 
 class MPCCBounds(StrictModel):
@@ -47,8 +51,11 @@ class MPCCBounds(StrictModel):
 
 
 class SolverOptions(StrictModel):
-    """IPOPT settings; the defaults are the measured fast setting of shared/notes/mpcc-solvers.md."""
+    """Backend and IPOPT settings; the defaults are the measured fast setting of shared/notes/mpcc-solvers.md."""
 
+    backend: Literal["ipopt", "acados"] = Field(
+        "ipopt", description="NLP solver: IPOPT, or acados (riskplan.planning.mpcc_acados) with IPOPT when it fails")
+    acados: AcadosOptions = AcadosOptions()
     max_iter: int = Field(100, ge=0, description="iterations of a warm-started solve")
     cold_max_iter: int = Field(300, ge=0, description="iterations of a cold solve (first call, after braking)")
     tol: float = Field(1e-4, gt=0.0)
@@ -62,7 +69,8 @@ class SolverOptions(StrictModel):
     psd_hold: int = Field(20, ge=0, description="steps that try the PSD Hessian first after it rescued a solve "
                           "(until it needs more than exact_max_iter iterations)")
     codegen: bool = Field(False, description="compile the NLP functions to C (gcc), cached by a hash of the problem")
-    cache_dir: str | None = Field(None, description="where compiled solvers are kept (default ~/.cache/riskplan/mpcc)")
+    cache_dir: str | None = Field(None, description="where compiled solvers are kept (default ~/.cache/riskplan/mpcc "
+                                  "for codegen, ~/.cache/riskplan/acados for the acados backend)")
     compile_flags: tuple[str, ...] = ("-O1",)
     max_cpu_time: float = Field(1.0, gt=0.0, description="seconds per solve before IPOPT gives up")
 
@@ -101,6 +109,7 @@ class MPCCPlanner:
         self.stage_dim = 1 + len(SLOT_FIELDS) * self.num_slots
         self.times = config.Ts * np.arange(config.N + 1)
         self._cold_solvers, self._warm_solvers, self._cost_terms = self._build()
+        self._acados = AcadosMPCC(self) if config.solver.backend == "acados" else None
         self.reset()
 
     # ----------------------------------------------------------------------------------------------- build
@@ -256,6 +265,8 @@ class MPCCPlanner:
         self._shifts = 0
         self._warm: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
         self._psd_first = 0  # steps left that try the PSD risk Hessian first
+        if self._acados is not None:
+            self._acados.reset()
 
     def adopt(self, plan: Plan) -> None:
         """The plan actually executed this step was ``plan`` (a safety fallback): continue theta and the shifted
@@ -265,16 +276,51 @@ class MPCCPlanner:
     def plan(self, ego_state: np.ndarray, predictions: dict[str, AgentPrediction], speed_limit: float,
              agents: dict[str, AgentState] | None = None) -> Plan:
         """Plan from ``ego_state [x, y, yaw, delta, v]`` given ``predictions`` (agent id -> prediction) and the
-        road's ``speed_limit`` [m/s]; falls back to the shifted previous plan, then to full braking. The risk field
-        has no use for the observed ``agents``."""
+        road's ``speed_limit`` [m/s]; with the acados backend a failed acados solve is solved again by IPOPT
+        (``meta['backend']`` says which answered: ``ipopt``, ``acados`` or ``ipopt_fallback``); when the solver fails
+        the plan is the shifted previous plan, then full braking. The risk field has no use for the observed
+        ``agents``."""
         cfg = self.config
         x0 = self._initial_state(np.asarray(ego_state, dtype=float))
         params = risk_parameters(predictions, self.times, x0[:2], cfg.risk, cfg.max_agents, cfg.max_modes,
                                  cfg.mode_coverage)
-        p = np.concatenate([x0, params.stage_vectors().ravel()])
-        lbw, ubw = self._bounds(x0, float(speed_limit))
+        stages = params.stage_vectors()
+        p = np.concatenate([x0, stages.ravel()])
+        bounds = self._bounds(x0, float(speed_limit))
         # Cold start from the braking rollout: it lies in the safe basin when an obstacle is ahead.
-        w0, lam_x0, lam_g0 = self._warm if self._warm is not None else (self._pack(*self._braking(x0)), None, None)
+        if self._warm is None:
+            self._warm = (self._pack(*self._braking(x0)), None, None)
+        if self._acados is None:
+            plan = self._solve_ipopt(x0, params, p, bounds)
+            plan.meta["backend"] = "ipopt"
+        else:
+            plan = self._solve_acados(x0, params, stages, p, bounds)
+        self._last_plan = plan
+        return plan
+
+    def _solve_acados(self, x0: np.ndarray, params: RiskParameters, stages: np.ndarray, p: np.ndarray,
+                      bounds: tuple[np.ndarray, np.ndarray]) -> Plan:
+        """acados from the shifted previous solution; IPOPT (then the fallbacks) when acados fails."""
+        start = time.perf_counter()
+        result = self._acados.solve(x0, stages, bounds, self._unpack(self._warm[0]))
+        elapsed = time.perf_counter() - start
+        status = ACADOS_STATUSES.get(result.status, f"acados_status_{result.status}")
+        if not result.ok:
+            plan = self._solve_ipopt(x0, params, p, bounds)
+            plan.solve_time_s += elapsed
+            plan.iterations += result.iterations
+            plan.meta.update(backend="ipopt_fallback", acados_status=status)
+            return plan
+        self._shifts = 0
+        self._warm = (self._shift_primal(self._pack(result.states, result.controls)), None, None)
+        return Plan(result.states, result.controls, "solved", elapsed, result.iterations, result.cost, params, status,
+                    meta={"backend": "acados", "acados_time_s": result.solver_time_s})
+
+    def _solve_ipopt(self, x0: np.ndarray, params: RiskParameters, p: np.ndarray,
+                     bounds: tuple[np.ndarray, np.ndarray]) -> Plan:
+        """IPOPT from the warm start (primal-dual after an IPOPT solve, else primal with the cold solvers)."""
+        lbw, ubw = bounds
+        w0, lam_x0, lam_g0 = self._warm
         args = {"x0": np.clip(w0, lbw, ubw), "p": p, "lbx": lbw, "ubx": ubw, "lbg": 0.0, "ubg": 0.0}
         solvers = self._cold_solvers
         if lam_x0 is not None:
@@ -297,20 +343,18 @@ class MPCCPlanner:
                 break
         elapsed = time.perf_counter() - start
         w = np.asarray(sol["x"]).ravel()
-        if status in SUCCESS_STATUSES:
-            states, controls = self._unpack(w)
-            terms = np.asarray(self._cost_terms(w, p)).ravel()
-            plan = Plan(states, controls, "solved", elapsed, iterations, float(sol["f"]), params, status,
-                        meta={"cost_terms": dict(zip(("contouring", "lag", "risk", "input", "progress"), terms)),
-                              "attempts": attempts, "risk_hessian": self._kinds[index]})
-            self._shifts = 0
-            self._warm = (self._shift_primal(w), self._shift_dual(np.asarray(sol["lam_x"]).ravel(), NX, NU),
-                          self._shift_dual(np.asarray(sol["lam_g"]).ravel(), NX, None))
-        else:
+        if status not in SUCCESS_STATUSES:
             plan = self._fallback(x0, params, elapsed, iterations, status)
             self._warm = (self._pack(plan.states, plan.controls), None, None)
-        self._last_plan = plan
-        return plan
+            return plan
+        states, controls = self._unpack(w)
+        terms = np.asarray(self._cost_terms(w, p)).ravel()
+        self._shifts = 0
+        self._warm = (self._shift_primal(w), self._shift_dual(np.asarray(sol["lam_x"]).ravel(), NX, NU),
+                      self._shift_dual(np.asarray(sol["lam_g"]).ravel(), NX, None))
+        return Plan(states, controls, "solved", elapsed, iterations, float(sol["f"]), params, status,
+                    meta={"cost_terms": dict(zip(COST_TERMS, terms)), "attempts": attempts,
+                          "risk_hessian": self._kinds[index]})
 
     def _initial_state(self, ego: np.ndarray) -> np.ndarray:
         """Ego state with theta: from the last plan (yaw unwrapped next to it), re-projected when it drifted."""

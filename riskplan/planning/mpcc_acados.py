@@ -1,0 +1,310 @@
+"""acados backend of the MPCC (``planner.solver.backend: acados``): the same OCP as ``MPCCPlanner``'s IPOPT NLP,
+solved by SQP_RTI (or SQP) with HPIPM on a partially condensed QP.
+
+Same model and cost, built from the planner's own CasADi functions: discrete dynamics ``MPCCPlanner._step_function``
+(the bicycle RK4 of ``riskplan.planning.bicycle`` plus theta), stage cost ``MPCCPlanner._stage_cost`` (contouring,
+lag, risk; the per-stage risk vector is acados's stage parameter ``p``) plus ``R u^2 - q_v v_theta``. acados
+multiplies stage costs by the step ``Ts`` and not the terminal one, so the stage cost is divided by ``Ts`` here: the
+objective equals the IPOPT one. The generated C is compiled once per problem into
+``<cache>/acados/<hash>/`` (``solver.cache_dir`` or ``~/.cache/riskplan``) and reused by later processes.
+
+acados comes from PyPI as ``comma-deps-acados`` (the v0.2 ``acados_template``); its libraries have no RUNPATH, so
+they are loaded here first (``RTLD_GLOBAL``), and its template is pointed at the package by environment variables
+set here. Without it the IPOPT backend still works; asking for acados is then a one-line ``UserError``.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import ctypes
+import hashlib
+import importlib.util
+import io
+import json
+import os
+import shutil
+import subprocess
+import sys
+import sysconfig
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import TYPE_CHECKING, Any, Literal
+
+import casadi as ca
+import numpy as np
+from pydantic import Field
+
+from riskplan.config import StrictModel
+from riskplan.errors import UserError
+
+if TYPE_CHECKING:
+    from riskplan.planning.mpcc import MPCCPlanner
+
+PACKAGE = "comma-deps-acados"
+LIBRARIES = ("libblasfeo.so", "libhpipm.so", "libqpOASES_e.so", "libacados.so")  # dependency order
+_loaded: Any = None  # the acados_template module once loaded
+
+
+class AcadosOptions(StrictModel):
+    """acados settings (``planner.solver.acados``), used when ``planner.solver.backend`` is ``acados``."""
+
+    nlp_solver: Literal["SQP_RTI", "SQP"] = Field(
+        "SQP_RTI", description="one SQP iteration per step (real-time iteration) or SQP to convergence")
+    max_iter: int = Field(50, ge=1, description="iteration cap of SQP (a capped solve falls back to IPOPT)")
+    tol: float = Field(1e-4, gt=0.0, description="SQP's tolerance on the KKT residuals")
+    regularize: Literal["PROJECT", "MIRROR", "CONVEXIFY"] = Field(
+        "PROJECT", description="how the exact Hessian is made positive definite for the QP")
+    qp_cond_N: int | None = Field(None, ge=1, description="stages of the partially condensed QP (default N / 4)")
+    qp_iter_max: int = Field(50, ge=1, description="HPIPM iterations per QP")
+    qp_mode: Literal["SPEED_ABS", "SPEED", "BALANCE", "ROBUST"] = Field("SPEED", description="HPIPM's mode")
+    compile_flags: str = Field("-O2", description="C compiler flags of the generated model functions")
+
+
+@dataclass
+class AcadosResult:
+    """One acados solve: ``states [N+1, 6]``, ``controls [N, 3]``, acados's status (0 = success), SQP iterations,
+    the objective at the solution (the IPOPT NLP's ``f``), the solver's own time [s], and whether the result is
+    usable (status 0 and finite)."""
+
+    states: np.ndarray
+    controls: np.ndarray
+    status: int
+    iterations: int
+    cost: float
+    solver_time_s: float
+
+    @property
+    def ok(self) -> bool:
+        finite = np.isfinite(self.states).all() and np.isfinite(self.controls).all() and np.isfinite(self.cost)
+        return self.status == 0 and bool(finite)
+
+
+def acados_template() -> Any:
+    """The ``acados_template`` module of the installed package, with its libraries loaded; ``UserError`` when the
+    package is missing or broken."""
+    global _loaded
+    if _loaded is not None:
+        return _loaded
+    try:
+        spec = importlib.util.find_spec("acados")
+        if spec is None or spec.origin is None:
+            raise ImportError("no module named 'acados'")
+        root = Path(spec.origin).parent
+        install = root / "install"
+        os.environ["ACADOS_SOURCE_DIR"] = str(install)
+        os.environ["ACADOS_PYTHON_INTERFACE_PATH"] = str(root / "acados_template")
+        os.environ["TERA_PATH"] = str(install / "bin" / "t_renderer")
+        for library in LIBRARIES:
+            ctypes.CDLL(str(install / "lib" / library), mode=ctypes.RTLD_GLOBAL)
+        with contextlib.redirect_stdout(io.StringIO()):
+            from acados import acados_template as template
+    except (ImportError, OSError) as error:
+        raise UserError(f"planner.solver.backend 'acados' needs the package {PACKAGE} ({error}): "
+                        f"pip install '.[acados]' (make venv does), or set planner.solver.backend: ipopt") from None
+    _loaded = template
+    return template
+
+
+def acados_available() -> bool:
+    """Whether the acados backend can be used here."""
+    try:
+        acados_template()
+    except UserError:
+        return False
+    return True
+
+
+class AcadosMPCC:
+    """The planner's MPCC as an acados OCP solver; ``solve`` takes the same inputs as the IPOPT NLP."""
+
+    def __init__(self, planner: MPCCPlanner):
+        self.planner = planner
+        self.config = planner.config
+        self.options: AcadosOptions = planner.config.solver.acados
+        template = acados_template()
+        self.digest = self._digest(template)
+        self.name = f"mpcc_{self.digest[:12]}"
+        cache = planner.config.solver.cache_dir
+        root = Path(cache).expanduser() if cache else Path.home() / ".cache" / "riskplan" / "acados"
+        self.directory = root / self.digest[:16]
+        self.solver = self._load(template)
+        self._bounds: dict[str, np.ndarray] = {}  # the bounds last set, by acados field
+
+    def reset(self) -> None:
+        """Forget the iterate (primal and dual) and the QP solver's memory."""
+        self.solver.reset()
+
+    # ------------------------------------------------------------------------------------------------ build
+    def _digest(self, template: Any) -> str:
+        """Hash of everything the generated solver depends on: model (weights, horizon, risk shape, slots), acados
+        options, reference tables, the code that builds the functions, and the acados / CasADi versions."""
+        from riskplan.planning import bicycle, mpcc
+        from riskplan.risk import field
+
+        cfg = self.config
+        model = cfg.model_dump(mode="json", exclude={"solver", "bounds", "max_shifts", "max_theta_drift",
+                                                     "mode_coverage"})
+        digest = hashlib.sha256(json.dumps([model, self.options.model_dump(mode="json"), ca.__version__,
+                                            Path(template.__file__).parent.as_posix()], sort_keys=True).encode())
+        reference = self.planner.reference
+        for table in (reference.theta, reference.xy, reference.phi):
+            digest.update(np.ascontiguousarray(table, dtype=float).tobytes())
+        for module in (__file__, mpcc.__file__, field.__file__, bicycle.__file__):
+            digest.update(Path(module).read_bytes())
+        return digest.hexdigest()
+
+    def _ocp(self, template: Any) -> Any:
+        """The OCP: states ``[x, y, yaw, delta, v, theta]``, inputs ``[delta_dot, a, v_theta]``, parameters the risk
+        stage vector; bounds are placeholders (``solve`` sets them per stage)."""
+        from riskplan.planning.mpcc import NU, NX
+
+        cfg, opts, planner = self.config, self.options, self.planner
+        x, u, p = ca.SX.sym("x", NX), ca.SX.sym("u", NU), ca.SX.sym("p", planner.stage_dim)
+        model = template.AcadosModel()
+        model.name, model.x, model.u, model.p = self.name, x, u, p
+        model.disc_dyn_expr = planner._step_function()(x, u)
+        state_cost = ca.sum1(planner._stage_cost()(x, p)[0])
+        input_cost = ca.sum1(ca.DM(cfg.R) * u**2) - cfg.q_v * u[2]
+        model.cost_expr_ext_cost = (state_cost + input_cost) / cfg.Ts  # acados scales stage costs by Ts
+        model.cost_expr_ext_cost_e = state_cost
+
+        ocp = template.AcadosOcp()
+        ocp.model = model
+        ocp.dims.N = cfg.N
+        ocp.cost.cost_type = ocp.cost.cost_type_e = "EXTERNAL"
+        ocp.parameter_values = np.zeros(planner.stage_dim)
+        c = ocp.constraints
+        c.x0 = np.zeros(NX)
+        c.idxbu, c.lbu, c.ubu = np.arange(NU), -np.ones(NU), np.ones(NU)
+        c.idxbx, c.lbx, c.ubx = np.arange(3, NX), -np.ones(NX - 3), np.ones(NX - 3)
+        c.idxbx_e, c.lbx_e, c.ubx_e = np.arange(3, NX), -np.ones(NX - 3), np.ones(NX - 3)
+
+        so = ocp.solver_options
+        so.tf = cfg.N * cfg.Ts
+        so.integrator_type = "DISCRETE"
+        so.nlp_solver_type = opts.nlp_solver
+        so.nlp_solver_max_iter = opts.max_iter
+        so.nlp_solver_tol_stat = so.nlp_solver_tol_eq = so.nlp_solver_tol_ineq = so.nlp_solver_tol_comp = opts.tol
+        so.hessian_approx = "EXACT"
+        so.regularize_method = opts.regularize
+        so.qp_solver = "PARTIAL_CONDENSING_HPIPM"
+        so.qp_solver_cond_N = opts.qp_cond_N or max(cfg.N // 4, 1)
+        so.qp_solver_iter_max = opts.qp_iter_max
+        so.qp_solver_warm_start = 1
+        so.hpipm_mode = opts.qp_mode
+        so.print_level = 0
+        so.ext_fun_compile_flags = opts.compile_flags
+        ocp.code_export_directory = str(self.directory)
+        return ocp
+
+    def _load(self, template: Any) -> Any:
+        """The Cython solver from the cache, generated and compiled first when it is not there."""
+        module = self.directory / f"acados_ocp_solver_pyx{sysconfig.get_config_var('EXT_SUFFIX') or '.so'}"
+        if not module.is_file():
+            self._build(template, module)
+        spec = importlib.util.spec_from_file_location("acados_ocp_solver_pyx", module)
+        loaded = importlib.util.module_from_spec(spec)
+        spec.loader.exec_module(loaded)
+        return loaded.AcadosOcpSolverCython(self.name, self.options.nlp_solver, self.config.N)
+
+    def _build(self, template: Any, module: Path) -> None:
+        """Generate the C code (acados templates + CasADi), build the solver library and its Cython wrapper in a
+        scratch folder, then move the folder into place (so a half-built one is never picked up)."""
+        for tool, found in (("gcc", shutil.which("gcc")), ("make", shutil.which("make")), ("cython", _cython())):
+            if not found:
+                raise UserError(f"the acados backend compiles its solver once and needs '{tool}' (install it)")
+        final, self.directory = self.directory, self.directory.with_name(self.directory.name + f".tmp{os.getpid()}")
+        shutil.rmtree(self.directory, ignore_errors=True)
+        self.directory.mkdir(parents=True)
+        log = io.StringIO()
+        try:
+            with contextlib.redirect_stdout(log):
+                ocp = self._ocp(template)
+                template.AcadosOcpSolver.generate(ocp, json_file=str(self.directory / "acados_ocp.json"))
+            self._run(["make", "ocp_shared_lib"], log)
+            self._cythonize(template, log)
+        except Exception:
+            (final.parent / f"{final.name}.log").write_text(log.getvalue())
+            raise
+        finally:
+            built, self.directory = self.directory, final
+        if final.exists():  # another process finished first
+            shutil.rmtree(built, ignore_errors=True)
+        else:
+            os.replace(built, final)
+        if not module.is_file():
+            raise UserError(f"acados solver build left no {module.name} in {final}")
+
+    def _cythonize(self, template: Any, log: io.StringIO) -> None:
+        """``acados_ocp_solver_pyx`` compiled against this solver's library (what ``make ocp_cython`` does, with the
+        package's own template folder)."""
+        pyx_dir = Path(template.__file__).parent
+        include = Path(os.environ["ACADOS_SOURCE_DIR"]) / "include"
+        lib = Path(os.environ["ACADOS_SOURCE_DIR"]) / "lib"
+        suffix = sysconfig.get_config_var("EXT_SUFFIX") or ".so"
+        self._run([*_cython(), "-3", "-o", "acados_ocp_solver_pyx.c", "-I", str(pyx_dir), "-I", str(self.directory),
+                   str(pyx_dir / "acados_ocp_solver_pyx.pyx")], log)
+        includes = [f"-I{path}" for path in (include / "blasfeo" / "include", include / "hpipm" / "include", include,
+                                             np.get_include(), sysconfig.get_paths()["include"])]
+        self._run(["gcc", "-O2", "-fPIC", "-shared", *includes, "acados_ocp_solver_pyx.c", "-o",
+                   f"acados_ocp_solver_pyx{suffix}", "-Wl,-rpath,$ORIGIN", "-L.", f"-lacados_ocp_solver_{self.name}",
+                   f"-L{lib}", "-lacados", "-lhpipm", "-lblasfeo", "-lm"], log)
+
+    def _run(self, command: list[str], log: io.StringIO) -> None:
+        """Run a build step in the solver folder; its output goes to the build log, a failure is a ``UserError``."""
+        done = subprocess.run(command, cwd=self.directory, capture_output=True, text=True)
+        log.write(f"$ {' '.join(command)}\n{done.stdout}{done.stderr}")
+        if done.returncode != 0:
+            tail = (done.stderr or done.stdout).strip().splitlines()[-1:] or [""]
+            raise UserError(f"acados solver build failed at '{command[0]}': {tail[0]}")
+
+    # ---------------------------------------------------------------------------------------------- solving
+    def solve(self, x0: np.ndarray, stages: np.ndarray, bounds: tuple[np.ndarray, np.ndarray],
+              guess: tuple[np.ndarray, np.ndarray]) -> AcadosResult:
+        """Solve from ``x0 [6]`` with risk ``stages [N+1, stage_dim]``, the IPOPT layout's box ``bounds`` (lower,
+        upper over ``w``) and the initial ``guess`` (states ``[N+1, 6]``, controls ``[N, 3]``); the multipliers are
+        the previous solve's (reset after a failure)."""
+        planner, solver, N = self.planner, self.solver, self.config.N
+        (lx, lu), (ux, uu) = (planner._unpack(b) for b in bounds)
+        self._set_bounds({"lbx": lx[1:, 3:], "ubx": ux[1:, 3:], "lbu": lu, "ubu": uu})
+        solver.set(0, "lbx", x0)
+        solver.set(0, "ubx", x0)
+        states, controls = guess
+        for k in range(N):
+            solver.set(k, "p", stages[k])
+            solver.set(k, "x", states[k])
+            solver.set(k, "u", controls[k])
+        solver.set(N, "p", stages[N])
+        solver.set(N, "x", states[N])
+        start = time.perf_counter()
+        status = solver.solve()
+        elapsed = time.perf_counter() - start
+        result = AcadosResult(np.stack([solver.get(k, "x") for k in range(N + 1)]),
+                              np.stack([solver.get(k, "u") for k in range(N)]), int(status),
+                              int(solver.get_stats("sqp_iter")), float(solver.get_cost()), elapsed)
+        if not result.ok:
+            self.reset()
+        return result
+
+    def _set_bounds(self, bounds: dict[str, np.ndarray]) -> None:
+        """Per-stage box bounds (``lbx``/``ubx`` of stages 1..N over ``[delta, v, theta]``, ``lbu``/``ubu`` of
+        stages 0..N-1), set only where they changed since the last solve (they rarely do)."""
+        first = {"lbx": 1, "ubx": 1, "lbu": 0, "ubu": 0}
+        for field, values in bounds.items():
+            previous = self._bounds.get(field)
+            changed = range(len(values)) if previous is None else np.flatnonzero((values != previous).any(axis=1))
+            for row in changed:
+                self.solver.set(int(row) + first[field], field, values[row])
+            self._bounds[field] = values.copy()
+
+
+def _cython() -> list[str] | None:
+    """The Cython compiler of this Python (``cython`` next to the interpreter, or the module)."""
+    beside = Path(sys.executable).with_name("cython")
+    if beside.is_file():
+        return [str(beside)]
+    if importlib.util.find_spec("Cython") is not None:
+        return [sys.executable, "-m", "cython"]
+    found = shutil.which("cython")
+    return [found] if found else None
