@@ -21,14 +21,14 @@ from typing import Literal
 
 import casadi as ca
 import numpy as np
-from pydantic import Field
+from pydantic import Field, field_validator
 
 from riskplan.config import StrictModel
 from riskplan.errors import UserError
 from riskplan.maps.reference_path import ReferencePath
 from riskplan.planning.base import AgentState, Plan
 from riskplan.planning.bicycle import rk4_step
-from riskplan.planning.mpcc_acados import AcadosMPCC, AcadosOptions
+from riskplan.planning.mpcc_acados import AcadosMPCC, AcadosOptions, acados_template
 from riskplan.risk import field as field_module
 from riskplan.prediction.base import AgentPrediction
 from riskplan.risk.field import SLOT_FIELDS, RiskFieldConfig, RiskParameters, casadi_gaussian_terms, risk_parameters
@@ -73,6 +73,17 @@ class SolverOptions(StrictModel):
                                   "for codegen, ~/.cache/riskplan/acados for the acados backend)")
     compile_flags: tuple[str, ...] = ("-O1",)
     max_cpu_time: float = Field(1.0, gt=0.0, description="seconds per solve before IPOPT gives up")
+
+    @field_validator("backend")
+    @classmethod
+    def _backend_installed(cls, backend: str) -> str:
+        """acados must be importable when it is asked for (the message says how to get it)."""
+        if backend == "acados":
+            try:
+                acados_template()
+            except UserError as error:
+                raise ValueError(str(error)) from None
+        return backend
 
 
 class MPCCConfig(StrictModel):

@@ -18,6 +18,7 @@ from __future__ import annotations
 import contextlib
 import ctypes
 import hashlib
+import importlib.metadata
 import importlib.util
 import io
 import json
@@ -106,6 +107,23 @@ def acados_template() -> Any:
     return template
 
 
+def solver_digest(planner: MPCCPlanner) -> str:
+    """Hash of everything a generated solver depends on: the model (weights, horizon, risk shape, slots), the
+    acados options, the reference tables, the code that builds the functions, and the acados / CasADi versions."""
+    from riskplan.planning import bicycle, mpcc
+    from riskplan.risk import field
+
+    cfg = planner.config
+    model = cfg.model_dump(mode="json", exclude={"solver", "bounds", "max_shifts", "max_theta_drift", "mode_coverage"})
+    digest = hashlib.sha256(json.dumps([model, cfg.solver.acados.model_dump(mode="json"), ca.__version__,
+                                        importlib.metadata.version(PACKAGE)], sort_keys=True).encode())
+    for table in (planner.reference.theta, planner.reference.xy, planner.reference.phi):
+        digest.update(np.ascontiguousarray(table, dtype=float).tobytes())
+    for module in (__file__, mpcc.__file__, field.__file__, bicycle.__file__):
+        digest.update(Path(module).read_bytes())
+    return digest.hexdigest()
+
+
 def acados_available() -> bool:
     """Whether the acados backend can be used here."""
     try:
@@ -123,7 +141,7 @@ class AcadosMPCC:
         self.config = planner.config
         self.options: AcadosOptions = planner.config.solver.acados
         template = acados_template()
-        self.digest = self._digest(template)
+        self.digest = solver_digest(planner)
         self.name = f"mpcc_{self.digest[:12]}"
         cache = planner.config.solver.cache_dir
         root = Path(cache).expanduser() if cache else Path.home() / ".cache" / "riskplan" / "acados"
@@ -136,24 +154,6 @@ class AcadosMPCC:
         self.solver.reset()
 
     # ------------------------------------------------------------------------------------------------ build
-    def _digest(self, template: Any) -> str:
-        """Hash of everything the generated solver depends on: model (weights, horizon, risk shape, slots), acados
-        options, reference tables, the code that builds the functions, and the acados / CasADi versions."""
-        from riskplan.planning import bicycle, mpcc
-        from riskplan.risk import field
-
-        cfg = self.config
-        model = cfg.model_dump(mode="json", exclude={"solver", "bounds", "max_shifts", "max_theta_drift",
-                                                     "mode_coverage"})
-        digest = hashlib.sha256(json.dumps([model, self.options.model_dump(mode="json"), ca.__version__,
-                                            Path(template.__file__).parent.as_posix()], sort_keys=True).encode())
-        reference = self.planner.reference
-        for table in (reference.theta, reference.xy, reference.phi):
-            digest.update(np.ascontiguousarray(table, dtype=float).tobytes())
-        for module in (__file__, mpcc.__file__, field.__file__, bicycle.__file__):
-            digest.update(Path(module).read_bytes())
-        return digest.hexdigest()
-
     def _ocp(self, template: Any) -> Any:
         """The OCP: states ``[x, y, yaw, delta, v, theta]``, inputs ``[delta_dot, a, v_theta]``, parameters the risk
         stage vector; bounds are placeholders (``solve`` sets them per stage)."""
@@ -247,7 +247,7 @@ class AcadosMPCC:
                    str(pyx_dir / "acados_ocp_solver_pyx.pyx")], log)
         includes = [f"-I{path}" for path in (include / "blasfeo" / "include", include / "hpipm" / "include", include,
                                              np.get_include(), sysconfig.get_paths()["include"])]
-        self._run(["gcc", "-O2", "-fPIC", "-shared", *includes, "acados_ocp_solver_pyx.c", "-o",
+        self._run(["gcc", "-O1", "-fPIC", "-shared", *includes, "acados_ocp_solver_pyx.c", "-o",
                    f"acados_ocp_solver_pyx{suffix}", "-Wl,-rpath,$ORIGIN", "-L.", f"-lacados_ocp_solver_{self.name}",
                    f"-L{lib}", "-lacados", "-lhpipm", "-lblasfeo", "-lm"], log)
 

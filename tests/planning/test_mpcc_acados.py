@@ -1,0 +1,182 @@
+"""acados backend of the MPCC (riskplan.planning.mpcc_acados) against the IPOPT one on the same inputs: converged
+SQP gives IPOPT's plan, RTI after a warm-up stays near it, a failed acados solve is solved by IPOPT (counted in
+``plan.meta['backend']``), and asking for acados without the package is a one-line config error. A 2 s horizon and
+4 risk slots keep the compile (once per problem, cached) and the solves fast."""
+
+import sys
+
+import numpy as np
+import pytest
+
+from riskplan.config import build_config
+from riskplan.errors import UserError
+from riskplan.maps.reference_path import ReferencePath
+from riskplan.planning import mpcc_acados
+from riskplan.planning.bicycle import rk4_step
+from riskplan.planning.mpcc import MPCCConfig, MPCCPlanner, SolverOptions
+from riskplan.planning.mpcc_acados import AcadosOptions, acados_available, solver_digest
+from riskplan.prediction.base import AgentPrediction
+from riskplan.risk.field import risk_parameters
+
+needs_acados = pytest.mark.skipif(not acados_available(), reason="comma-deps-acados is not installed (make venv)")
+BASE = MPCCConfig(N=40, max_agents=2, max_modes=2)
+SPEED_LIMIT = 8.0
+
+
+def config(backend: str = "ipopt", **acados) -> MPCCConfig:
+    """BASE with IPOPT's tolerance tightened (a reference solution) or with the acados backend and options."""
+    solver = SolverOptions(tol=1e-8) if backend == "ipopt" else BASE.solver.model_copy(
+        update={"backend": "acados", "acados": AcadosOptions(**acados)})
+    return BASE.model_copy(update={"solver": solver})
+
+
+def straight_road() -> ReferencePath:
+    return ReferencePath.from_polyline(np.array([[0.0, 0.0], [300.0, 0.0]]))
+
+
+def slower_car(x: float = 30.0, speed: float = 3.0) -> dict[str, AgentPrediction]:
+    """A car ahead, 0.2 m left of the path, driving east at ``speed`` (one mode, 6 s)."""
+    t = 0.5 * np.arange(1, 13)
+    poses = np.stack([x + speed * t, np.full(12, 0.2), np.zeros(12)], axis=1)
+    return {"car": AgentPrediction("car", poses[None], np.ones(1), 0.5)}
+
+
+@pytest.fixture(scope="module")
+def road() -> ReferencePath:
+    return straight_road()
+
+
+@pytest.fixture(scope="module")
+def ipopt(road) -> MPCCPlanner:
+    return MPCCPlanner(config(), road)
+
+
+@pytest.fixture(scope="module")
+def sqp(road) -> MPCCPlanner:
+    return MPCCPlanner(config("acados", nlp_solver="SQP", tol=1e-8, max_iter=100), road)
+
+
+@pytest.fixture(scope="module")
+def rti(road) -> MPCCPlanner:
+    return MPCCPlanner(config("acados"), road)
+
+
+def nlp_parameters(planner: MPCCPlanner, ego: np.ndarray, predictions) -> tuple[np.ndarray, np.ndarray]:
+    """``x0`` (theta projected, as on a first call) and the IPOPT NLP's parameter vector for these inputs."""
+    x0 = np.concatenate([ego, [planner.reference.project(ego[0], ego[1])]])
+    cfg = planner.config
+    params = risk_parameters(predictions, planner.times, x0[:2], cfg.risk, cfg.max_agents, cfg.max_modes,
+                             cfg.mode_coverage)
+    return x0, np.concatenate([x0, params.stage_vectors().ravel()])
+
+
+@needs_acados
+def test_converged_sqp_gives_the_ipopt_plan(ipopt, sqp):
+    ego, predictions = np.array([5.0, 0.3, 0.02, 0.0, 7.0]), slower_car()
+    ipopt.reset()
+    sqp.reset()
+    reference = ipopt.plan(ego, predictions, SPEED_LIMIT)
+    plan = sqp.plan(ego, predictions, SPEED_LIMIT)
+    assert reference.status == plan.status == "solved"
+    assert plan.meta["backend"] == "acados" and plan.solver_status == "ACADOS_SUCCESS" and plan.iterations > 1
+    assert plan.controls[0] == pytest.approx(reference.controls[0], abs=1e-4)
+    assert np.abs(plan.states - reference.states).max() < 1e-3
+    assert np.abs(plan.controls - reference.controls).max() < 1e-3
+    # acados's objective is the IPOPT NLP's objective (stage costs divided by Ts, since acados multiplies by it)
+    x0, p = nlp_parameters(ipopt, ego, predictions)
+    terms = np.asarray(ipopt._cost_terms(ipopt._pack(plan.states, plan.controls), p)).ravel()
+    assert plan.cost == pytest.approx(terms.sum(), rel=1e-9)
+    assert plan.cost == pytest.approx(reference.cost, rel=1e-6)
+    # The plan obeys the plant: the numpy bicycle RK4 (plus theta) from x0, and the box bounds.
+    assert plan.states[0] == pytest.approx(x0, abs=1e-9)
+    for k in range(BASE.N):
+        nxt = np.concatenate([rk4_step(plan.states[k, :5], plan.controls[k, :2], BASE.Ts, BASE.wheelbase),
+                              [plan.states[k, 5] + BASE.Ts * plan.controls[k, 2]]])
+        assert plan.states[k + 1] == pytest.approx(nxt, abs=1e-9)
+    b = BASE.bounds
+    assert np.all(np.abs(plan.controls[:, 0]) <= b.delta_dot_max + 1e-6)
+    assert np.all((plan.controls[:, 1] >= b.a_min - 1e-6) & (plan.controls[:, 1] <= b.a_max + 1e-6))
+    assert np.all(plan.states[1:, 4] <= SPEED_LIMIT + 1e-6) and np.all(plan.states[:, 4] >= -1e-6)
+
+
+@needs_acados
+def test_rti_after_warm_up_stays_near_the_converged_plan(ipopt, rti):
+    # Close the loop with one RTI iteration per step behind the slower car, then compare the RTI plan with the
+    # converged IPOPT plan of the same step (same theta: IPOPT continues from the RTI planner's previous plan).
+    rti.reset()
+    ego, car_x, previous = np.array([5.0, 0.3, 0.02, 0.0, 7.0]), 30.0, None
+    for step in range(41):
+        predictions = slower_car(car_x)
+        if step == 40:
+            ipopt.reset()
+            ipopt.adopt(previous)
+            reference = ipopt.plan(ego, predictions, SPEED_LIMIT)
+        plan = rti.plan(ego, predictions, SPEED_LIMIT)
+        assert plan.status == "solved" and plan.meta["backend"] == "acados" and plan.iterations == 1
+        ego = rk4_step(ego, plan.controls[0, :2], BASE.Ts, BASE.wheelbase)
+        car_x += 3.0 * BASE.Ts
+        previous = plan
+    plan, ego_before = previous, previous.states[0]
+    assert reference.status == "solved"
+    assert reference.states[0] == pytest.approx(ego_before)
+    # One iteration per step lags the optimum a little (measured: 0.03 m/s^2 in a, 3 cm, 2e-5 of the cost).
+    assert plan.controls[0] == pytest.approx(reference.controls[0], abs=0.05)
+    assert np.abs(plan.states - reference.states).max() < 0.05
+    assert plan.cost == pytest.approx(reference.cost, rel=1e-4)
+
+
+@needs_acados
+def test_failed_acados_solve_is_solved_by_ipopt_and_counted(road):
+    # One SQP iteration cannot reach the tolerance from the braking rollout: acados reports MAXITER, and the step
+    # is IPOPT's solve of the same problem, exactly the plan a plain IPOPT planner gives.
+    capped = MPCCPlanner(config("acados", nlp_solver="SQP", max_iter=1), road)
+    plain = MPCCPlanner(BASE, road)
+    ego, predictions = np.array([5.0, 0.3, 0.02, 0.0, 7.0]), slower_car()
+    plan, expected = capped.plan(ego, predictions, SPEED_LIMIT), plain.plan(ego, predictions, SPEED_LIMIT)
+    assert plan.status == "solved" and plan.meta["backend"] == "ipopt_fallback"
+    assert plan.meta["acados_status"] == "ACADOS_MAXITER" and plan.solver_status == expected.solver_status
+    assert np.array_equal(plan.states, expected.states) and np.array_equal(plan.controls, expected.controls)
+    assert plan.iterations == expected.iterations + 1  # the failed acados iteration is counted too
+
+
+@needs_acados
+def test_nan_inputs_fall_back_to_ipopt_then_the_shifted_plan_and_acados_recovers(rti):
+    rti.reset()
+    ego = np.array([5.0, 0.0, 0.0, 0.0, 6.0])
+    first = rti.plan(ego, {}, SPEED_LIMIT)
+    assert first.meta["backend"] == "acados" and first.status == "solved"
+    broken = {"bad": AgentPrediction("bad", np.full((1, 12, 3), np.nan), np.ones(1), 0.5)}  # NaN in the cost
+    failed = rti.plan(ego, broken, SPEED_LIMIT)
+    assert failed.meta["backend"] == "ipopt_fallback" and failed.status == "shifted"
+    assert failed.states[:-1] == pytest.approx(first.states[1:], abs=0.0)
+    recovered = rti.plan(ego, {}, SPEED_LIMIT)  # acados's iterate was reset after the failure
+    assert recovered.meta["backend"] == "acados" and recovered.status == "solved"
+    assert np.isfinite(recovered.states).all()
+
+
+@needs_acados
+def test_compiled_solver_is_reused_from_the_cache(rti, road):
+    library = next(rti._acados.directory.glob("acados_ocp_solver_pyx*"))
+    built = library.stat().st_mtime_ns
+    again = MPCCPlanner(config("acados"), road)
+    assert again._acados.directory == rti._acados.directory
+    assert library.stat().st_mtime_ns == built
+    assert solver_digest(again) == rti._acados.digest
+    for change in ({"q_c": 3.0}, {"N": 41}, {"max_modes": 3}, {"risk": {"a": 5.0}}):  # each is another problem
+        other = MPCCPlanner(BASE.model_validate({**BASE.model_dump(), **change}), road)
+        assert solver_digest(other) != rti._acados.digest
+    other = MPCCPlanner(BASE, ReferencePath.from_polyline(np.array([[0.0, 0.0], [300.0, 1.0]])))
+    assert solver_digest(other) != rti._acados.digest
+
+
+def test_acados_backend_without_the_package_is_a_one_line_config_error(monkeypatch, road):
+    monkeypatch.setitem(sys.modules, "acados", None)  # the package cannot be imported
+    monkeypatch.setattr(mpcc_acados, "_loaded", None)
+    with pytest.raises(UserError) as error:
+        build_config(MPCCConfig, {"solver": {"backend": "acados"}}, "planner")
+    message = str(error.value)
+    assert "\n" not in message and "solver.backend" in message and "comma-deps-acados" in message
+    unchecked = BASE.model_copy(update={"solver": BASE.solver.model_copy(update={"backend": "acados"})})
+    with pytest.raises(UserError, match="comma-deps-acados"):
+        MPCCPlanner(unchecked, road)
+    assert build_config(MPCCConfig, {"solver": {"backend": "ipopt"}}).solver.backend == "ipopt"
