@@ -4,11 +4,13 @@ straight road with a stopped car ahead (the case where the exact risk Hessian is
 The ego drives the scenario closed loop with the default planner (bicycle model as the plant); in the left turn each
 oncoming vehicle really drives straight on at constant speed but is predicted with 4 modes (keep speed, brake to a
 stop, turn right, turn left). The recorded (state, predictions) sequence is then replayed, in the same process, to
-planners with the solver options of each ``--variant``. Prints the machine, median / p95 solve times (wall, and CPU
-time of the whole ``plan`` call), iterations, statuses (fallbacks), second attempts and PSD-Hessian solves.
+planners with the solver options of each ``--variant`` (``acados``: SQP_RTI, ``acados_sqp``: SQP to convergence;
+their solvers are compiled once and cached). Prints the machine, median / p95 / p99 solve times (wall, and CPU time
+of the whole ``plan`` call), iterations, statuses (fallbacks), answering backends, second attempts and PSD-Hessian
+solves, and per variant the ratio of its median / p99 plan() CPU time to the default IPOPT planner's.
 
     OMP_NUM_THREADS=1 .venv/bin/python benchmarks/mpcc_solve_time.py [--steps 100] [--scenario left_turn]
-        [--variant exact psd codegen ...]
+        [--variant exact psd codegen acados acados_sqp ...]
 """
 
 from __future__ import annotations
@@ -18,13 +20,14 @@ import os
 import platform
 import time
 from collections import Counter
+from pathlib import Path
 
 import numpy as np
 
 from riskplan.maps.lane_graph import arc_lengths
 from riskplan.maps.reference_path import ReferencePath
 from riskplan.planning.bicycle import rk4_step
-from riskplan.planning.mpcc import MPCCConfig, MPCCPlanner
+from riskplan.planning.mpcc import MPCCConfig, MPCCPlanner, SolverOptions
 from riskplan.prediction.base import AgentPrediction
 
 LANE = 1.75  # lane centre offset from the road axis [m]; right-hand traffic, junction centred at the origin
@@ -92,6 +95,8 @@ VARIANTS = {  # name -> SolverOptions update
     "primal-warm-only": {"warm_start": False},
     "codegen": {"codegen": True},
     "codegen-exact": {"codegen": True, "risk_hessian": "exact"},
+    "acados": {"backend": "acados"},
+    "acados_sqp": {"backend": "acados", "acados": {"nlp_solver": "SQP"}},
 }
 
 
@@ -129,20 +134,33 @@ def replay(planner: MPCCPlanner, inputs, speed_limit: float = 10.0):
     return [timed_plan(planner, ego, predictions, speed_limit) for ego, predictions in inputs]
 
 
-def summary(name: str, plans) -> float:
-    """Print median / p95 solve time (first solve excluded), iterations, statuses and PSD retries; returns the
-    median plan() CPU time."""
+def summary(name: str, plans) -> tuple[float, float]:
+    """Print median / p95 / p99 solve time and plan() CPU time (first solve excluded), iterations, statuses,
+    answering backends and PSD retries; returns the median and p99 plan() CPU time [ms]."""
     ms = np.array([p.solve_time_s for p in plans[1:]]) * 1e3
     cpu = np.array([p.meta["cpu_s"] for p in plans[1:]]) * 1e3
     its = np.array([p.iterations for p in plans[1:]])
     counts = Counter(p.status for p in plans)
+    backends = Counter(p.meta.get("backend", "?") for p in plans)
     retries = sum(p.meta.get("attempts", 1) > 1 for p in plans)
     psd = sum(p.meta.get("risk_hessian") == "psd" for p in plans)
-    print(f"{name:20s} solve wall median {np.median(ms):6.1f} ms p95 {np.percentile(ms, 95):6.1f} ms | "
-          f"plan() cpu median {np.median(cpu):6.1f} ms p95 {np.percentile(cpu, 95):6.1f} ms | "
+    q = lambda a: " ".join(f"{np.percentile(a, k):6.1f}" for k in (50, 95, 99))  # noqa: E731
+    print(f"{name:20s} solve wall p50/p95/p99 {q(ms)} ms | plan() cpu p50/p95/p99 {q(cpu)} ms | "
           f"iterations median {np.median(its):.0f} p95 {np.percentile(its, 95):.0f} | {dict(counts)} | "
-          f"second attempts {retries}, PSD solves {psd}")
-    return float(np.median(cpu))
+          f"{dict(backends)} | second attempts {retries}, PSD solves {psd}")
+    return float(np.median(cpu)), float(np.percentile(cpu, 99))
+
+
+def machine() -> str:
+    """One line on where the numbers come from: platform, CPU model, cores, load (other jobs) and threads."""
+    model = platform.processor() or platform.machine()
+    if Path("/proc/cpuinfo").is_file():
+        names = [line.split(":", 1)[1].strip() for line in Path("/proc/cpuinfo").read_text().splitlines()
+                 if line.startswith("model name")]
+        model = names[0] if names else model
+    load = " ".join(f"{x:.1f}" for x in os.getloadavg())
+    return (f"machine: {platform.platform()} | {model} | cpus: {os.cpu_count()} | load average {load} | "
+            f"OMP_NUM_THREADS={os.environ.get('OMP_NUM_THREADS', 'unset')}")
 
 
 def main() -> None:
@@ -154,8 +172,7 @@ def main() -> None:
     parser.add_argument("--codegen", action="store_true", help="also time the generated-C solver (gcc, cached)")
     args = parser.parse_args()
     variants = args.variant + (["codegen"] if args.codegen and "codegen" not in args.variant else [])
-    print(f"machine: {platform.platform()} | processor: {platform.processor() or platform.machine()} | "
-          f"cpus: {os.cpu_count()} | OMP_NUM_THREADS={os.environ.get('OMP_NUM_THREADS', 'unset')}")
+    print(machine())
     if args.scenario == "left_turn":
         reference = left_turn_reference()
     else:
@@ -166,17 +183,17 @@ def main() -> None:
     print(f"{args.scenario}: ego from {ego_path[0, :2].round(1)} to {ego_path[-1, :2].round(1)}, "
           f"speed {ego_path[:, 4].min():.1f}..{ego_path[:, 4].max():.1f} m/s, N={config.N}, "
           f"{config.max_agents * config.max_modes} slots, {len(config.ego_circles)} ego circles")
-    med = summary("default", plans)
+    med, p99 = summary("default", plans)
     for name in variants:
         start = time.perf_counter()
-        solver = config.solver.model_copy(update=VARIANTS[name])
+        solver = SolverOptions.model_validate({**config.solver.model_dump(), **VARIANTS[name]})
         planner = MPCCPlanner(config.model_copy(update={"solver": solver}), reference)
         built = time.perf_counter() - start
         other = replay(planner, inputs)
-        other_med = summary(name, other)
-        gap = max(float(np.abs(a.states - b.states).max()) for a, b in zip(plans, other))
-        print(f"    build {built:.1f} s, CPU median ratio to default {other_med / med:.2f}x, "
-              f"max plan difference {gap:.1e}")
+        other_med, other_p99 = summary(name, other)
+        gaps = np.array([float(np.abs(a.states - b.states).max()) for a, b in zip(plans, other)])
+        print(f"    build {built:.1f} s, plan() CPU ratio to default: median {other_med / med:.3f}x, "
+              f"p99 {other_p99 / p99:.3f}x; plan difference median {np.median(gaps):.1e}, max {gaps.max():.1e}")
 
 
 if __name__ == "__main__":

@@ -44,6 +44,7 @@ if TYPE_CHECKING:
 
 PACKAGE = "comma-deps-acados"
 LIBRARIES = ("libblasfeo.so", "libhpipm.so", "libqpOASES_e.so", "libacados.so")  # dependency order
+COLD_STEP_TOL = 1e-3  # cold real-time iterations stop when no state or input moves more (m, rad, m/s, ...)
 _loaded: Any = None  # the acados_template module once loaded
 
 
@@ -53,6 +54,9 @@ class AcadosOptions(StrictModel):
     nlp_solver: Literal["SQP_RTI", "SQP"] = Field(
         "SQP_RTI", description="one SQP iteration per step (real-time iteration) or SQP to convergence")
     max_iter: int = Field(50, ge=1, description="iteration cap of SQP (a capped solve falls back to IPOPT)")
+    cold_iterations: int = Field(
+        30, ge=1, description="SQP_RTI without a previous acados solution (first step, after a failure): real-time "
+        "iterations until the iterate moves less than 1e-3 (one from a warm start)")
     tol: float = Field(1e-4, gt=0.0, description="SQP's tolerance on the KKT residuals")
     regularize: Literal["PROJECT", "MIRROR", "CONVEXIFY"] = Field(
         "PROJECT", description="how the exact Hessian is made positive definite for the QP")
@@ -148,10 +152,12 @@ class AcadosMPCC:
         self.directory = root / self.digest[:16]
         self.solver = self._load(template)
         self._bounds: dict[str, np.ndarray] = {}  # the bounds last set, by acados field
+        self._warm = False  # the solver holds the previous step's good solution (multipliers included)
 
     def reset(self) -> None:
         """Forget the iterate (primal and dual) and the QP solver's memory."""
         self.solver.reset()
+        self._warm = False
 
     # ------------------------------------------------------------------------------------------------ build
     def _ocp(self, template: Any) -> Any:
@@ -264,7 +270,8 @@ class AcadosMPCC:
               guess: tuple[np.ndarray, np.ndarray]) -> AcadosResult:
         """Solve from ``x0 [6]`` with risk ``stages [N+1, stage_dim]``, the IPOPT layout's box ``bounds`` (lower,
         upper over ``w``) and the initial ``guess`` (states ``[N+1, 6]``, controls ``[N, 3]``); the multipliers are
-        the previous solve's (reset after a failure)."""
+        the previous solve's (reset after a failure). SQP_RTI takes one iteration after a good solve and up to
+        ``cold_iterations`` otherwise."""
         planner, solver, N = self.planner, self.solver, self.config.N
         (lx, lu), (ux, uu) = (planner._unpack(b) for b in bounds)
         self._set_bounds({"lbx": lx[1:, 3:], "ubx": ux[1:, 3:], "lbu": lu, "ubu": uu})
@@ -277,12 +284,20 @@ class AcadosMPCC:
             solver.set(k, "u", controls[k])
         solver.set(N, "p", stages[N])
         solver.set(N, "x", states[N])
-        start = time.perf_counter()
-        status = solver.solve()
+        rti = self.options.nlp_solver == "SQP_RTI"
+        rounds = 1 if self._warm or not rti else self.options.cold_iterations
+        start, iterations, iterate = time.perf_counter(), 0, np.concatenate([states.ravel(), controls.ravel()])
+        for _ in range(rounds):
+            status = solver.solve()
+            iterations += int(solver.get_stats("sqp_iter")) if not rti else 1
+            states = np.stack([solver.get(k, "x") for k in range(N + 1)])
+            controls = np.stack([solver.get(k, "u") for k in range(N)])
+            previous, iterate = iterate, np.concatenate([states.ravel(), controls.ravel()])
+            if status != 0 or np.abs(iterate - previous).max() < COLD_STEP_TOL:
+                break
         elapsed = time.perf_counter() - start
-        result = AcadosResult(np.stack([solver.get(k, "x") for k in range(N + 1)]),
-                              np.stack([solver.get(k, "u") for k in range(N)]), int(status),
-                              int(solver.get_stats("sqp_iter")), float(solver.get_cost()), elapsed)
+        result = AcadosResult(states, controls, int(status), iterations, float(solver.get_cost()), elapsed)
+        self._warm = result.ok
         if not result.ok:
             self.reset()
         return result

@@ -112,7 +112,7 @@ def test_rti_after_warm_up_stays_near_the_converged_plan(ipopt, rti):
             ipopt.adopt(previous)
             reference = ipopt.plan(ego, predictions, SPEED_LIMIT)
         plan = rti.plan(ego, predictions, SPEED_LIMIT)
-        assert plan.status == "solved" and plan.meta["backend"] == "acados" and plan.iterations == 1
+        assert plan.status == "solved" and plan.meta["backend"] == "acados" and (plan.iterations == 1 or step == 0)
         ego = rk4_step(ego, plan.controls[0, :2], BASE.Ts, BASE.wheelbase)
         car_x += 3.0 * BASE.Ts
         previous = plan
@@ -123,6 +123,21 @@ def test_rti_after_warm_up_stays_near_the_converged_plan(ipopt, rti):
     assert plan.controls[0] == pytest.approx(reference.controls[0], abs=0.05)
     assert np.abs(plan.states - reference.states).max() < 0.05
     assert plan.cost == pytest.approx(reference.cost, rel=1e-4)
+
+
+@needs_acados
+def test_rti_cold_start_iterates_to_the_converged_plan(ipopt, rti):
+    # Without a previous acados solution (first step) one real-time iteration from the braking rollout would plan
+    # to speed up into a stopped car; the cold start iterates until the iterate settles, which is IPOPT's plan.
+    stopped = {"stopped": AgentPrediction("stopped", np.tile([22.0, 0.0, 0.0], (1, 12, 1)), np.ones(1), 0.5)}
+    ego = np.array([5.0, 0.0, 0.0, 0.0, 6.0])
+    ipopt.reset()
+    rti.reset()
+    reference, plan = ipopt.plan(ego, stopped, SPEED_LIMIT), rti.plan(ego, stopped, SPEED_LIMIT)
+    assert plan.meta["backend"] == "acados" and 1 < plan.iterations <= rti.config.solver.acados.cold_iterations
+    assert plan.controls[0] == pytest.approx(reference.controls[0], abs=1e-2)
+    assert np.abs(plan.states - reference.states).max() < 0.02
+    assert plan.controls[0, 1] < 0.0  # slowing down for the car
 
 
 @needs_acados
