@@ -4,7 +4,9 @@ State ``[x, y, yaw, delta, v, theta]`` (rear axle, radians CCW from +x, arc leng
 input ``[delta_dot, a, v_theta]``. Stage cost ``q_c e_c^2 + q_l e_l^2 + u' R u + q_r Theta^k(ego) - q_v v_theta``,
 where ``Theta^k`` (already discounted, riskplan.risk.field) is averaged over circles along the ego's body. The NLP
 is built once per planner; the initial state and risk slots are parameters, speed limit and bounds are passed per
-solve. IPOPT is warm-started (primal and dual) from the previous solution shifted by one step.
+solve. IPOPT is warm-started (primal and dual) from the previous solution shifted by one step. With
+``solver.backend: acados`` the same problem is solved by acados (riskplan.planning.mpcc_acados: real-time
+iterations, about 10x faster), and IPOPT solves the steps where acados fails.
 """
 
 from __future__ import annotations

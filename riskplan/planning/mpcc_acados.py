@@ -113,13 +113,15 @@ def acados_template() -> Any:
 
 def solver_digest(planner: MPCCPlanner) -> str:
     """Hash of everything a generated solver depends on: the model (weights, horizon, risk shape, slots), the
-    acados options, the reference tables, the code that builds the functions, and the acados / CasADi versions."""
+    acados options compiled in, the reference tables, the code that builds the functions, and the acados / CasADi
+    versions."""
     from riskplan.planning import bicycle, mpcc
     from riskplan.risk import field
 
     cfg = planner.config
     model = cfg.model_dump(mode="json", exclude={"solver", "bounds", "max_shifts", "max_theta_drift", "mode_coverage"})
-    digest = hashlib.sha256(json.dumps([model, cfg.solver.acados.model_dump(mode="json"), ca.__version__,
+    generated = cfg.solver.acados.model_dump(mode="json", exclude={"cold_iterations"})  # the rest is compiled in
+    digest = hashlib.sha256(json.dumps([model, generated, ca.__version__,
                                         importlib.metadata.version(PACKAGE)], sort_keys=True).encode())
     for table in (planner.reference.theta, planner.reference.xy, planner.reference.phi):
         digest.update(np.ascontiguousarray(table, dtype=float).tobytes())
@@ -235,9 +237,10 @@ class AcadosMPCC:
             raise
         finally:
             built, self.directory = self.directory, final
-        if final.exists():  # another process finished first
+        if module.is_file():  # another process finished first
             shutil.rmtree(built, ignore_errors=True)
         else:
+            shutil.rmtree(final, ignore_errors=True)  # a stale, incomplete folder
             os.replace(built, final)
         if not module.is_file():
             raise UserError(f"acados solver build left no {module.name} in {final}")
