@@ -148,6 +148,9 @@ def summary(name: str, plans) -> tuple[float, float]:
     print(f"{name:20s} solve wall p50/p95/p99 {q(ms)} ms | plan() cpu p50/p95/p99 {q(cpu)} ms | "
           f"iterations median {np.median(its):.0f} p95 {np.percentile(its, 95):.0f} | {dict(counts)} | "
           f"{dict(backends)} | second attempts {retries}, PSD solves {psd}")
+    internal = [p.meta["acados_time_s"] * 1e3 for p in plans[1:] if "acados_time_s" in p.meta]
+    if internal:
+        print(f"{'':20s} acados's own time_tot p50/p95/p99 {q(internal)} ms (the steps it answered)")
     return float(np.median(cpu)), float(np.percentile(cpu, 99))
 
 

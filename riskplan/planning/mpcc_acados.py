@@ -27,7 +27,6 @@ import shutil
 import subprocess
 import sys
 import sysconfig
-import time
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, Literal
@@ -62,15 +61,17 @@ class AcadosOptions(StrictModel):
         "PROJECT", description="how the exact Hessian is made positive definite for the QP")
     qp_cond_N: int | None = Field(None, ge=1, description="stages of the partially condensed QP (default N / 4)")
     qp_iter_max: int = Field(50, ge=1, description="HPIPM iterations per QP")
-    qp_mode: Literal["SPEED_ABS", "SPEED", "BALANCE", "ROBUST"] = Field("SPEED", description="HPIPM's mode")
+    qp_mode: Literal["SPEED_ABS", "SPEED", "BALANCE", "ROBUST"] = Field(
+        "BALANCE", description="HPIPM's mode (SPEED: a few tenths of a ms faster, but 7 QP failures left to IPOPT in "
+        "3400 closed-loop steps where BALANCE had 1)")
     compile_flags: str = Field("-O2", description="C compiler flags of the generated model functions")
 
 
 @dataclass
 class AcadosResult:
     """One acados solve: ``states [N+1, 6]``, ``controls [N, 3]``, acados's status (0 = success), SQP iterations,
-    the objective at the solution (the IPOPT NLP's ``f``), the solver's own time [s], and whether the result is
-    usable (status 0 and finite)."""
+    the objective at the solution (the IPOPT NLP's ``f``), the time acados itself reports [s] (its ``time_tot``,
+    without the Python around it), and whether the result is usable (status 0 and finite)."""
 
     states: np.ndarray
     controls: np.ndarray
@@ -289,17 +290,17 @@ class AcadosMPCC:
         solver.set(N, "x", states[N])
         rti = self.options.nlp_solver == "SQP_RTI"
         rounds = 1 if self._warm or not rti else self.options.cold_iterations
-        start, iterations, iterate = time.perf_counter(), 0, np.concatenate([states.ravel(), controls.ravel()])
+        iterations, internal, iterate = 0, 0.0, np.concatenate([states.ravel(), controls.ravel()])
         for _ in range(rounds):
             status = solver.solve()
+            internal += float(np.sum(solver.get_stats("time_tot")))
             iterations += int(solver.get_stats("sqp_iter")) if not rti else 1
             states = np.stack([solver.get(k, "x") for k in range(N + 1)])
             controls = np.stack([solver.get(k, "u") for k in range(N)])
             previous, iterate = iterate, np.concatenate([states.ravel(), controls.ravel()])
             if status != 0 or np.abs(iterate - previous).max() < COLD_STEP_TOL:
                 break
-        elapsed = time.perf_counter() - start
-        result = AcadosResult(states, controls, int(status), iterations, float(solver.get_cost()), elapsed)
+        result = AcadosResult(states, controls, int(status), iterations, float(solver.get_cost()), internal)
         self._warm = result.ok
         if not result.ok:
             self.reset()

@@ -116,9 +116,9 @@ def test_rti_after_warm_up_stays_near_the_converged_plan(ipopt, rti):
         ego = rk4_step(ego, plan.controls[0, :2], BASE.Ts, BASE.wheelbase)
         car_x += 3.0 * BASE.Ts
         previous = plan
-    plan, ego_before = previous, previous.states[0]
+    plan = previous
     assert reference.status == "solved"
-    assert reference.states[0] == pytest.approx(ego_before)
+    assert reference.states[0] == pytest.approx(plan.states[0])  # the same x0, theta included
     # One iteration per step lags the optimum a little (measured: 0.03 m/s^2 in a, 3 cm, 2e-5 of the cost).
     assert plan.controls[0] == pytest.approx(reference.controls[0], abs=0.05)
     assert np.abs(plan.states - reference.states).max() < 0.05
