@@ -234,7 +234,8 @@ class AcadosMPCC:
             self._run(["make", "ocp_shared_lib"], log)
             self._cythonize(template, log)
         except Exception:
-            (final.parent / f"{final.name}.log").write_text(log.getvalue())
+            (final.parent / f"{final.name}.log").write_text(log.getvalue())  # the scratch folder goes, its log stays
+            shutil.rmtree(self.directory, ignore_errors=True)
             raise
         finally:
             built, self.directory = self.directory, final
