@@ -12,6 +12,12 @@ methods:
     config: simulate_trtp.yaml
   - label: CSP + MPCC            # the paper's ablation: constant-speed prediction, same planner
     config: simulate_csp.yaml
+  - label: TRTP + MPCC (IPOPT)   # the same two with the reference solver (issue 11: acados must match it)
+    config: simulate_trtp.yaml
+    overrides: {planner: {solver: {backend: ipopt}}}
+  - label: CSP + MPCC (IPOPT)
+    config: simulate_csp.yaml
+    overrides: {planner: {solver: {backend: ipopt}}}
   - label: CSP + PDM-Closed      # PDM-Closed with constant-velocity forecasts, as in its source
     overrides: {predictor: {name: csp}, planner: {name: pdm_closed}}
   - label: TRTP + PDM-Closed     # the same planner on TRTP's modes

@@ -18,6 +18,8 @@ planner:                     # MPCC (method.md §3); N = 80 steps of 0.05 s = 4 
     time_gap_s: 0.4          # ... plus 0.4 s of its predicted speed (about 8 m at 12 m/s)
   max_agents: 3              # nearest agents in the risk field
   max_modes: 6
+  solver:
+    backend: acados          # SQP-RTI + HPIPM, ~5 ms per step (ipopt: the reference, ~50 ms; also the fallback)
 safety:                      # plan check against every kept mode + stop-before-conflict fallback (issue 9)
   enabled: true
   time_gap_s: 0.5            # predicted boxes stretched forward by speed x this

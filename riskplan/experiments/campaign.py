@@ -19,6 +19,7 @@ from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, T
 
 import riskplan
 from riskplan.config import StrictModel, build_config, deep_merge, load_config, read_yaml
+from riskplan.errors import UserError
 from riskplan.experiments.config import SimulationConfig
 from riskplan.experiments.experiment import free_flow_time, run_episode
 from riskplan.experiments.metrics import RunSummary, summarize
@@ -66,16 +67,30 @@ class CampaignConfig(StrictModel):
         return [self.seed + i for i in range(self.episodes)]
 
 
-def load_campaign(path: str | Path, episodes: int | None = None
+def only_methods(campaign: CampaignConfig, labels: list[str]) -> CampaignConfig:
+    """The campaign restricted to the methods ``labels`` (the reference stays when kept, else the first kept one
+    is the reference); an unknown label is a UserError."""
+    known = [m.label for m in campaign.methods]
+    unknown = [label for label in labels if label not in known]
+    if unknown:
+        raise UserError(f"--methods: {', '.join(map(repr, unknown))} not in the campaign ({', '.join(known)})")
+    kept = [m for m in campaign.methods if m.label in labels]
+    reference = campaign.reference_label if campaign.reference_label in labels else kept[0].label
+    return campaign.model_copy(update={"methods": kept, "reference": reference})
+
+
+def load_campaign(path: str | Path, episodes: int | None = None, methods: list[str] | None = None
                   ) -> tuple[CampaignConfig, dict[tuple[str, str], SimulationConfig]]:
-    """The campaign at ``path`` (``episodes`` replacing its own) and every cell's SimulationConfig, all validated
-    (unknown scenario, planner, predictor, option or a missing checkpoint is a UserError) before anything runs or
-    is written."""
+    """The campaign at ``path`` (``episodes`` replacing its own, only ``methods`` when given) and every cell's
+    SimulationConfig, all validated (unknown scenario, method, planner, predictor, option or a missing checkpoint
+    is a UserError) before anything runs or is written."""
     from riskplan.experiments.predictors import make_predictor
     from riskplan.sim.scenario import load_scenario
 
     path = Path(path)
     campaign = load_config(CampaignConfig, path, None if episodes is None else {"episodes": episodes})
+    if methods:
+        campaign = only_methods(campaign, methods)
     cells: dict[tuple[str, str], SimulationConfig] = {}
     for scenario in campaign.scenarios:
         load_scenario(scenario)
@@ -102,10 +117,11 @@ def _job(cells: dict[tuple[str, str], SimulationConfig]):
 
 
 def run_campaign(path: str | Path, out: str | Path, parallel: ParallelConfig = ParallelConfig(),
-                 show_progress: bool = True, episodes: int | None = None) -> dict[tuple[str, str], RunSummary]:
-    """Run every episode of the campaign at ``path`` (``episodes`` per cell when given) not yet in ``out``, then
-    write its report; returns the summary of every (scenario, method) cell."""
-    campaign, cells = load_campaign(path, episodes)
+                 show_progress: bool = True, episodes: int | None = None, methods: list[str] | None = None
+                 ) -> dict[tuple[str, str], RunSummary]:
+    """Run every episode of the campaign at ``path`` (``episodes`` per cell, only ``methods`` when given) not yet
+    in ``out``, then write its report; returns the summary of every (scenario, method) cell."""
+    campaign, cells = load_campaign(path, episodes, methods)
     with ray_session(parallel):  # an unreachable cluster fails before anything is written
         return _run(campaign, cells, Path(out), parallel, show_progress)
 

@@ -163,6 +163,8 @@ def campaign(
     ray_address: Optional[str] = typer.Option(
         None, "--ray-address", help="Run the episodes on this Ray cluster ('auto' or host:port); riskplan[cluster]."
     ),
+    methods: Optional[str] = typer.Option(None, "--methods", help="Only these methods: labels, comma-separated "
+                                          "(e.g. 'TRTP + MPCC,CSP + MPCC'); the report covers them."),
     quiet: bool = typer.Option(False, "--quiet", "-q", help="No progress bar."),
 ) -> None:
     """Run a comparison campaign (methods x scenarios x seeds) and write its report.
@@ -175,8 +177,9 @@ def campaign(
     from riskplan.experiments.campaign import load_campaign, run_campaign
     from riskplan.parallel import ParallelConfig
 
-    name = load_campaign(config, episodes)[0].name  # every cell validated: bad input fails before anything runs
+    labels = [label.strip() for label in methods.split(",") if label.strip()] if methods else None
+    name = load_campaign(config, episodes, labels)[0].name  # every cell validated: bad input fails before anything runs
     out = out or Path("runs") / f"campaign_{name}"
     run_campaign(config, out, ParallelConfig(workers=workers, ray_address=ray_address), show_progress=not quiet,
-                 episodes=episodes)
+                 episodes=episodes, methods=labels)
     typer.echo(f"report in {out / 'report' / 'report.md'}")

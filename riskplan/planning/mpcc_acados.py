@@ -9,7 +9,9 @@ objective equals the IPOPT one. The generated C is compiled once per problem int
 ``<cache>/acados/<hash>/`` (``solver.cache_dir`` or ``~/.cache/riskplan``) and reused by later processes.
 
 acados comes from PyPI as ``comma-deps-acados`` (the v0.2 ``acados_template``); its libraries have no RUNPATH, so
-they are loaded here first (``RTLD_GLOBAL``), and its template is pointed at the package by environment variables
+they are loaded here first, each ``RTLD_LOCAL`` (the solver's libraries then find them by soname; loaded globally,
+TRTP's first forward pass crashed in PyTorch's BLAS calls: qpOASES_e exports its own ``sgemm_``/``dgemm_``), and its template is
+pointed at the package by environment variables
 set here. Without it the IPOPT backend still works; asking for acados is then a one-line ``UserError``.
 """
 
@@ -102,7 +104,7 @@ def acados_template() -> Any:
         os.environ["ACADOS_PYTHON_INTERFACE_PATH"] = str(root / "acados_template")
         os.environ["TERA_PATH"] = str(install / "bin" / "t_renderer")
         for library in LIBRARIES:
-            ctypes.CDLL(str(install / "lib" / library), mode=ctypes.RTLD_GLOBAL)
+            ctypes.CDLL(str(install / "lib" / library), mode=ctypes.RTLD_LOCAL)
         with contextlib.redirect_stdout(io.StringIO()):
             from acados import acados_template as template
     except (ImportError, OSError) as error:

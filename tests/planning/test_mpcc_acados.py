@@ -3,7 +3,9 @@ SQP gives IPOPT's plan, RTI after a warm-up stays near it, a failed acados solve
 ``plan.meta['backend']``), and asking for acados without the package is a one-line config error. A 2 s horizon and
 4 risk slots keep the compile (once per problem, cached) and the solves fast."""
 
+import subprocess
 import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -17,6 +19,8 @@ from riskplan.planning.mpcc import MPCCConfig, MPCCPlanner, SolverOptions
 from riskplan.planning.mpcc_acados import AcadosOptions, acados_available, solver_digest
 from riskplan.prediction.base import AgentPrediction
 from riskplan.risk.field import risk_parameters
+
+ROOT = Path(__file__).resolve().parents[2]
 
 needs_acados = pytest.mark.skipif(not acados_available(), reason="comma-deps-acados is not installed (make venv)")
 BASE = MPCCConfig(N=40, max_agents=2, max_modes=2)
@@ -207,3 +211,23 @@ def test_failed_solver_build_is_a_one_line_error_with_a_log(tmp_path, road):
     (log,) = tmp_path.glob("*.log")
     assert "no-such-flag" in log.read_text()
     assert [p for p in tmp_path.iterdir() if p.is_dir()] == []  # no half-built solver is left to be picked up
+
+
+@pytest.mark.slow
+def test_trtp_and_the_acados_planner_run_in_one_process():
+    """The shipped TRTP config with the acados backend drives an episode (in a child process, so that a crash is a
+    failed test): acados's libraries must not replace the BLAS symbols PyTorch calls (qpOASES_e exports its own
+    sgemm_/dgemm_; loaded globally, TRTP's first forward pass crashed)."""
+    script = (
+        "from riskplan.config import load_config\n"
+        "from riskplan.experiments.closed_loop import ClosedLoop\n"
+        "from riskplan.experiments.config import SimulationConfig\n"
+        f"config = load_config(SimulationConfig, {str(ROOT / 'configs' / 'simulate_trtp.yaml')!r},\n"
+        "                     {'scenario': 'left_turn', 'time_limit_s': 3.0, 'planner': {'solver': {'backend': 'acados'}}})\n"
+        "record = ClosedLoop(config).run(1000)\n"
+        "print(record.outcome, sum(s.predict_time_s is not None for s in record.steps))\n"
+    )
+    done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=600, cwd=ROOT)
+    assert done.returncode == 0, done.stderr[-2000:]
+    outcome, predictions = done.stdout.split()[-2:]
+    assert outcome in ("timeout", "success") and int(predictions) >= 25  # TRTP ran every 0.1 s for 3 s
