@@ -68,3 +68,17 @@ def test_comparisons_match_scipy_on_hand_counts():
     welch = stats.ttest_ind([7.0 + 0.2 * i for i in range(4, 10)], [6.0 + 0.1 * i for i in range(10)], equal_var=False)
     assert p["time"] == pytest.approx(welch.pvalue)
     assert 0.0 < p["collisions"] < 0.1  # 4 of 10 against none is a real difference at 10 %
+
+
+def test_methods_subset_keeps_only_those_cells_and_a_kept_reference():
+    from pathlib import Path
+
+    from riskplan.experiments.campaign import load_campaign
+
+    paper = Path(__file__).resolve().parents[2] / "configs" / "campaign_paper.yaml"
+    campaign, cells = load_campaign(paper, episodes=1, methods=["CSP + MPCC (IPOPT)", "CSP + MPCC"])
+    assert [m.label for m in campaign.methods] == ["CSP + MPCC", "CSP + MPCC (IPOPT)"]  # the file's order
+    assert campaign.reference_label == "CSP + MPCC"  # TRTP + MPCC, the file's reference, is not run
+    assert sorted(cells) == sorted((s, m) for s in ("left_turn", "merge") for m in ("CSP + MPCC", "CSP + MPCC (IPOPT)"))
+    assert cells[("merge", "CSP + MPCC (IPOPT)")].planner.solver.backend == "ipopt"
+    assert cells[("merge", "CSP + MPCC")].planner.solver.backend == "acados"

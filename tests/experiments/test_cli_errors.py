@@ -58,6 +58,7 @@ methods:
         ("left_turn", "{name: pdm_closed, q_r: 3}", [], ["method 'A'", "planner.q_r"]),
         ("nowhere", "{name: mpcc}", [], ["unknown scenario 'nowhere'"]),
         ("left_turn", "{name: mpcc}", ["--ray-address", "127.0.0.1:1"], ["not reachable", "127.0.0.1:1"]),
+        ("left_turn", "{name: mpcc}", ["--methods", "A,B"], ["--methods", "'B' not in the campaign"]),
     ],
 )
 def test_campaign_user_errors_are_one_line_and_write_nothing(tmp_path, scenario, planner, extra, words):
