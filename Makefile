@@ -32,7 +32,9 @@ test-fast: $(STAMP)
 	$(BIN)/python -m pytest -q -m "not slow"
 
 bench: $(STAMP)
-	$(BIN)/python benchmarks/mpcc_solve_time.py
+	$(BIN)/python benchmarks/mpcc_solve_time.py --variant exact acados acados_sqp
+	$(BIN)/python benchmarks/mpcc_solve_time.py --scenario stopped_car --variant exact acados acados_sqp
+	$(BIN)/python benchmarks/decision_cycle.py
 	$(BIN)/python benchmarks/safety_layer_cost.py
 
 clean:
