@@ -140,7 +140,8 @@ class ClosedLoop:
                     t=t, ego_state=ego, ego_box=ego_box, control=control, status=plan.status,
                     solve_time_s=plan.solve_time_s, planner_time_s=planner_time, predict_time_s=predict_time,
                     min_distance=nearest_gap(ego_box, boxes), ttc_s=time_to_collision(ego_box, boxes),
-                    theta=float(sim.progress()), plan_states=plan.states if keep_details else None,
+                    theta=float(sim.progress()), backend=plan.meta.get("backend"),
+                    plan_states=plan.states if keep_details else None,
                     risk_params=plan.risk_params if keep_details else None, vehicles=boxes if keep_details else None,
                     predictions=predictions if keep_details else None,
                 ))  # fmt: skip

@@ -64,6 +64,7 @@ class EpisodeMetrics(ResultModel):
     min_distance_m: float | None  # closest box-to-box approach; None when no other vehicle was ever present
     status_counts: dict[str, int]
     fallbacks: int  # steps whose solver failed (shifted previous plan or braking)
+    acados_failures: int = 0  # steps where acados failed and IPOPT solved the step again
     steps: int
     planner_time_median_s: float
     planner_time_p95_s: float
@@ -170,6 +171,7 @@ def episode_metrics(record: EpisodeRecord, method: str) -> EpisodeMetrics:
         min_distance_m=closest if math.isfinite(closest) else None,
         status_counts=dict(sorted(statuses.items())),
         fallbacks=sum(n for status, n in statuses.items() if status in SOLVER_FALLBACKS),
+        acados_failures=sum(s.backend == "ipopt_fallback" for s in record.steps),
         steps=len(record.steps),
         planner_time_median_s=planner_median,
         planner_time_p95_s=planner_p95,
@@ -277,6 +279,7 @@ class RunSummary(ResultModel):
     min_ttc_s: float | None = None
     comfortable: RateCI | None = None  # episodes within every nuPlan comfort bound
     invalid_traffic: int = 0  # episodes left out: traffic not inserted as specified
+    acados_failures: int = 0  # steps re-solved by IPOPT after acados failed
 
 
 def valid_episodes(episodes: list[EpisodeMetrics]) -> list[EpisodeMetrics]:
@@ -339,4 +342,5 @@ def summarize(episodes: list[EpisodeMetrics], free_flow_time_s: float | None = N
         min_ttc_s=min((e.min_ttc_s for e in episodes if e.min_ttc_s is not None), default=None),
         comfortable=wilson(sum(bool(e.comfortable) for e in episodes), n),
         invalid_traffic=invalid,
+        acados_failures=sum(e.acados_failures for e in episodes),
     )

@@ -36,6 +36,7 @@ class StepRecord:
     min_distance: float  # ego box to the nearest other box (inf when alone)
     ttc_s: float = float("inf")  # constant-velocity time to collision (nuPlan's projection; inf: none within 3 s)
     theta: float = float("nan")  # the ego's arc length along the reference [m]
+    backend: str | None = None  # the solver that answered (Plan.meta["backend"]: ipopt, acados, ipopt_fallback)
     plan_states: np.ndarray | None = None  # [N+1, 6]
     risk_params: RiskParameters | None = None  # the risk field the plan was made against
     vehicles: list[VehicleBox] | None = None

@@ -159,6 +159,13 @@ def _statuses(row: RunSummary, kinds: tuple[str, ...]) -> str:
     return ", ".join(f"{k} {row.fallbacks[k]}" for k in kinds if row.fallbacks.get(k)) or "0"
 
 
+def _solver_fallbacks(row: RunSummary) -> str:
+    counts = _statuses(row, SOLVER_FALLBACKS)
+    if not row.acados_failures:
+        return counts
+    return f"acados -> ipopt {row.acados_failures}" + ("" if counts == "0" else f", {counts}")
+
+
 def _ratio(row: RunSummary) -> str:
     if row.free_flow_time_s is None or row.time_s.n == 0:
         return "n/a"
@@ -204,7 +211,7 @@ def table_cells(row: RunSummary) -> list[str]:
         _rate(row.at_fault, math.nan, row.at_fault_collisions) if row.at_fault is not None else "n/a",
         str(row.episodes) + (f" (+{row.invalid_traffic} invalid traffic)" if row.invalid_traffic else ""),
         gap,
-        _statuses(row, SOLVER_FALLBACKS),
+        _solver_fallbacks(row),
         _statuses(row, SAFETY_STATUSES),
         f"{_ms(row.solve_time_median_s)} / {_ms(row.solve_time_p95_s)}",
         "n/a" if math.isnan(row.predict_time_median_s)
@@ -219,8 +226,8 @@ TABLE_NOTE = (
     "at fault: nuPlan's rules (riskplan.sim.fault). episodes: those whose traffic SUMO inserted as specified (each "
     "vehicle within 0.5 s of its depart time); invalid traffic: episodes left out of every figure because a vehicle "
     "was inserted late or never (episodes.jsonl names it). closest gap: each episode's smallest box-to-box distance to any "
-    "vehicle, median and minimum over the episodes. solver fallbacks: steps served by the shifted previous plan or "
-    "braking; safety steps: steps whose plan the safety layer replaced (yield: stop before the conflict, commit: "
+    "vehicle, median and minimum over the episodes. solver fallbacks: steps re-solved by IPOPT after acados failed "
+    "(acados -> ipopt), steps served by the shifted previous plan or braking; safety steps: steps whose plan the safety layer replaced (yield: stop before the conflict, commit: "
     "clear it, unsafe: no clear candidate). solve ms: the solver per planner step; predict ms: the predictor per "
     "prediction made (every predictor.period_s), both wall time."
 )

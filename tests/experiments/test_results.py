@@ -98,3 +98,17 @@ def test_episodes_with_traffic_not_as_specified_are_reported_apart():
     assert (row.episodes, row.invalid_traffic, row.collisions, row.successes) == (3, 1, 0, 3)
     assert row.time_s.mean == pytest.approx(8.0)
     assert "3 (+1 invalid traffic)" in markdown_table([row])
+
+
+def test_acados_failures_are_counted_per_episode_and_in_the_table():
+    from riskplan.experiments.metrics import episode_metrics
+
+    from .records_fixture import straight_record
+
+    record = straight_record()
+    for step, backend in zip(record.steps, ["ipopt_fallback", None, "ipopt_fallback"]):  # None: a held safety step
+        step.backend = backend
+    episode = episode_metrics(record, "CSP + MPCC")
+    assert episode.acados_failures == 2
+    row = summarize([episode, episode, episode_line(9, "success", 7.0, 5.0, scenario=episode.scenario)])
+    assert row.acados_failures == 4 and "acados -> ipopt 4, shifted 2, brake 3" in markdown_table([row])

@@ -25,8 +25,12 @@ def test_partial_planner_override_keeps_the_closed_loop_defaults(tmp_path):
 
 
 def test_shipped_configs_state_the_defaults_of_the_plain_command():
-    """`riskplan simulate` without --config runs what configs/simulate_csp.yaml describes (same planner)."""
+    """`riskplan simulate` without --config runs what configs/simulate_csp.yaml describes (same planner), except the
+    solver: the shipped configs pick acados, the code default stays IPOPT (it needs no optional package)."""
+    default = SimulationConfig().planner
     shipped = load_config(SimulationConfig, CONFIGS / "simulate_csp.yaml")
-    assert shipped.planner == SimulationConfig().planner
     trtp = load_config(SimulationConfig, CONFIGS / "simulate_trtp.yaml")
-    assert trtp.planner == SimulationConfig().planner and trtp.predictor.name == "trtp"
+    assert default.solver.backend == "ipopt" and trtp.predictor.name == "trtp"
+    for config in (shipped, trtp):
+        assert config.planner.solver.backend == "acados"
+        assert config.planner.model_copy(update={"solver": default.solver}) == default
