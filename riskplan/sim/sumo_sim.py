@@ -26,7 +26,7 @@ from riskplan.prediction.base import AgentTrack, Scene
 from riskplan.sim.collision import Collision, VehicleBox, find_collision
 from riskplan.sim.fault import RightOfWay, classify_collision
 from riskplan.sim.scenario import ScenarioSpec
-from riskplan.sim.traffic import EGO_ID, Insertion, TrafficVehicle, draw_traffic, route_file_xml
+from riskplan.sim.traffic import EGO_ID, INSERTION_TOLERANCE_S, Insertion, TrafficVehicle, draw_traffic, route_file_xml
 
 SPEED_MODE_DEFAULT = 31  # every check on: safe speed, max accel/decel, right of way, red lights
 SAFE_SPEED_BIT = 1  # keep a safe speed w.r.t. leaders and junction foes
@@ -258,10 +258,10 @@ class SumoSimulation:
                 self._inserted.setdefault(vid, self.t)
 
     def insertions(self) -> list[Insertion]:
-        """Every drawn vehicle scheduled to depart by now: when it was due and when SUMO inserted it (None: not
-        yet, SUMO found no room for it)."""
+        """Every drawn vehicle SUMO inserted, or that was due more than the tolerance ago: when it was due and when
+        SUMO inserted it (None: not yet, SUMO found no room for it)."""
         return [Insertion(v.id, v.depart_time, self._inserted.get(v.id)) for v in self.traffic
-                if v.depart_time <= self.t + 1e-9]
+                if v.id in self._inserted or v.depart_time < self.t - INSERTION_TOLERANCE_S]
 
     def in_junction(self) -> bool:
         """Whether any part of the ego lies on a junction lane of its route (by arc length along the reference)."""

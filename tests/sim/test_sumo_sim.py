@@ -243,7 +243,9 @@ def test_every_scheduled_vehicle_insertion_is_recorded_and_a_late_one_is_flagged
                 "depart_time": [0.0, 0.0], "depart_pos": [20.0, 20.0], "spacing": [0.0, 0.0], "speed": [8.0, 8.0]}]
     spec = load_scenario("left_turn", {"traffic": traffic})
     with SumoSimulation(spec, 3) as sim:
-        for _ in range(60):
+        sim.step(np.zeros(2))
+        assert [i.vehicle_id for i in sim.insertions()] == ["pair.0"]  # pair.1 is not yet overdue
+        for _ in range(59):
             sim.step(np.zeros(2))
         first, second = sim.insertions()
     assert (first.vehicle_id, first.inserted_s, first.as_specified) == ("pair.0", 0.0, True)
