@@ -119,6 +119,7 @@ def route_file_xml(
         element = ET.SubElement(
             root, "vehicle", id=v.id, type=TRAFFIC_TYPE, depart=f"{v.depart_time:.2f}", departPos=f"{v.depart_pos:.2f}",
             departSpeed=f"{v.speed:.3f}", speedFactor=f"{v.speed / lane_speed[v.edges[0]]:.4f}", departLane="first",
+            insertionChecks="collision",
         )  # fmt: skip
         ET.SubElement(element, "route", edges=" ".join(v.edges))
     ET.indent(root)

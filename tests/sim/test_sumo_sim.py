@@ -251,3 +251,15 @@ def test_every_scheduled_vehicle_insertion_is_recorded_and_a_late_one_is_flagged
     assert (first.vehicle_id, first.inserted_s, first.as_specified) == ("pair.0", 0.0, True)
     assert second.vehicle_id == "pair.1" and second.inserted_s >= 7.0 / 8.0 and not second.as_specified
     assert "never" not in second.describe() and "due 0.00 s" in second.describe()
+
+
+def test_a_platoon_departing_together_is_inserted_as_specified():
+    """merge_dense seed 3 starts five main-road cars 15-25 m apart at 8-11 m/s: SUMO's default insertion checks
+    (safe gap at the depart speed) held most of them back 0.75-1 s; the scenario's traffic checks only for
+    overlap, so every car is on the road at its depart time, where the scenario puts it."""
+    with SumoSimulation(load_scenario("merge_dense"), 3) as sim:
+        for _ in range(30):
+            sim.step(np.zeros(2))
+        due = sim.insertions()
+        assert len(due) >= 10 and all(i.inserted_s == i.due_s == 0.0 for i in due if i.due_s == 0.0)
+        assert all(i.as_specified for i in due)
