@@ -238,7 +238,7 @@ def test_ignoring_right_of_way_crosses_before_the_priority_vehicle(p_ignore):
 
 def test_every_scheduled_vehicle_insertion_is_recorded_and_a_late_one_is_flagged():
     """Two cars due at the same spot at the same time: SUMO can insert only the first then; the second waits until
-    the first has moved a car length plus SUMO's minimum gap (4.5 + 2.5 m at 8 m/s: at least 0.85 s)."""
+    the first has moved at least its own length away (the insertion checks for overlap: 4.5 m at 8 m/s, 0.56 s)."""
     traffic = [{"name": "pair", "count": 2, "routes": [{"edges": ["E2C", "C2W"], "probability": 1.0}],
                 "depart_time": [0.0, 0.0], "depart_pos": [20.0, 20.0], "spacing": [0.0, 0.0], "speed": [8.0, 8.0]}]
     spec = load_scenario("left_turn", {"traffic": traffic})
@@ -249,7 +249,7 @@ def test_every_scheduled_vehicle_insertion_is_recorded_and_a_late_one_is_flagged
             sim.step(np.zeros(2))
         first, second = sim.insertions()
     assert (first.vehicle_id, first.inserted_s, first.as_specified) == ("pair.0", 0.0, True)
-    assert second.vehicle_id == "pair.1" and second.inserted_s >= 7.0 / 8.0 and not second.as_specified
+    assert second.vehicle_id == "pair.1" and second.inserted_s >= 4.5 / 8.0 and not second.as_specified
     assert "never" not in second.describe() and "due 0.00 s" in second.describe()
 
 
