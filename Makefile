@@ -35,6 +35,7 @@ bench: $(STAMP)
 	$(BIN)/python benchmarks/mpcc_solve_time.py --variant exact acados acados_sqp
 	$(BIN)/python benchmarks/mpcc_solve_time.py --scenario stopped_car --variant exact acados acados_sqp
 	$(BIN)/python benchmarks/decision_cycle.py
+	$(BIN)/python benchmarks/closed_loop_speed.py
 	$(BIN)/python benchmarks/safety_layer_cost.py
 
 clean:
