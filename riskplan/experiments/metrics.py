@@ -297,8 +297,8 @@ def summarize(episodes: list[EpisodeMetrics], free_flow_time_s: float | None = N
     if len(keys) != 1:
         raise ValueError(f"summarize one scenario and method at a time, got {sorted(keys)}")
     (scenario, method), = keys
-    invalid = len(episodes) - len(valid_episodes(episodes))
-    episodes = valid_episodes(episodes)
+    valid = valid_episodes(episodes)
+    invalid, episodes = len(episodes) - len(valid), valid
     n = len(episodes)
     won = [e for e in episodes if e.success]
     crashed = sum(e.collision is not None for e in episodes)

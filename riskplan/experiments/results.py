@@ -222,14 +222,15 @@ def table_cells(row: RunSummary) -> list[str]:
 TABLE_NOTE = (
     "time and avg speed: mean over the successful episodes with a 95 % confidence interval (t-distribution) in "
     "brackets; avg speed = distance driven / time; time / free flow: that mean (and interval) over the time of the "
-    "same scenario and method without traffic. Rates over all episodes: percentage (count) [95 % Wilson interval]; "
-    "at fault: nuPlan's rules (riskplan.sim.fault). episodes: those whose traffic SUMO inserted as specified (each "
+    "same scenario and method without traffic. Rates over all episodes: percentage (count) [95 % Wilson interval]; at"
+    " fault: nuPlan's rules (riskplan.sim.fault). episodes: those whose traffic SUMO inserted as specified (each "
     "vehicle within 0.5 s of its depart time); invalid traffic: episodes left out of every figure because a vehicle "
-    "was inserted late or never (episodes.jsonl names it). closest gap: each episode's smallest box-to-box distance to any "
-    "vehicle, median and minimum over the episodes. solver fallbacks: steps re-solved by IPOPT after acados failed "
-    "(acados -> ipopt), steps served by the shifted previous plan or braking; safety steps: steps whose plan the safety layer replaced (yield: stop before the conflict, commit: "
-    "clear it, unsafe: no clear candidate). solve ms: the solver per planner step; predict ms: the predictor per "
-    "prediction made (every predictor.period_s), both wall time."
+    "was inserted late or never (episodes.jsonl names it). closest gap: each episode's smallest box-to-box distance "
+    "to any vehicle, median and minimum over the episodes. solver fallbacks: steps re-solved by IPOPT after acados "
+    "failed (acados -> ipopt), steps served by the shifted previous plan or braking; safety steps: steps whose plan "
+    "the safety layer replaced (yield: stop before the conflict, commit: clear it, unsafe: no clear candidate). solve"
+    " ms: the solver per planner step; predict ms: the predictor per prediction made (every predictor.period_s), both"
+    " wall time."
 )
 
 
@@ -253,7 +254,8 @@ def csv_table(rows: list[RunSummary]) -> str:
     buf = io.StringIO()
     writer = csv.writer(buf, lineterminator="\n")
     writer.writerow([
-        "scenario", "method", "episodes", "invalid_traffic_episodes", "successes", "collisions", "at_fault_collisions", "timeouts",
+        "scenario", "method", "episodes", "invalid_traffic_episodes", "successes", "collisions", "at_fault_collisions",
+        "timeouts",
         "success_rate", "success_ci_low", "success_ci_high", "collision_rate", "collision_ci_low", "collision_ci_high",
         "free_flow_time_s",
         "time_s_mean", "time_s_ci_low", "time_s_ci_high", "avg_speed_mps_mean", "avg_speed_mps_ci_low",
@@ -262,7 +264,8 @@ def csv_table(rows: list[RunSummary]) -> str:
     ])  # fmt: skip
     for r in rows:
         writer.writerow([
-            r.scenario, r.method, r.episodes, r.invalid_traffic, r.successes, r.collisions, r.at_fault_collisions, r.timeouts,
+            r.scenario, r.method, r.episodes, r.invalid_traffic, r.successes, r.collisions, r.at_fault_collisions,
+            r.timeouts,
             f"{r.success_rate:.4f}", *_optional(*((r.success.low, r.success.high) if r.success else (None, None))),
             f"{r.collision_rate:.4f}", *_optional(*((r.collision.low, r.collision.high) if r.collision else (None, None))),
             *_optional(r.free_flow_time_s), *_rounded(r.time_s.mean, r.time_s.low, r.time_s.high, r.avg_speed_mps.mean,

@@ -241,6 +241,19 @@ class MPCCPlanner:
         return ca.Function("nlp_hess_l", [w, p, lam_f, lam_g], [ca.triu(full)],
                            ["x", "p", "lam_f", "lam_g"], ["triu_hess_gamma_x_x"])
 
+    def problem_digest(self, extra: list, modules: list[str]) -> str:
+        """Hex SHA-256 of what compiled code of this problem depends on: the model config (weights, horizon, risk
+        shape, slots; not the per-solve bounds or solver settings), ``extra`` (JSON-able: compiled-in options,
+        versions), the reference tables and the source files ``modules`` that build the functions."""
+        model = self.config.model_dump(mode="json",
+                                       exclude={"solver", "bounds", "max_shifts", "max_theta_drift", "mode_coverage"})
+        digest = hashlib.sha256(json.dumps([model, *extra], sort_keys=True).encode())
+        for table in (self.reference.theta, self.reference.xy, self.reference.phi):
+            digest.update(np.ascontiguousarray(table, dtype=float).tobytes())
+        for module in modules:
+            digest.update(Path(module).read_bytes())
+        return digest.hexdigest()
+
     def _compiled_library(self, nlp: dict, options: dict, kind: str) -> str:
         """Path of a shared library with the NLP's functions in C, built with gcc once per problem (the hash covers
         everything that enters the functions: weights, horizon, risk shape, slots, reference tables, this code)."""
@@ -248,14 +261,9 @@ class MPCCPlanner:
         compiler = shutil.which("gcc")
         if compiler is None:
             raise UserError("solver.codegen needs the C compiler 'gcc' on PATH: install it or set solver.codegen: false")
-        model = cfg.model_dump(mode="json", exclude={"solver", "bounds", "max_shifts", "max_theta_drift", "mode_coverage"})
-        digest = hashlib.sha256(json.dumps([model, kind, list(so.compile_flags), ca.__version__], sort_keys=True).encode())
-        for table in (self.reference.theta, self.reference.xy, self.reference.phi):
-            digest.update(np.ascontiguousarray(table, dtype=float).tobytes())
-        for module in (__file__, field_module.__file__):  # code that builds the functions
-            digest.update(Path(module).read_bytes())
+        digest = self.problem_digest([kind, list(so.compile_flags), ca.__version__], [__file__, field_module.__file__])
         cache = Path(so.cache_dir).expanduser() if so.cache_dir else Path.home() / ".cache" / "riskplan" / "mpcc"
-        library = cache / f"mpcc_{digest.hexdigest()[:16]}.so"
+        library = cache / f"mpcc_{digest[:16]}.so"
         if library.is_file():
             return str(library)
         cache.mkdir(parents=True, exist_ok=True)

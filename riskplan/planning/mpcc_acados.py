@@ -10,20 +10,18 @@ objective equals the IPOPT one. The generated C is compiled once per problem int
 
 acados comes from PyPI as ``comma-deps-acados`` (the v0.2 ``acados_template``); its libraries have no RUNPATH, so
 they are loaded here first, each ``RTLD_LOCAL`` (the solver's libraries then find them by soname; loaded globally,
-TRTP's first forward pass crashed in PyTorch's BLAS calls: qpOASES_e exports its own ``sgemm_``/``dgemm_``), and its template is
-pointed at the package by environment variables
-set here. Without it the IPOPT backend still works; asking for acados is then a one-line ``UserError``.
+TRTP's first forward pass crashed in PyTorch's BLAS calls: qpOASES_e exports its own ``sgemm_``/``dgemm_``), and
+its template is pointed at the package by environment variables set here. Without it the IPOPT backend still
+works; asking for acados is then a one-line ``UserError``.
 """
 
 from __future__ import annotations
 
 import contextlib
 import ctypes
-import hashlib
 import importlib.metadata
 import importlib.util
 import io
-import json
 import os
 import shutil
 import subprocess
@@ -115,22 +113,14 @@ def acados_template() -> Any:
 
 
 def solver_digest(planner: MPCCPlanner) -> str:
-    """Hash of everything a generated solver depends on: the model (weights, horizon, risk shape, slots), the
-    acados options compiled in, the reference tables, the code that builds the functions, and the acados / CasADi
-    versions."""
+    """Hash of everything a generated solver depends on (``MPCCPlanner.problem_digest``: model, reference tables,
+    the code that builds the functions) plus the acados options compiled in and the acados / CasADi versions."""
     from riskplan.planning import bicycle, mpcc
     from riskplan.risk import field
 
-    cfg = planner.config
-    model = cfg.model_dump(mode="json", exclude={"solver", "bounds", "max_shifts", "max_theta_drift", "mode_coverage"})
-    generated = cfg.solver.acados.model_dump(mode="json", exclude={"cold_iterations"})  # the rest is compiled in
-    digest = hashlib.sha256(json.dumps([model, generated, ca.__version__,
-                                        importlib.metadata.version(PACKAGE)], sort_keys=True).encode())
-    for table in (planner.reference.theta, planner.reference.xy, planner.reference.phi):
-        digest.update(np.ascontiguousarray(table, dtype=float).tobytes())
-    for module in (__file__, mpcc.__file__, field.__file__, bicycle.__file__):
-        digest.update(Path(module).read_bytes())
-    return digest.hexdigest()
+    generated = planner.config.solver.acados.model_dump(mode="json", exclude={"cold_iterations"})  # compiled in
+    return planner.problem_digest([generated, ca.__version__, importlib.metadata.version(PACKAGE)],
+                                  [__file__, mpcc.__file__, field.__file__, bicycle.__file__])
 
 
 def acados_available() -> bool:
