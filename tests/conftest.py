@@ -2,32 +2,20 @@
 
 from __future__ import annotations
 
-import shutil
-import subprocess
-import sys
 from pathlib import Path
 
 import pytest
 
-BIN = Path(sys.executable).parent
-
-
-def netconvert_bin() -> str:
-    exe = BIN / "netconvert"
-    return str(exe) if exe.exists() else (shutil.which("netconvert") or "netconvert")
+from riskplan.maps.netconvert import build_plain
 
 
 def build_net(tmp: Path, nodes: str, edges: str, name: str = "net") -> Path:
-    """Write plain node/edge XML and run netconvert; returns the .net.xml path."""
-    nod, edg, net = tmp / f"{name}.nod.xml", tmp / f"{name}.edg.xml", tmp / f"{name}.net.xml"
-    nod.write_text(f"<nodes>{nodes}</nodes>")
-    edg.write_text(f"<edges>{edges}</edges>")
-    subprocess.run(
-        [netconvert_bin(), "--node-files", str(nod), "--edge-files", str(edg), "--no-turnarounds", "true",
-         "--offset.disable-normalization", "true", "-o", str(net)],
-        check=True, capture_output=True,
-    )
-    return net
+    """Write plain node/edge XML into ``tmp/<name>/`` and run netconvert (the project's flags); the .net.xml path."""
+    folder = tmp / name
+    folder.mkdir(parents=True, exist_ok=True)
+    (folder / f"{name}.nod.xml").write_text(f"<nodes>{nodes}</nodes>")
+    (folder / f"{name}.edg.xml").write_text(f"<edges>{edges}</edges>")
+    return build_plain(folder)
 
 
 @pytest.fixture(scope="session")

@@ -11,8 +11,6 @@ from __future__ import annotations
 import math
 import os
 import shutil
-import subprocess
-import sys
 from collections.abc import Callable
 from pathlib import Path
 from typing import Literal
@@ -25,6 +23,7 @@ from riskplan.data.build import DatasetConfig, recordings_job
 from riskplan.data.lane_cleanup import clean_lane_graph
 from riskplan.data.recording import Recording, Track
 from riskplan.errors import UserError
+from riskplan.maps.netconvert import import_opendrive, run_sumo_tool
 
 NetworkKind = Literal["grid", "spider", "rand", "file", "opendrive"]
 
@@ -90,21 +89,6 @@ class SumoTrafficConfig(StrictModel):
     min_track_steps: int = Field(10, ge=2)
 
 
-def _sumo_binary(name: str) -> str:
-    """Path of a SUMO command-line tool (eclipse-sumo puts them next to the interpreter)."""
-    exe = shutil.which(name) or str(Path(sys.executable).parent / name)
-    if not Path(exe).exists():
-        raise UserError(f"SUMO tool {name!r} not found: install eclipse-sumo (pip install eclipse-sumo)")
-    return exe
-
-
-def _run_tool(cmd: list[str], what: str) -> None:
-    res = subprocess.run(cmd, capture_output=True, text=True)
-    if res.returncode != 0:
-        last = (res.stderr or res.stdout).strip().splitlines()[-1:] or ["no output"]
-        raise UserError(f"{what} failed: {last[0]}")
-
-
 def build_network(spec: NetworkSpec, out_dir: Path) -> Path:
     """The ``.net.xml`` of ``spec`` in ``out_dir`` (built once, reused after): netgenerate, netconvert or a copy.
     Parallel jobs may build the same network at once: each writes its own temporary file, then renames it."""
@@ -122,13 +106,9 @@ def build_network(spec: NetworkSpec, out_dir: Path) -> Path:
         src = Path(spec.path)
         if not src.is_file():
             raise UserError(f"network {spec.name!r}: OpenDRIVE file {src} not found")
-        _run_tool(
-            [_sumo_binary("netconvert"), "--opendrive-files", str(src), "--no-turnarounds", "true",
-             "--no-warnings", "true", "-o", str(tmp)],
-            f"netconvert of {src}",
-        )
+        import_opendrive(src, tmp)
     else:
-        _run_tool([_sumo_binary("netgenerate"), *_netgenerate_args(spec), "-o", str(tmp)], f"netgenerate of {spec.name!r}")
+        run_sumo_tool(["netgenerate", *_netgenerate_args(spec), "-o", str(tmp)], f"netgenerate of {spec.name!r}")
     tmp.replace(out)
     return out
 

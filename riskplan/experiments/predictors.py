@@ -27,8 +27,21 @@ def _make_csp(config: PredictorConfig) -> Predictor:
     return ConstantSpeedPredictor()
 
 
+def resolve_checkpoint(path: str | None) -> Path:
+    """The checkpoint file: the shipped one when none is given; a relative path from the working directory, else
+    from the folder that holds the ``riskplan`` package, so that ``riskplan/checkpoints/...`` in a config works
+    from any folder."""
+    if not path:
+        return DEFAULT_TRTP_CHECKPOINT
+    checkpoint = Path(path)
+    beside_package = Path(riskplan.__file__).parent.parent / checkpoint
+    if not checkpoint.is_absolute() and not checkpoint.is_file() and beside_package.is_file():
+        return beside_package
+    return checkpoint
+
+
 def _make_trtp(config: PredictorConfig) -> Predictor:
-    checkpoint = Path(config.checkpoint) if config.checkpoint else DEFAULT_TRTP_CHECKPOINT
+    checkpoint = resolve_checkpoint(config.checkpoint)
     if not checkpoint.is_file():
         raise UserError(
             f"trtp checkpoint not found: {checkpoint} (train one with `riskplan train` and pass --checkpoint, "

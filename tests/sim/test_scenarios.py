@@ -11,7 +11,7 @@ import yaml
 from riskplan.errors import UserError
 from riskplan.maps.lane_graph import wrap_angle
 from riskplan.maps.sumo_adapter import load_sumo_net
-from riskplan.sim.build_nets import build_net
+from riskplan.maps.netconvert import build_plain
 from riskplan.sim.scenario import SCENARIO_ROOT, list_scenarios, load_scenario
 
 
@@ -111,7 +111,7 @@ def test_a_new_scenario_is_just_a_folder(tmp_path):
     """Copy the node/edge files, rebuild the net with netconvert, load it from its path: no code involved."""
     folder = copy_scenario(tmp_path)
     (folder / "merge.net.xml").unlink()
-    net = build_net(folder)
+    net = build_plain(folder)
     assert net.is_file()
     spec = load_scenario(folder)
     assert spec.net_path == net and spec.name == "merge"
