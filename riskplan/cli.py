@@ -29,7 +29,7 @@ _COMMANDS = [
     ("riskplan.prediction.trtp.commands", "train", "train"),
     ("riskplan.experiments.prediction_eval.commands", "eval_prediction", "eval-prediction"),
 ]
-_SUB_APPS = [("riskplan.data.commands", "data_app", "data")]
+_SUB_APPS = [("riskplan.data.commands", "data_app", "data"), ("riskplan.sim.commands", "scenario_app", "scenario")]
 
 
 def _register() -> None:

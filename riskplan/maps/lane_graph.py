@@ -37,6 +37,10 @@ def arc_lengths(points: np.ndarray) -> np.ndarray:
     return np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(points, axis=0), axis=1))])
 
 
+LANE_CHANGE_COST_M = 50.0  # route cost of one lane change, as metres driven
+LANE_CHANGE_LENGTH_M = 30.0  # distance along the road over which the ego's reference moves to the next lane
+
+
 @dataclass
 class Lane:
     """One lane: a directed centerline polyline with width, speed limit and lane-graph neighbours."""
@@ -48,6 +52,7 @@ class Lane:
     successors: list[str] = field(default_factory=list)
     predecessors: list[str] = field(default_factory=list)
     is_junction: bool = False
+    neighbours: list[str] = field(default_factory=list)  # same-direction lanes beside it (a lane change reaches)
 
     def __post_init__(self) -> None:
         self.centerline = np.asarray(self.centerline, dtype=float)[:, :2]
@@ -134,13 +139,22 @@ class LaneGraph:
 
     @cached_property
     def graph(self) -> nx.DiGraph:
-        """Successor graph; an edge a->b weighs the length of b, so a path's weight is what is driven after a."""
+        """Successor graph; an edge a->b weighs the length of b, so a path's weight is what is driven after a. A lane
+        change a->b onto a neighbour weighs ``LANE_CHANGE_COST_M`` (``change=True``): routes change lanes only
+        where they must."""
         g = nx.DiGraph()
         for lane in self.lanes.values():
             g.add_node(lane.id)
             for succ in lane.successors:
-                g.add_edge(lane.id, succ, weight=self.lanes[succ].length)
+                g.add_edge(lane.id, succ, weight=self.lanes[succ].length, change=False)
+            for side in lane.neighbours:
+                if side in self.lanes and not g.has_edge(lane.id, side):
+                    g.add_edge(lane.id, side, weight=LANE_CHANGE_COST_M, change=True)
         return g
+
+    def is_lane_change(self, a: str, b: str) -> bool:
+        """Whether the route step ``a -> b`` is a lane change (onto a neighbour) rather than a successor."""
+        return b in self[a].neighbours and b not in self[a].successors
 
     @cached_property
     def drivable_area(self) -> shapely.Geometry:
@@ -213,11 +227,31 @@ class LaneGraph:
             raise UserError(f"map {self.name!r}: no route from lane {start_lane!r} to lane {goal_lane!r}") from None
 
     def route_centerline(self, lane_ids: list[str]) -> np.ndarray:
-        """Concatenated centerline ``[P, 2]`` of consecutive lanes, without duplicated joints."""
+        """Concatenated centerline ``[P, 2]`` of consecutive lanes, without duplicated joints. A lane change
+        ``a -> b`` replaces the centerline of ``a`` by one that moves over to ``b`` (``lane_change_centerline``)."""
         parts = [self[lane_ids[0]].centerline]
-        for lid in lane_ids[1:]:
-            pts = self[lid].centerline
-            if np.linalg.norm(pts[0] - parts[-1][-1]) < 1e-3:
+        for prev, lid in zip(lane_ids, lane_ids[1:]):
+            changing = self.is_lane_change(prev, lid)
+            pts = lane_change_centerline(self[prev], self[lid]) if changing else self[lid].centerline
+            if changing:
+                parts.pop()
+            if parts and np.linalg.norm(pts[0] - parts[-1][-1]) < 1e-3:
                 pts = pts[1:]
             parts.append(pts)
         return np.concatenate(parts)
+
+
+def lane_change_centerline(start: Lane, target: Lane, spacing: float = 1.0) -> np.ndarray:
+    """A centerline ``[P, 2]`` that begins on ``start`` and ends on ``target`` (two side-by-side lanes of one road,
+    sampled at the same fraction of their lengths), moving across over ``LANE_CHANGE_LENGTH_M`` centred on the
+    lanes' middle (all of them when shorter) with a quintic smoothstep, whose lateral speed and acceleration are
+    zero at both ends of the change."""
+    length = min(start.length, target.length)
+    u = np.linspace(0.0, 1.0, max(int(np.ceil(length / spacing)) + 1, 2))
+    change = min(LANE_CHANGE_LENGTH_M, length)
+    begin = (length - change) / 2.0
+    w = np.clip((u * length - begin) / change, 0.0, 1.0)
+    w = w**3 * (10.0 - 15.0 * w + 6.0 * w**2)
+    a = start.pose_at(u * start.length)[:, :2]
+    b = target.pose_at(u * target.length)[:, :2]
+    return (1.0 - w)[:, None] * a + w[:, None] * b

@@ -22,6 +22,15 @@ def _successors(lane) -> list[str]:
     return out
 
 
+def _neighbours(lane, vclass: str) -> list[str]:
+    """The lanes right and left of a lane on the same normal edge (same direction) that ``vclass`` may use."""
+    edge = lane.getEdge()
+    if edge.getFunction() == "internal":
+        return []
+    index, lanes = lane.getIndex(), edge.getLanes()
+    return [lanes[i].getID() for i in (index - 1, index + 1) if 0 <= i < len(lanes) and lanes[i].allows(vclass)]
+
+
 def load_sumo_net(path: str | Path, vclass: str = "passenger") -> LaneGraph:
     """Read ``path`` with sumolib (internal lanes on) and keep the lanes ``vclass`` may use."""
     path = Path(path)
@@ -47,6 +56,7 @@ def load_sumo_net(path: str | Path, vclass: str = "passenger") -> LaneGraph:
                     speed_limit=float(lane.getSpeed()),
                     successors=_successors(lane),
                     is_junction=edge.getFunction() == "internal",
+                    neighbours=_neighbours(lane, vclass),
                 )
             )
     if not lanes:

@@ -72,6 +72,10 @@ class TrafficGroup(StrictModel):
     aggressive: bool = Field(
         False, description="ignores every vehicle, the ego included, and drives at its desired speed regardless"
     )
+    depart_lane: str = Field(
+        "first", pattern=r"^(\d+|first|best|free|random|allowed)$",
+        description="SUMO departLane on the first edge: a lane index, or first/best/free/random/allowed",
+    )
 
     _ranges = field_validator("depart_time", "depart_pos", "spacing", "speed")(_check_range)
 

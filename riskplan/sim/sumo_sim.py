@@ -113,7 +113,9 @@ class SumoSimulation:
         self.reference = ReferencePath.from_polyline(np.vstack([first, centerline[s > start + 1e-6]]))
         # The smoothed reference is a little shorter than the polyline in turns: place lane starts and the goal on
         # it by projection rather than by polyline arc length.
-        self._lane_breaks = np.array([self._project(*self.lane_graph[lid].centerline[0]) for lid in self.ego_route[1:]])
+        # (A lane change's target lane starts beside the lane it leaves: kept in route order.)
+        breaks = [self._project(*self.lane_graph[lid].centerline[0]) for lid in self.ego_route[1:]]
+        self._lane_breaks = np.maximum.accumulate(np.array(breaks)) if breaks else np.array([])
         self._lane_limits = np.array(
             [min(self.lane_graph[lid].speed_limit, self.spec.ego.max_speed) for lid in self.ego_route]
         )

@@ -33,6 +33,7 @@ class TrafficVehicle:
     ignores_leader: bool
     ignores_right_of_way: bool
     aggressive: bool = False
+    depart_lane: str = "first"
 
 
 INSERTION_TOLERANCE_S = 0.5  # a vehicle inserted later than this after its depart time is not as specified
@@ -83,6 +84,7 @@ def _draw_group(group: TrafficGroup, spec: ScenarioSpec, rng: np.random.Generato
                 ignores_leader=bool(rng.random() < p_leader),
                 ignores_right_of_way=bool(rng.random() < p_row),
                 aggressive=group.aggressive,
+                depart_lane=group.depart_lane,
             )
         )
     return out
@@ -118,8 +120,8 @@ def route_file_xml(
     for v in sorted(traffic, key=lambda v: v.depart_time):
         element = ET.SubElement(
             root, "vehicle", id=v.id, type=TRAFFIC_TYPE, depart=f"{v.depart_time:.2f}", departPos=f"{v.depart_pos:.2f}",
-            departSpeed=f"{v.speed:.3f}", speedFactor=f"{v.speed / lane_speed[v.edges[0]]:.4f}", departLane="first",
-            insertionChecks="collision",
+            departSpeed=f"{v.speed:.3f}", speedFactor=f"{v.speed / lane_speed[v.edges[0]]:.4f}",
+            departLane=v.depart_lane, insertionChecks="collision",
         )  # fmt: skip
         ET.SubElement(element, "route", edges=" ".join(v.edges))
     ET.indent(root)

@@ -1,0 +1,83 @@
+"""``riskplan scenario``: build a scenario from a road network, list the library, draw one."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Optional
+
+import typer
+
+scenario_app = typer.Typer(help="Build, list and draw closed-loop scenarios.", no_args_is_help=True,
+                           add_completion=False)  # fmt: skip
+
+
+@scenario_app.command("new")
+def new(
+    map_path: Path = typer.Option(..., "--map", help="Road network: an OpenDRIVE .xodr (imported with netconvert, "
+                                  "traffic lights off) or a SUMO .net.xml."),
+    junction: str = typer.Option(..., "--junction", help="Junction (SUMO node id) where the ego meets traffic."),
+    manoeuvre: str = typer.Option(..., "--manoeuvre", help="left | right | straight | merge (from a minor road "
+                                  "into the main road)."),
+    out: Path = typer.Option(..., "--out", help="Scenario folder to create (its name names the scenario)."),
+    approach: Optional[str] = typer.Option(None, "--approach", help="Edge the ego arrives on (default: the "
+                                           "longest one allowing the manoeuvre)."),
+    vehicles: int = typer.Option(1, "--vehicles", min=1, help="Vehicles per conflicting approach (2+: dense)."),
+    approach_m: float = typer.Option(30.0, "--approach-m", help="Ego starts this many metres before the junction."),
+) -> None:
+    """Build a scenario folder (net + scenario.yaml): the ego's route through the junction, and traffic on every
+    approach whose path meets it, timed to arrive with the ego and breaking the rules as in the paper."""
+    from riskplan.sim.builder import BuilderOptions, write_scenario
+
+    if manoeuvre not in ("left", "right", "straight", "merge"):
+        from riskplan.errors import UserError
+
+        raise UserError(f"unknown manoeuvre {manoeuvre!r}: use left, right, straight or merge")
+    options = BuilderOptions(vehicles_per_approach=vehicles, approach_m=approach_m)
+    path = write_scenario(map_path, out, junction, manoeuvre, approach, options)  # type: ignore[arg-type]
+    typer.echo(f"wrote {path} (run it: riskplan simulate --scenario {path.parent})")
+
+
+@scenario_app.command("list")
+def list_(
+    free_flow: bool = typer.Option(False, "--free-flow", help="Also measure each scenario's free-flow time (the "
+                                   "shipped CSP + MPCC config, no traffic; a few seconds per scenario)."),
+) -> None:
+    """The scenario library: name, vehicles, time limit, description."""
+    from rich.console import Console
+    from rich.table import Table
+
+    from riskplan.sim.scenario import list_scenarios, load_scenario
+
+    table = Table("scenario", "vehicles", "time limit (s)", *(["free flow (s)"] if free_flow else []), "description")
+    for name in list_scenarios():
+        spec = load_scenario(name)
+        cells = [name, str(sum(g.count for g in spec.traffic)), f"{spec.time_limit:.0f}"]
+        if free_flow:
+            cells.append(_free_flow_cell(name))
+        table.add_row(*cells, spec.description)
+    Console(width=160).print(table)
+
+
+def _free_flow_cell(name: str) -> str:
+    from riskplan.config import load_config
+    from riskplan.experiments.closed_loop import ClosedLoop
+    from riskplan.experiments.config import SimulationConfig
+
+    root = Path(__file__).resolve().parents[2] / "configs" / "simulate_csp.yaml"
+    config = load_config(SimulationConfig, root if root.is_file() else None,
+                         {"scenario": name, "scenario_overrides": {"traffic": []}})  # fmt: skip
+    record = ClosedLoop(config).run(config.seed)
+    return f"{record.t_end:.2f}" if record.outcome == "success" else record.outcome
+
+
+@scenario_app.command("show")
+def show(
+    scenario: str = typer.Argument(..., help="A library scenario name, or a scenario folder / yaml."),
+    out: Optional[Path] = typer.Option(None, "--out", help="PNG to write (default: <scenario>.png here)."),
+) -> None:
+    """Draw a scenario: map, ego route and goal, traffic routes with their depart stretches, conflict points."""
+    from riskplan.sim.scenario import load_scenario
+    from riskplan.viz.scenario_plot import plot_scenario
+
+    spec = load_scenario(scenario)
+    typer.echo(f"wrote {plot_scenario(spec, out or Path(f'{spec.name}.png'))}")
