@@ -16,7 +16,8 @@ from riskplan.sim.scenario import SCENARIO_ROOT, list_scenarios, load_scenario
 
 
 def test_built_in_scenarios_are_listed_and_load():
-    assert list_scenarios() == ["left_turn", "left_turn_dense", "merge", "merge_dense"]
+    assert list_scenarios() == ["left_turn", "left_turn_dense", "merge", "merge_dense", "on_ramp", "roundabout",
+                                "town01_merge", "town01_merge_dense", "town04_left_turn", "town04_left_turn_dense"]
     for name in list_scenarios():
         spec = load_scenario(name)
         assert spec.name == name and spec.net_path.is_file()
@@ -67,7 +68,8 @@ def test_every_traffic_route_is_connected_in_the_net():
 
 
 def test_unknown_scenario_names_the_available_ones():
-    with pytest.raises(UserError, match=r"^unknown scenario 'x'; available: left_turn, left_turn_dense, merge, merge_dense$"):
+    with pytest.raises(UserError, match=r"^unknown scenario 'x'; available: left_turn, left_turn_dense, merge, merge_dense, on_ramp, "
+                       r"roundabout, town01_merge, town01_merge_dense, town04_left_turn, town04_left_turn_dense$"):
         load_scenario("x")
 
 
