@@ -16,8 +16,9 @@ from riskplan.sim.scenario import SCENARIO_ROOT, list_scenarios, load_scenario
 
 
 def test_built_in_scenarios_are_listed_and_load():
-    assert list_scenarios() == ["left_turn", "left_turn_dense", "merge", "merge_dense", "on_ramp", "roundabout",
-                                "town01_merge", "town01_merge_dense", "town04_left_turn", "town04_left_turn_dense"]
+    assert list_scenarios() == ["left_turn", "left_turn_dense", "merge", "merge_dense", "on_ramp", "on_ramp_dense",
+                                "roundabout", "roundabout_dense", "town01_merge", "town01_merge_dense",
+                                "town04_left_turn", "town04_left_turn_dense"]
     for name in list_scenarios():
         spec = load_scenario(name)
         assert spec.name == name and spec.net_path.is_file()
@@ -26,7 +27,7 @@ def test_built_in_scenarios_are_listed_and_load():
 
 
 def test_dense_variants_double_the_traffic_of_their_scenario():
-    for name in ("left_turn", "merge"):
+    for name in ("left_turn", "merge", "roundabout", "on_ramp", "town04_left_turn", "town01_merge"):
         base, dense = load_scenario(name), load_scenario(f"{name}_dense")
         assert dense.net_path.resolve() == base.net_path.resolve() and dense.ego == base.ego
         assert sum(g.count for g in dense.traffic) >= 2 * sum(g.count for g in base.traffic)
@@ -69,7 +70,8 @@ def test_every_traffic_route_is_connected_in_the_net():
 
 def test_unknown_scenario_names_the_available_ones():
     with pytest.raises(UserError, match=r"^unknown scenario 'x'; available: left_turn, left_turn_dense, merge, merge_dense, on_ramp, "
-                       r"roundabout, town01_merge, town01_merge_dense, town04_left_turn, town04_left_turn_dense$"):
+                       r"on_ramp_dense, roundabout, roundabout_dense, town01_merge, town01_merge_dense, town04_left_turn, "
+                       r"town04_left_turn_dense$"):
         load_scenario("x")
 
 

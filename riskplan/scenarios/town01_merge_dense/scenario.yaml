@@ -12,9 +12,9 @@ traffic:
   routes:
   - edges: ['1', '0']
     probability: 1.0
-  depart_time: [0.15, 2.65]
-  depart_pos: [135.62, 135.62]
+  depart_time: [1.85, 4.35]
+  depart_pos: [156.55, 156.55]
   speed: [10.42, 13.89]
   depart_lane: best
-  count: 5
+  count: 6
   spacing: [18.0, 28.0]
