@@ -120,8 +120,12 @@ def demo(
     config: Optional[Path] = typer.Option(
         None, "--config", "-c", help="SimulationConfig YAML applied to every scenario."
     ),
+    scenarios: Optional[list[str]] = typer.Option(
+        None, "--scenario", "-s", help="Scenario to run (repeatable; 'all' for the whole library). (default: every "
+        "library scenario except the dense variants)"
+    ),
 ) -> None:
-    """A few closed-loop episodes of every scenario: results table, key frames and animations.
+    """A few closed-loop episodes of each scenario: results table, key frames and animations.
 
     Writes OUT/<scenario>/ (a run folder each), OUT/summary.md, and pictures of each scenario's first episode.
     """
@@ -129,13 +133,19 @@ def demo(
     from riskplan.experiments.predictors import default_predictor_name, method_label
     from riskplan.experiments.render import render_episode, write_pictures
     from riskplan.experiments.results import RunFolder, markdown_table
-    from riskplan.sim.scenario import list_scenarios
+    from riskplan.sim.scenario import list_scenarios, load_scenario
 
     name = predictor or default_predictor_name()
     why = "chosen" if predictor else ("shipped checkpoint found" if name == "trtp" else "no TRTP checkpoint shipped")
     typer.echo(f"predictor: {name} ({why})")
     rows = []
-    for scenario in list_scenarios():
+    if not scenarios:
+        scenarios = [n for n in list_scenarios() if not n.endswith("_dense")]
+    elif scenarios == ["all"]:
+        scenarios = list_scenarios()
+    for scenario in scenarios:  # every name checked before anything runs
+        load_scenario(scenario)
+    for scenario in scenarios:
         cfg = _simulation_config(config, scenario=scenario, predictor=name, episodes=episodes, seed=seed)
         run_dir = out / scenario
         pictures = run_dir / "render" / "episode_000"

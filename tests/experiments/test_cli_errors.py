@@ -34,6 +34,7 @@ def assert_one_line_error(result: subprocess.CompletedProcess, *words: str) -> N
         (["simulate", "--predictor", "magic", "--out", "out"], ["unknown predictor 'magic'", "csp"]),
         (["simulate", "--config", "bad.yaml", "--out", "out"], ["planner.q_rr"]),
         (["render", "--run", "no_such_run"], ["not a run folder"]),
+        (["demo", "--scenario", "merge", "--scenario", "nope", "--out", "out"], ["unknown scenario 'nope'"]),
     ],
 )
 def test_user_errors_are_one_line(tmp_path, args, words):
