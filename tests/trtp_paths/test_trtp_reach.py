@@ -106,3 +106,19 @@ def test_tree_holds_every_node_starting_before_its_bound():
     np.testing.assert_allclose(tree.dist, [dist[p] for p in tree.piece.tolist()], atol=1e-9)
     assert np.all(tree.parent[1:] < np.arange(1, len(tree)))  # a parent precedes its children
     np.testing.assert_array_equal(tree.depth[1:], tree.depth[tree.parent[1:]] + 1)
+
+
+def test_cached_trees_die_with_their_map():
+    """The reach cache must not keep a map alive: the closed loop loads a new lane graph every episode, and a
+    strong reference from the cached trees to their pieces leaked one map per episode (issue 10's memory growth)."""
+    import gc
+    import weakref
+
+    g = cross()
+    pieces = lane_pieces(g)
+    reach.reach_trees(pieces, 0).get(0, 30.0)
+    alive = weakref.ref(pieces)
+    del g, pieces
+    gc.collect()
+    assert alive() is None
+    assert len(reach._CACHE) == 0

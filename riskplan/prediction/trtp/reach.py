@@ -80,7 +80,9 @@ class ReachTrees:
     """The reach trees of one map's pieces, built on demand (see the module docstring)."""
 
     def __init__(self, pieces: LanePieces, lane_changes: int, max_trees: int = MAX_TREES):
-        self.pieces = pieces
+        # A weak proxy: the cache below is keyed weakly by the pieces, and a strong reference from its value would
+        # keep every map's pieces (and trees) alive for good: one leaked map per closed-loop episode.
+        self.pieces = weakref.proxy(pieces)
         self.lane_changes = int(lane_changes)
         self.max_trees = int(max_trees)
         self._trees: OrderedDict[int, ReachTree] = OrderedDict()
