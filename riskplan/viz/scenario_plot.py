@@ -1,5 +1,6 @@
 """A scenario at a glance: the map around the junction, the ego's route from its start to its goal, every traffic
-route (one colour per group, a thick stretch where its first vehicle may depart) and the conflict points where a
+route (one colour per group, a thick stretch where its first vehicle may depart, or a dot at a fixed depart
+position) and the conflict points where a
 traffic route meets the ego's."""
 
 from __future__ import annotations
@@ -58,8 +59,10 @@ def plot_scenario(spec: ScenarioSpec, path: str | Path) -> Path:
     labelled = set()
     for name, colour, route, departs in routes:
         ax.plot(*route.T, color=colour, lw=1.4, ls="--", zorder=2, label=None if name in labelled else name)
-        if len(departs) > 1:
+        if len(departs) > 1 and np.ptp(departs, axis=0).max() > 0.5:
             ax.plot(*departs.T, color=colour, lw=5, alpha=0.6, solid_capstyle="butt", zorder=2)
+        else:  # a fixed depart position (the builder varies the depart time instead)
+            ax.plot(*route[0], "o", color=colour, ms=6, zorder=2)
         ax.annotate("", xy=route[-1], xytext=route[-2], arrowprops={"arrowstyle": "->", "color": colour}, zorder=2)
         labelled.add(name)
     if conflicts:
