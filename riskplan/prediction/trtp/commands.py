@@ -56,17 +56,15 @@ def train(
 
         command = f"riskplan train --config {config} --data {data} --out {out} --seed {seed}"
         command += (f" --epochs {epochs}" if epochs is not None else "") + f" --export {export}"
+        from riskplan import __version__
+        from riskplan.experiments.results import git_commit, machine_info
+
         card = {"model": "TRTP", "trained_on": "SUMO traffic only (riskplan data build --source sumo)"} | summary
-        card_path = export_checkpoint(result.best_path, export, card | {"command": command, "machine": _machine()})
+        provenance = {"command": command, "commit": git_commit(), "riskplan_version": __version__,
+                      "machine": machine_info()}  # fmt: skip
+        card_path = export_checkpoint(result.best_path, export, card | provenance)
         typer.echo(f"exported: {export} (card {card_path})")
     metric = cfg.train.validation_metric
     typer.echo(f"best epoch {result.best_epoch + 1}: val {metric} {result.best_metrics.get(metric, float('nan')):.4f}")
     typer.echo(f"checkpoint: {result.best_path}")
 
-
-def _machine() -> str:
-    """Platform and CPU count, for the checkpoint card."""
-    import os
-    import platform
-
-    return f"{platform.platform()}, {platform.processor() or platform.machine()}, {os.cpu_count()} CPUs"
