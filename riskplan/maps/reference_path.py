@@ -79,6 +79,12 @@ class ReferencePath:
         return float(np.sin(phi) * dx - np.cos(phi) * dy), float(np.cos(phi) * dx + np.sin(phi) * dy)
 
     @cached_property
+    def columns(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """The tables as contiguous float arrays ``theta, X, Y, Phi`` (each ``[M]``; m, m, m, rad) for compiled
+        lookups (``riskplan.planning.tracking``)."""
+        return tuple(np.ascontiguousarray(c, dtype=float) for c in (self.theta, self.xy[:, 0], self.xy[:, 1], self.phi))
+
+    @cached_property
     def casadi_interpolants(self) -> tuple[ca.Function, ca.Function, ca.Function]:
         """B-spline interpolants X(theta), Y(theta), Phi(theta) usable inside SX expressions."""
         grid = [self.theta.tolist()]

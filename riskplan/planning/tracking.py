@@ -8,29 +8,64 @@ reference point nearest the rear axle), controls ``[delta_dot, a, v_theta]``.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 
 import numpy as np
+from numba import njit
 
 from riskplan.maps.reference_path import ReferencePath
-from riskplan.planning.bicycle import rk4_step
+from riskplan.planning.bicycle import rk4_step_scalar
 
 LOOKAHEAD_TIME_S = 0.8  # pure pursuit looks this far ahead at the current speed ...
 MIN_LOOKAHEAD_M = 3.0  # ... and never less than this
 
+# The compiled kernels take the reference as its tables ``ReferencePath.columns``: theta, X, Y, Phi, each [M].
 
-def _reference_at(reference: ReferencePath, theta: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    t = np.clip(theta, reference.theta[0], reference.theta[-1])
-    return (np.interp(t, reference.theta, reference.xy[:, 0]), np.interp(t, reference.theta, reference.xy[:, 1]),
-            np.interp(t, reference.theta, reference.phi))
+
+@njit(cache=True)
+def _reference_at(table_theta: np.ndarray, table_x: np.ndarray, table_y: np.ndarray, table_phi: np.ndarray,
+                  theta: float) -> tuple[float, float, float]:
+    """Reference pose ``X, Y, Phi`` (m, m, rad) at arc length ``theta`` (m), clipped to the table: ``np.interp``'s
+    arithmetic, with the table interval found from the uniform spacing."""
+    t = min(max(theta, table_theta[0]), table_theta[-1])
+    last = len(table_theta) - 1
+    j = min(max(int((t - table_theta[0]) / (table_theta[1] - table_theta[0])), 0), last)
+    while j > 0 and table_theta[j] > t:
+        j -= 1
+    while j < last and table_theta[j + 1] <= t:
+        j += 1
+    if j == last or table_theta[j] == t:
+        return table_x[j], table_y[j], table_phi[j]
+    span, w = table_theta[j + 1] - table_theta[j], t - table_theta[j]
+    return ((table_x[j + 1] - table_x[j]) / span * w + table_x[j], (table_y[j + 1] - table_y[j]) / span * w + table_y[j],
+            (table_phi[j + 1] - table_phi[j]) / span * w + table_phi[j])
+
+
+@njit(cache=True)
+def _refine(table_theta: np.ndarray, table_x: np.ndarray, table_y: np.ndarray, table_phi: np.ndarray, theta: float,
+            x: float, y: float) -> float:
+    """Arc length (m) of the reference point nearest ``(x, y)``: two projection steps from ``theta``."""
+    for _ in range(2):
+        rx, ry, phi = _reference_at(table_theta, table_x, table_y, table_phi, theta)
+        theta = theta + math.cos(phi) * (x - rx) + math.sin(phi) * (y - ry)
+    return min(max(theta, table_theta[0]), table_theta[-1])
+
+
+@njit(cache=True)
+def _refine_all(table_theta: np.ndarray, table_x: np.ndarray, table_y: np.ndarray, table_phi: np.ndarray,
+                theta: np.ndarray, x: np.ndarray, y: np.ndarray) -> np.ndarray:
+    out = np.empty(len(theta))
+    for c in range(len(theta)):
+        out[c] = _refine(table_theta, table_x, table_y, table_phi, theta[c], x[c], y[c])
+    return out
 
 
 def refine_theta(reference: ReferencePath, theta: np.ndarray, x: np.ndarray, y: np.ndarray) -> np.ndarray:
-    """Arc lengths of the reference points nearest ``(x, y)``, by two projection steps from ``theta`` (all ``[C]``)."""
-    for _ in range(2):
-        rx, ry, phi = _reference_at(reference, theta)
-        theta = theta + np.cos(phi) * (x - rx) + np.sin(phi) * (y - ry)
-    return np.clip(theta, reference.theta[0], reference.theta[-1])
+    """Arc lengths of the reference points nearest ``(x, y)``, by two projection steps from ``theta`` (all ``[C]``,
+    m)."""
+    theta, x, y = (np.atleast_1d(np.asarray(a, dtype=float)) for a in (theta, x, y))
+    return _refine_all(*reference.columns, theta, x, y)
 
 
 AccelerationPolicy = Callable[[int, np.ndarray], np.ndarray]  # (step k, states [C, 6]) -> desired accelerations [C]
@@ -42,6 +77,42 @@ def on_reference(reference: ReferencePath, ego_state: np.ndarray) -> np.ndarray:
     x, y = np.array([ego_state[0]]), np.array([ego_state[1]])
     theta = refine_theta(reference, np.array([reference.project(ego_state[0], ego_state[1])]), x, y)
     return np.concatenate([np.asarray(ego_state[:5], dtype=float), theta])
+
+
+@njit(cache=True)
+def _step(states: np.ndarray, desired: np.ndarray, offsets: np.ndarray, table_theta: np.ndarray, table_x: np.ndarray,
+          table_y: np.ndarray, table_phi: np.ndarray, Ts: float, wheelbase: float, speed_limit: float,
+          delta_max: float, delta_dot_max: float, a_min: float, nxt: np.ndarray, controls: np.ndarray) -> None:
+    """One step of every profile: from ``states [C, 6]`` under ``desired`` accelerations ``[C]`` into ``nxt [C, 6]``
+    and ``controls [C, 3]`` (see ``follow_reference``)."""
+    for c in range(len(states)):
+        x, y, yaw, delta, v, theta = states[c]
+        a = max(desired[c], a_min)
+        a = min(a, max((speed_limit - v) / Ts, min(a, 0.0)))  # no speeding up past the limit
+        a = max(a, -v / Ts)  # no reversing
+        lookahead = max(MIN_LOOKAHEAD_M, LOOKAHEAD_TIME_S * v)
+        px, py, phi = _reference_at(table_theta, table_x, table_y, table_phi, theta + lookahead)
+        px, py = px - offsets[c] * math.sin(phi), py + offsets[c] * math.cos(phi)
+        dx, dy = px - x, py - y
+        alpha = math.atan2(dy, dx) - yaw
+        distance = max(math.hypot(dx, dy), 1e-3)
+        target = min(max(math.atan(2.0 * wheelbase * math.sin(alpha) / distance), -delta_max), delta_max)
+        delta_dot = min(max((target - delta) / Ts, -delta_dot_max), delta_dot_max)
+        nx, ny, nyaw, ndelta, nv = rk4_step_scalar(x, y, yaw, delta, v, delta_dot, a, Ts, wheelbase)
+        ntheta = _refine(table_theta, table_x, table_y, table_phi, theta + Ts * v, nx, ny)
+        nxt[c, 0], nxt[c, 1], nxt[c, 2], nxt[c, 3], nxt[c, 4], nxt[c, 5] = nx, ny, nyaw, ndelta, max(nv, 0.0), ntheta
+        controls[c, 0], controls[c, 1], controls[c, 2] = delta_dot, a, (ntheta - theta) / Ts
+
+
+@njit(cache=True)
+def _rollout(states: np.ndarray, table: np.ndarray, offsets: np.ndarray, table_theta: np.ndarray,
+             table_x: np.ndarray, table_y: np.ndarray, table_phi: np.ndarray, Ts: float, wheelbase: float,
+             speed_limit: float, delta_max: float, delta_dot_max: float, a_min: float, controls: np.ndarray) -> None:
+    """``_step`` over the acceleration profiles ``table [C, N]``, filling ``states [C, N+1, 6]`` (from
+    ``states[:, 0]``) and ``controls [C, N, 3]``."""
+    for k in range(table.shape[1]):
+        _step(states[:, k], table[:, k], offsets, table_theta, table_x, table_y, table_phi, Ts, wheelbase,
+              speed_limit, delta_max, delta_dot_max, a_min, states[:, k + 1], controls[:, k])
 
 
 def follow_reference(
@@ -61,36 +132,23 @@ def follow_reference(
     with the current states (then ``steps`` = N and ``offsets`` give C), from ``x0 [6]`` along the reference shifted
     sideways by ``offsets [C]`` (m, left positive; default 0). Accelerations are clipped so the speed stays in
     ``[0, speed_limit]`` (an ego above the limit brakes no harder than asked) and above ``a_min``; steering follows
-    pure pursuit within the steering bounds. Returns ``states [C, N+1, 6]`` and ``controls [C, N, 3]``."""
-    if callable(accelerations):
-        policy, C, N = accelerations, len(offsets), int(steps)
+    pure pursuit within the steering bounds. ``Ts`` in s, ``wheelbase`` in m, ``speed_limit`` in m/s, the bounds in
+    rad, rad/s and m/s^2. Returns ``states [C, N+1, 6]`` and ``controls [C, N, 3]``. The steps are compiled; a
+    policy is called from Python between them."""
+    policy = accelerations if callable(accelerations) else None
+    table = None if policy else np.ascontiguousarray(np.atleast_2d(np.asarray(accelerations, dtype=float)))
+    C, N = (len(offsets), int(steps)) if policy else table.shape
+    offset = np.zeros(C) if offsets is None else np.ascontiguousarray(offsets, dtype=float)
+    states, controls = np.empty((C, N + 1, 6)), np.empty((C, N, 3))
+    states[:, 0] = np.asarray(x0, dtype=float)[:6]
+    bounds = (float(Ts), float(wheelbase), float(speed_limit), float(delta_max), float(delta_dot_max), float(a_min))
+    if policy is None:
+        _rollout(states, table, offset, *reference.columns, *bounds, controls)
     else:
-        table = np.atleast_2d(np.asarray(accelerations, dtype=float))
-        C, N = table.shape
-        policy = lambda k, _states: table[:, k]  # noqa: E731
-    offset = np.zeros(C) if offsets is None else np.asarray(offsets, dtype=float)
-    x = np.tile(np.asarray(x0, dtype=float)[:6], (C, 1))
-    states, controls = [x.copy()], []
-    for k in range(N):
-        v, delta = x[:, 4], x[:, 3]
-        a = np.maximum(policy(k, x), a_min)
-        a = np.minimum(a, np.maximum((speed_limit - v) / Ts, np.minimum(a, 0.0)))  # no speeding up past the limit
-        a = np.maximum(a, -v / Ts)  # no reversing
-        lookahead = np.maximum(MIN_LOOKAHEAD_M, LOOKAHEAD_TIME_S * v)
-        px, py, phi = _reference_at(reference, x[:, 5] + lookahead)
-        px, py = px - offset * np.sin(phi), py + offset * np.cos(phi)
-        dx, dy = px - x[:, 0], py - x[:, 1]
-        alpha = np.arctan2(dy, dx) - x[:, 2]
-        distance = np.maximum(np.hypot(dx, dy), 1e-3)
-        target = np.clip(np.arctan(2.0 * wheelbase * np.sin(alpha) / distance), -delta_max, delta_max)
-        delta_dot = np.clip((target - delta) / Ts, -delta_dot_max, delta_dot_max)
-        nxt = rk4_step(x[:, :5].T, np.stack([delta_dot, a]), Ts, wheelbase).T  # every profile at once ([5, C])
-        nxt[:, 4] = np.maximum(nxt[:, 4], 0.0)
-        theta = refine_theta(reference, x[:, 5] + Ts * v, nxt[:, 0], nxt[:, 1])
-        controls.append(np.stack([delta_dot, a, (theta - x[:, 5]) / Ts], axis=1))
-        x = np.concatenate([nxt, theta[:, None]], axis=1)
-        states.append(x.copy())
-    return np.stack(states, axis=1), np.stack(controls, axis=1)
+        for k in range(N):
+            desired = np.asarray(policy(k, states[:, k]), dtype=float)
+            _step(states[:, k], desired, offset, *reference.columns, *bounds, states[:, k + 1], controls[:, k])
+    return states, controls
 
 
 def constant_accelerations(values: tuple[float, ...] | np.ndarray, N: int) -> np.ndarray:
