@@ -24,7 +24,7 @@ from riskplan.config import StrictModel
 from riskplan.planning.base import AgentState, Plan, PlanningContext, StatelessPlanner
 from riskplan.planning.safety import BoxSet, boxes_overlap, conflicts, ego_boxes, predicted_boxes
 from riskplan.planning.tracking import follow_reference, on_reference
-from riskplan.prediction.base import AgentPrediction
+from riskplan.prediction.base import AgentPrediction, path_speeds
 
 # nuPlan's comfort bounds (ego_is_comfortable): lon acc [-4.05, 2.40], |lat acc| 4.89, |jerk| 8.37, |lon jerk| 4.13,
 # |yaw rate| 0.95, |yaw acc| 1.93 (SI units).
@@ -198,9 +198,7 @@ def comfortable(states: np.ndarray, controls: np.ndarray, dt: float, wheelbase: 
 
 def _box_speeds(boxes: BoxSet, times: np.ndarray) -> np.ndarray:
     """Speeds ``[M, S]`` of the boxes from their centres over ``times``."""
-    if boxes.size == 0 or len(times) < 2:
-        return np.zeros(boxes.yaw.shape)
-    return np.linalg.norm(np.gradient(boxes.centres, times, axis=1), axis=-1)
+    return path_speeds(boxes.centres, times)
 
 
 def _on_reference(ctx: PlanningContext, boxes: BoxSet, theta0: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

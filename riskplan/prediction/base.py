@@ -6,10 +6,12 @@ the lane graph. Predictions are K trajectories of poses with probabilities; K ma
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from typing import Protocol, runtime_checkable
 
 import numpy as np
+from numba import njit
 
 from riskplan.maps.lane_graph import LaneGraph
 
@@ -95,18 +97,76 @@ class AgentPrediction:
         return AgentPrediction(self.agent_id, r.trajectories[:k], p / p.sum(), self.dt, self.meta)
 
     def at_times(self, times: np.ndarray) -> np.ndarray:
-        """Poses ``[K, len(times), 3]`` at future ``times`` (seconds from now), linearly interpolated (yaw
-        unwrapped); time 0 is extrapolated back from the first two steps and times past the horizon hold the last
-        pose. All modes and columns in one pass (the planner calls this for every agent at every step)."""
-        K, T, _ = self.trajectories.shape
-        values = self.trajectories.copy()
-        values[..., 2] = np.unwrap(values[..., 2], axis=1)
-        first = values[:, 0] - (values[:, 1] - values[:, 0]) if T >= 2 else values[:, 0]
-        knots = np.concatenate([first[:, None], values], axis=1)  # [K, T + 1, 3] at 0, dt, ..., T dt
-        t = np.clip(np.asarray(times, dtype=float) / self.dt, 0.0, float(T))  # in steps, held outside [0, T]
-        i = np.minimum(t.astype(int), T - 1)
-        w = (t - i)[None, :, None]
-        return knots[:, i] + w * (knots[:, np.minimum(i + 1, T)] - knots[:, i])
+        """Poses ``[K, len(times), 3]`` (m, m, rad) at future ``times [S]`` (seconds from now), linearly
+        interpolated (yaw unwrapped); time 0 is extrapolated back from the first two steps and times past the horizon
+        hold the last pose. Compiled, all modes and columns in one pass (the planner calls this for every agent at
+        every step)."""
+        return _poses_at(np.ascontiguousarray(self.trajectories), float(self.dt), np.asarray(times, dtype=float))
+
+
+@njit(cache=True, error_model="numpy")
+def _poses_at(trajectories: np.ndarray, dt: float, times: np.ndarray) -> np.ndarray:
+    """``AgentPrediction.at_times`` of ``trajectories [K, T, 3]`` at ``dt`` spacing: ``[K, S, 3]``. The arithmetic of
+    ``np.unwrap`` (period 2 pi) and of linear interpolation between knots at 0, dt, ..., T dt."""
+    K, T, _ = trajectories.shape
+    out = np.empty((K, len(times), 3))
+    knots = np.empty((T + 1, 3))
+    for k in range(K):
+        knots[1:] = trajectories[k]
+        correction = 0.0
+        for j in range(1, T):  # unwrap the yaw: jumps beyond pi are taken the short way round
+            jump = trajectories[k, j, 2] - trajectories[k, j - 1, 2]
+            short = (jump + np.pi) % (2 * np.pi) - np.pi  # float %: np.mod's remainder
+            if short == -np.pi and jump > 0:
+                short = np.pi
+            fix = 0.0 if abs(jump) < np.pi else short - jump
+            correction = fix if j == 1 else correction + fix
+            knots[j + 1, 2] = trajectories[k, j, 2] + correction
+        for c in range(3):
+            knots[0, c] = knots[1, c] - (knots[2, c] - knots[1, c]) if T >= 2 else knots[1, c]
+        for s in range(len(times)):
+            t = min(max(times[s] / dt, 0.0), float(T))  # in steps, held outside [0, T]
+            i = min(int(t), T - 1)
+            w = t - i
+            for c in range(3):
+                out[k, s, c] = knots[i, c] + w * (knots[min(i + 1, T), c] - knots[i, c])
+    return out
+
+
+@njit(cache=True, error_model="numpy")
+def _derivative(positions: np.ndarray, k: int, c: int, times: np.ndarray, s: int, uniform: bool) -> float:
+    """``np.gradient(positions[k, :, c], times)[s]`` (``uniform``: the spacing of ``times`` is exactly the same
+    everywhere)."""
+    last = len(times) - 1
+    if s == 0:
+        return (positions[k, 1, c] - positions[k, 0, c]) / (times[1] - times[0])
+    if s == last:
+        return (positions[k, last, c] - positions[k, last - 1, c]) / (
+            times[1] - times[0] if uniform else times[last] - times[last - 1])
+    if uniform:
+        return (positions[k, s + 1, c] - positions[k, s - 1, c]) / (2.0 * (times[1] - times[0]))
+    dx1, dx2 = times[s] - times[s - 1], times[s + 1] - times[s]
+    return (-dx2 / (dx1 * (dx1 + dx2)) * positions[k, s - 1, c] + (dx2 - dx1) / (dx1 * dx2) * positions[k, s, c]
+            + dx1 / (dx2 * (dx1 + dx2)) * positions[k, s + 1, c])
+
+
+@njit(cache=True, error_model="numpy")
+def path_speeds(positions: np.ndarray, times: np.ndarray) -> np.ndarray:
+    """Speeds ``[K, S]`` (m/s) along ``positions [K, S, >=2]`` (x, y in m) at ``times [S]`` (s): the norm of
+    ``np.gradient`` over ``times`` (second-order central differences inside, one-sided at the ends), zero for
+    ``S < 2``."""
+    K, S = positions.shape[0], len(times)
+    out = np.zeros((K, S))
+    if S < 2:
+        return out
+    uniform = True
+    for s in range(1, S - 1):
+        uniform = uniform and times[s + 1] - times[s] == times[1] - times[0]
+    for k in range(K):
+        for s in range(S):
+            gx, gy = _derivative(positions, k, 0, times, s, uniform), _derivative(positions, k, 1, times, s, uniform)
+            out[k, s] = math.sqrt(gx * gx + gy * gy)
+    return out
 
 
 @runtime_checkable

@@ -17,7 +17,7 @@ import numpy as np
 from pydantic import Field
 
 from riskplan.config import StrictModel
-from riskplan.prediction.base import AgentPrediction
+from riskplan.prediction.base import AgentPrediction, path_speeds
 
 # Columns of one mode slot in a stage parameter vector: predicted pose, the mode's probability, its field length.
 SLOT_FIELDS = ("x", "y", "yaw", "p", "a")
@@ -156,8 +156,7 @@ def risk_parameters(
         sl = slice(i * max_modes, i * max_modes + pred.num_modes)
         params.poses[:, sl] = poses[agent_id][:, 1:].transpose(1, 0, 2)
         params.probabilities[:, sl] = pred.probabilities[None, :]
-        if config.time_gap_s > 0 and len(times) > 1:
-            speed = np.linalg.norm(np.gradient(poses[agent_id][:, 1:, :2], times, axis=1), axis=-1)  # [K, S]
-            params.lengths[:, sl] = config.a + config.time_gap_s * speed.T
+        if config.time_gap_s > 0:
+            params.lengths[:, sl] = config.a + config.time_gap_s * path_speeds(poses[agent_id][:, 1:, :2], times).T
         params.slot_agents[sl] = [agent_id] * pred.num_modes
     return params

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from riskplan.prediction.base import AgentPrediction, AgentTrack, Scene
+from riskplan.prediction.base import AgentPrediction, AgentTrack, Scene, path_speeds
 from riskplan.prediction.csp import ConstantSpeedPredictor
 
 
@@ -45,6 +45,17 @@ def test_at_times_equals_np_interp_per_mode_and_column():
                 first = col[0] - (col[1] - col[0]) if T >= 2 else col[0]
                 want = np.interp(times, 0.5 * np.arange(T + 1), np.concatenate([[first], col]))
                 np.testing.assert_allclose(got[k, :, j], want, atol=1e-12)
+
+
+def test_path_speeds_are_the_norm_of_np_gradient():
+    """Uniform times (the central-difference formula), the planner's ``Ts * arange`` (not exactly uniform in floating
+    point: the non-uniform formula) and irregular times; fewer than two times give zeros."""
+    rng = np.random.default_rng(2)
+    positions = rng.normal(size=(4, 81, 2)) * 10
+    for times in (np.arange(81) * 0.5, 0.05 * np.arange(81), np.cumsum(rng.uniform(0.01, 0.2, 81))):
+        expected = np.linalg.norm(np.gradient(positions, times, axis=1), axis=-1)
+        np.testing.assert_allclose(path_speeds(positions, times), expected, rtol=1e-12, atol=1e-12)
+    assert path_speeds(positions[:, :1], np.zeros(1)).tolist() == [[0.0]] * 4
 
 
 def test_track_resample_oldest_first():
