@@ -29,13 +29,14 @@ from __future__ import annotations
 from dataclasses import dataclass, replace
 
 import numpy as np
+from numba import njit
 from pydantic import Field
 
 from riskplan.config import StrictModel
 from riskplan.maps.reference_path import ReferencePath
 from riskplan.planning.base import AgentState, EgoGeometry, Plan, PlanningContext
 from riskplan.planning.tracking import constant_accelerations, follow_reference, refine_theta, stopping_accelerations
-from riskplan.prediction.base import AgentPrediction
+from riskplan.prediction.base import AgentPrediction, path_speeds
 
 ALIGNED_YAW = np.pi / 4  # a vehicle behind the ego heading within this of the ego's heading is a follower
 
@@ -81,29 +82,48 @@ class BoxSet:
         return len(self.agents)
 
 
+@dataclass
+class PredictedPoses:
+    """The kept modes of every agent at the checked times, before they become boxes: ``poses [M, S, 3]`` (m, m,
+    rad), ``speeds [M, S]`` (m/s), box ``lengths`` and ``widths [M]`` (m), ``agents [M]``."""
+
+    poses: np.ndarray
+    speeds: np.ndarray
+    lengths: np.ndarray
+    widths: np.ndarray
+    agents: list[str]
+
+    @classmethod
+    def of(cls, predictions: dict[str, AgentPrediction], agents: dict[str, AgentState], times: np.ndarray,
+           probability_floor: float) -> "PredictedPoses":
+        """Each agent's modes with probability >= ``probability_floor`` (and its likeliest) at ``times [S]``
+        (seconds from now); sizes from ``agents`` (4.5 x 1.8 m when unknown)."""
+        poses, lengths, widths, ids = [], [], [], []
+        for agent_id, pred in predictions.items():
+            keep = (pred.probabilities >= probability_floor) | (np.arange(pred.num_modes) == np.argmax(pred.probabilities))
+            poses.append(pred.at_times(times)[keep])  # [K, S, 3]
+            observed, kept = agents.get(agent_id, AgentState()), int(keep.sum())
+            lengths += [observed.length] * kept
+            widths += [observed.width] * kept
+            ids += [agent_id] * kept
+        stacked = np.concatenate(poses) if poses else np.zeros((0, len(times), 3))
+        return cls(stacked, path_speeds(stacked[..., :2], times), np.array(lengths), np.array(widths), ids)
+
+    def boxes(self, time_gap_s: float) -> BoxSet:
+        """The boxes, stretched forward by speed * ``time_gap_s`` (s)."""
+        stretch = self.speeds * time_gap_s
+        yaw = np.ascontiguousarray(self.poses[..., 2])
+        heading = np.stack([np.cos(yaw), np.sin(yaw)], axis=-1)
+        half_width = np.repeat(self.widths[:, None] / 2, yaw.shape[1], axis=1)
+        return BoxSet(self.poses[..., :2] + heading * stretch[..., None] / 2, yaw,
+                      self.lengths[:, None] / 2 + stretch / 2, half_width, list(self.agents))
+
+
 def predicted_boxes(predictions: dict[str, AgentPrediction], agents: dict[str, AgentState],
                     times: np.ndarray, probability_floor: float, time_gap_s: float) -> BoxSet:
     """Boxes of every kept mode at ``times [S]`` (seconds from now), stretched forward by speed * ``time_gap_s``;
     sizes from ``agents`` (4.5 x 1.8 m when unknown)."""
-    centres, yaws, half_l, half_w, ids = [], [], [], [], []
-    for agent_id, pred in predictions.items():
-        keep = (pred.probabilities >= probability_floor) | (np.arange(pred.num_modes) == np.argmax(pred.probabilities))
-        poses = pred.at_times(times)[keep]  # [K, S, 3]
-        speed = np.linalg.norm(np.gradient(poses[..., :2], times, axis=1), axis=-1) if len(times) > 1 else \
-            np.zeros(poses.shape[:2])
-        stretch = speed * time_gap_s
-        heading = np.stack([np.cos(poses[..., 2]), np.sin(poses[..., 2])], axis=-1)
-        observed = agents.get(agent_id, AgentState())
-        length, width = observed.length, observed.width
-        centres.append(poses[..., :2] + heading * stretch[..., None] / 2)
-        yaws.append(poses[..., 2])
-        half_l.append(length / 2 + stretch / 2)
-        half_w.append(np.full_like(stretch, width / 2))
-        ids += [agent_id] * int(keep.sum())
-    if not ids:
-        empty = np.zeros((0, len(times)))
-        return BoxSet(np.zeros((0, len(times), 2)), empty, empty, empty, [])
-    return BoxSet(np.concatenate(centres), np.concatenate(yaws), np.concatenate(half_l), np.concatenate(half_w), ids)
+    return PredictedPoses.of(predictions, agents, times, probability_floor).boxes(time_gap_s)
 
 
 def ego_boxes(states: np.ndarray, ego: EgoGeometry, margin_front: float, margin_side: float) -> BoxSet:
@@ -117,34 +137,59 @@ def ego_boxes(states: np.ndarray, ego: EgoGeometry, margin_front: float, margin_
 
 def boxes_overlap(a: BoxSet, b: BoxSet) -> np.ndarray:
     """Separating-axis test of every box of ``a`` ``[C, S]`` against every box of ``b`` ``[M, S]`` at the same
-    stage: ``[C, M, S]`` True where they overlap or touch."""
-    ca_, sa = np.cos(a.yaw)[:, None], np.sin(a.yaw)[:, None]  # [C, 1, S]
-    cb, sb = np.cos(b.yaw)[None], np.sin(b.yaw)[None]  # [1, M, S]
-    d = b.centres[None] - a.centres[:, None]  # [C, M, S, 2]
-    hla, hwa = a.half_length[:, None], a.half_width[:, None]
-    hlb, hwb = b.half_length[None], b.half_width[None]
-    apart = np.zeros(d.shape[:3], dtype=bool)
-    for ux, uy in ((ca_, sa), (-sa, ca_), (cb, sb), (-sb, cb)):  # the four box axes
-        reach_a = hla * np.abs(ca_ * ux + sa * uy) + hwa * np.abs(-sa * ux + ca_ * uy)
-        reach_b = hlb * np.abs(cb * ux + sb * uy) + hwb * np.abs(-sb * ux + cb * uy)
-        apart |= np.abs(d[..., 0] * ux + d[..., 1] * uy) > reach_a + reach_b
-    return ~apart
+    stage: ``[C, M, S]`` True where they overlap or touch (compiled)."""
+    return _overlaps(*_box_arrays(a, b), False)
 
 
-def _followers(ego: BoxSet, others: BoxSet) -> np.ndarray:
-    """``[C, M, S]``: the other box is behind the ego's centre and heads the ego's way (a follower: braking does not
-    avoid it, and hitting it from behind is not the ego's doing)."""
-    d = others.centres[None] - ego.centres[:, None]
-    ahead = d[..., 0] * np.cos(ego.yaw)[:, None] + d[..., 1] * np.sin(ego.yaw)[:, None]
-    aligned = np.abs((others.yaw[None] - ego.yaw[:, None] + np.pi) % (2 * np.pi) - np.pi) < ALIGNED_YAW
-    return (ahead < 0) & aligned
+def _box_arrays(a: BoxSet, b: BoxSet) -> tuple[np.ndarray, ...]:
+    """The fields of both box sets as contiguous float arrays (what the compiled tests take)."""
+    arrays = (a.centres, a.yaw, a.half_length, a.half_width, b.centres, b.yaw, b.half_length, b.half_width)
+    return tuple(np.ascontiguousarray(x, dtype=float) for x in arrays)
+
+
+@njit(cache=True, error_model="numpy")
+def _apart_along(ux: float, uy: float, dx: float, dy: float, ca: float, sa: float, hla: float, hwa: float, cb: float,
+                 sb: float, hlb: float, hwb: float) -> bool:
+    """Whether the projections of two boxes (centre offset ``dx, dy`` in m, headings as cos/sin, half sizes in m)
+    on the unit axis ``(ux, uy)`` are apart."""
+    reach_a = hla * abs(ca * ux + sa * uy) + hwa * abs(-sa * ux + ca * uy)
+    reach_b = hlb * abs(cb * ux + sb * uy) + hwb * abs(-sb * ux + cb * uy)
+    return abs(dx * ux + dy * uy) > reach_a + reach_b
+
+
+@njit(cache=True, error_model="numpy")
+def _overlaps(centres_a: np.ndarray, yaw_a: np.ndarray, half_length_a: np.ndarray, half_width_a: np.ndarray,
+              centres_b: np.ndarray, yaw_b: np.ndarray, half_length_b: np.ndarray, half_width_b: np.ndarray,
+              skip_followers: bool) -> np.ndarray:
+    """``boxes_overlap`` on the box arrays (``BoxSet`` fields of ``a [C, S]`` and ``b [M, S]``): ``[C, M, S]``;
+    ``skip_followers``: a box of ``b`` behind the centre of the box of ``a`` and heading its way (within
+    ``ALIGNED_YAW``) never counts (a follower: braking does not avoid it, and hitting it from behind is not the
+    ego's doing)."""
+    C, S = yaw_a.shape
+    M = yaw_b.shape[0]
+    cos_a, sin_a, cos_b, sin_b = np.cos(yaw_a), np.sin(yaw_a), np.cos(yaw_b), np.sin(yaw_b)
+    out = np.empty((C, M, S), dtype=np.bool_)
+    for c in range(C):
+        for m in range(M):
+            for s in range(S):
+                dx, dy = centres_b[m, s, 0] - centres_a[c, s, 0], centres_b[m, s, 1] - centres_a[c, s, 1]
+                ca, sa, cb, sb = cos_a[c, s], sin_a[c, s], cos_b[m, s], sin_b[m, s]
+                if skip_followers and dx * ca + dy * sa < 0 and abs(
+                        (yaw_b[m, s] - yaw_a[c, s] + np.pi) % (2 * np.pi) - np.pi) < ALIGNED_YAW:
+                    out[c, m, s] = False
+                    continue
+                box = (dx, dy, ca, sa, half_length_a[c, s], half_width_a[c, s], cb, sb, half_length_b[m, s],
+                       half_width_b[m, s])
+                out[c, m, s] = not (_apart_along(ca, sa, *box) or _apart_along(-sa, ca, *box)
+                                    or _apart_along(cb, sb, *box) or _apart_along(-sb, cb, *box))  # the four box axes
+    return out
 
 
 def conflicts(states: np.ndarray, others: BoxSet, ego: EgoGeometry, margin_front: float = 0.0,
               margin_side: float = 0.0) -> np.ndarray:
-    """``[C, M, S]`` overlaps of plans ``states [C, S, >=3]`` with ``others``, followers excluded."""
-    boxes = ego_boxes(states, ego, margin_front, margin_side)
-    return boxes_overlap(boxes, others) & ~_followers(boxes, others)
+    """``[C, M, S]`` overlaps of plans ``states [C, S, >=3]`` with ``others``, followers (see ``_overlaps``)
+    excluded."""
+    return _overlaps(*_box_arrays(ego_boxes(states, ego, margin_front, margin_side), others), True)
 
 
 def first_conflict_step(hits: np.ndarray) -> np.ndarray:
@@ -236,7 +281,8 @@ class SafetyFilter:
         self._held = 0
         plan = self.planner.plan(ego_state, predictions, speed_limit, agents)
         gap = cfg.entry_time_gap_s if self._yielding else cfg.time_gap_s
-        soft = predicted_boxes(predictions, agents, self.times, cfg.probability_floor, gap)
+        predicted = PredictedPoses.of(predictions, agents, self.times, cfg.probability_floor)
+        soft = predicted.boxes(gap)
         states = plan.states_at(self.times, self.context.Ts)
         first = self._first_conflicts(states[None], soft)[0]
         entry = self._stands_in_junction(states)
@@ -244,7 +290,7 @@ class SafetyFilter:
             self._yielding = False
             plan.meta["safety"] = "pass"
             return plan
-        hard = predicted_boxes(predictions, agents, self.times, cfg.probability_floor, 0.0)
+        hard = predicted.boxes(0.0)
         self._conflict = float(states[min(first, self.steps - 1), 5]) if first < self.steps else entry
         return self._replace(plan, soft, hard, float(speed_limit))
 
@@ -265,9 +311,8 @@ class SafetyFilter:
         x0 = np.concatenate([ego_state[:5], theta])
         plan = Plan(x0[None], np.zeros((0, 3)), last.meta.get("planner_status", "solved"), float("nan"), 0,
                     float("nan"), last.risk_params, meta={"held": True})
-        soft = predicted_boxes(predictions, agents, self.times, cfg.probability_floor, cfg.entry_time_gap_s)
-        hard = predicted_boxes(predictions, agents, self.times, cfg.probability_floor, 0.0)
-        return self._replace(plan, soft, hard, speed_limit)
+        predicted = PredictedPoses.of(predictions, agents, self.times, cfg.probability_floor)
+        return self._replace(plan, predicted.boxes(cfg.entry_time_gap_s), predicted.boxes(0.0), speed_limit)
 
     def _stands_in_junction(self, states: np.ndarray) -> float | None:
         """The rear-axle arc length at which the ego would enter a junction that the plan ``states [S, 6]`` enters
