@@ -128,19 +128,19 @@ class ClosedLoop:
             schedule = PredictionSchedule(self.predictor, config.predictor.period_s, sim.dt)
             steps: list[StepRecord] = []
             while True:
-                t, ego = sim.t, np.array(sim.ego_state, dtype=float)
+                t, ego, progress = sim.t, np.array(sim.ego_state, dtype=float), sim.progress()
                 ego_box, boxes = sim.ego_box(), list(sim.vehicles())
                 predictions, predict_time = schedule.predictions(t, lambda: sim.scene(config.history_s))
                 start = time.perf_counter()
                 observed = {b.id: AgentState(b.length, b.width, b.v) for b in boxes}
-                plan = planner.plan(ego, predictions, sim.speed_limit(sim.progress()), observed)
+                plan = planner.plan(ego, predictions, sim.speed_limit(progress), observed)
                 planner_time = time.perf_counter() - start
                 control = np.array(plan.controls[0, :2], dtype=float)
                 steps.append(StepRecord(
                     t=t, ego_state=ego, ego_box=ego_box, control=control, status=plan.status,
                     solve_time_s=plan.solve_time_s, planner_time_s=planner_time, predict_time_s=predict_time,
                     min_distance=nearest_gap(ego_box, boxes), ttc_s=time_to_collision(ego_box, boxes),
-                    theta=float(sim.progress()), backend=plan.meta.get("backend"),
+                    theta=float(progress), backend=plan.meta.get("backend"),
                     plan_states=plan.states if keep_details else None,
                     risk_params=plan.risk_params if keep_details else None, vehicles=boxes if keep_details else None,
                     predictions=predictions if keep_details else None,

@@ -11,6 +11,7 @@ from functools import cached_property
 
 import casadi as ca
 import numpy as np
+from numba import njit
 from scipy.interpolate import splev, splprep
 
 from riskplan.maps.lane_graph import arc_lengths
@@ -62,15 +63,10 @@ class ReferencePath:
         )
 
     def project(self, x: float, y: float, theta_guess: float | None = None, window: float = 20.0) -> float:
-        """Arc length of the table point closest to (x, y), searched near ``theta_guess`` when given."""
-        mask = np.ones(len(self.theta), dtype=bool)
-        if theta_guess is not None:
-            mask = np.abs(self.theta - theta_guess) <= window
-            if not mask.any():
-                mask[:] = True
-        idx = np.flatnonzero(mask)
-        d2 = np.sum((self.xy[idx] - np.array([x, y])) ** 2, axis=1)
-        return float(self.theta[idx[int(np.argmin(d2))]])
+        """Arc length of the table point closest to (x, y) (m), searched within ``window`` of ``theta_guess`` when
+        given (the whole table when none lies there)."""
+        guess = np.nan if theta_guess is None else float(theta_guess)
+        return float(self.theta[_nearest_point(*self.columns[:3], float(x), float(y), guess, float(window))])
 
     def errors(self, x: float, y: float, theta: float) -> tuple[float, float]:
         """Contouring and lag error of point (x, y) against the reference at ``theta`` (method.md §3)."""
@@ -93,3 +89,18 @@ class ReferencePath:
             ca.interpolant("Y_ref", "bspline", grid, self.xy[:, 1].tolist()),
             ca.interpolant("Phi_ref", "bspline", grid, self.phi.tolist()),
         )
+
+
+@njit(cache=True, error_model="numpy")
+def _nearest_point(theta: np.ndarray, xs: np.ndarray, ys: np.ndarray, x: float, y: float, guess: float,
+                   window: float) -> int:
+    """Index of the table point ``(xs, ys) [M]`` nearest ``(x, y)`` (the first of equals) among those with
+    ``|theta - guess| <= window`` (every point when ``guess`` is nan or none is that close)."""
+    near = np.abs(theta - guess) <= window  # none for a nan guess
+    searched = near if near.any() else np.ones(len(theta), dtype=np.bool_)
+    best, nearest = np.inf, -1
+    for i in range(len(theta)):
+        dx, dy = xs[i] - x, ys[i] - y
+        if searched[i] and (nearest < 0 or dx * dx + dy * dy < best):
+            best, nearest = dx * dx + dy * dy, i
+    return nearest

@@ -6,6 +6,7 @@ metric uses this instead. Boxes that merely touch count as a collision (contact 
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -28,10 +29,11 @@ class VehicleBox:
 
     def corners(self) -> np.ndarray:
         """The four corners ``[4, 2]`` (front-left, rear-left, rear-right, front-right)."""
-        c, s = np.cos(self.yaw), np.sin(self.yaw)
-        fwd, left = np.array([c, s]) * self.length / 2, np.array([-s, c]) * self.width / 2
-        centre = np.array([self.x, self.y])
-        return np.stack([centre + fwd + left, centre - fwd + left, centre - fwd - left, centre + fwd - left])
+        c, s = math.cos(self.yaw), math.sin(self.yaw)
+        fx, fy, lx, ly = c * self.length / 2, s * self.length / 2, -s * self.width / 2, c * self.width / 2
+        x, y = self.x, self.y
+        return np.array([[x + fx + lx, y + fy + ly], [x - fx + lx, y - fy + ly], [x - fx - lx, y - fy - ly],
+                         [x + fx - lx, y + fy - ly]])
 
     def polygon(self) -> Polygon:
         return Polygon(self.corners())

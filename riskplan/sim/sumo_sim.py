@@ -11,6 +11,7 @@ from __future__ import annotations
 import tempfile
 from collections import deque
 from dataclasses import dataclass, replace
+from itertools import takewhile
 from pathlib import Path
 
 import libsumo
@@ -215,9 +216,9 @@ class SumoSimulation:
 
     def scene(self, history_s: float = 3.0) -> Scene:
         """Tracks (last ``history_s`` seconds, box centres) of the ego and every vehicle now in the network."""
-        agents = {}
+        agents, since = {}, self.t - history_s - 1e-9
         for vid in [EGO_ID, *(b.id for b in self._boxes)]:
-            rows = np.array([r for r in self._history[vid] if r[0] >= self.t - history_s - 1e-9])
+            rows = np.array(list(takewhile(lambda r: r[0] >= since, reversed(self._history[vid])))[::-1])  # time order
             length, width = self._sizes[vid]
             agents[vid] = AgentTrack(vid, rows[:, 0], rows[:, 1:], length=length, width=width)
         return Scene(t=self.t, agents=agents, lane_graph=self.lane_graph, ego_id=EGO_ID)

@@ -38,3 +38,15 @@ def test_casadi_interpolants_match_numpy():
     f = ca.Function("f", [th], [ca.vertcat(fx(th), fy(th), fphi(th))])
     for t in np.linspace(1.0, ref.length - 1.0, 7):
         assert np.allclose(np.array(f(t)).ravel(), ref.evaluate(t), atol=0.02)
+
+
+def test_project_is_the_nearest_table_point_within_the_window():
+    t = np.linspace(0.0, 2 * np.pi, 80)
+    ref = ReferencePath.from_polyline(np.stack([30 * np.cos(t), 20 * np.sin(2 * t)], axis=1))  # crosses itself
+    rng = np.random.default_rng(0)
+    for x, y, guess in zip(rng.uniform(-40, 40, 200), rng.uniform(-30, 30, 200), rng.uniform(-30, 250, 200)):
+        d2 = np.sum((ref.xy - [x, y]) ** 2, axis=1)
+        assert ref.project(x, y) == ref.theta[np.argmin(d2)]
+        near = np.abs(ref.theta - guess) <= 20.0
+        expected = ref.theta[np.flatnonzero(near)[np.argmin(d2[near])]] if near.any() else ref.theta[np.argmin(d2)]
+        assert ref.project(x, y, theta_guess=guess) == expected
