@@ -32,13 +32,13 @@ def rk4_step(state: Any, control: Any, dt: float, wheelbase: float, lib: Any = n
     return state + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _rates(yaw: float, delta: float, v: float, wheelbase: float) -> tuple[float, float, float]:
     """``x', y', yaw'`` of ``bicycle_rhs`` (``delta'`` and ``v'`` are the inputs themselves)."""
     return v * math.cos(yaw), v * math.sin(yaw), v * math.tan(delta) / wheelbase
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def rk4_step_scalar(x: float, y: float, yaw: float, delta: float, v: float, delta_dot: float, accel: float, dt: float,
                     wheelbase: float) -> tuple[float, float, float, float, float]:
     """``rk4_step`` of one state (m, m, rad, rad, m/s) under ``delta_dot`` (rad/s) and ``accel`` (m/s^2) held over

@@ -23,7 +23,7 @@ MIN_LOOKAHEAD_M = 3.0  # ... and never less than this
 # The compiled kernels take the reference as its tables ``ReferencePath.columns``: theta, X, Y, Phi, each [M].
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _reference_at(table_theta: np.ndarray, table_x: np.ndarray, table_y: np.ndarray, table_phi: np.ndarray,
                   theta: float) -> tuple[float, float, float]:
     """Reference pose ``X, Y, Phi`` (m, m, rad) at arc length ``theta`` (m), clipped to the table: ``np.interp``'s
@@ -42,7 +42,7 @@ def _reference_at(table_theta: np.ndarray, table_x: np.ndarray, table_y: np.ndar
             (table_phi[j + 1] - table_phi[j]) / span * w + table_phi[j])
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _refine(table_theta: np.ndarray, table_x: np.ndarray, table_y: np.ndarray, table_phi: np.ndarray, theta: float,
             x: float, y: float) -> float:
     """Arc length (m) of the reference point nearest ``(x, y)``: two projection steps from ``theta``."""
@@ -52,9 +52,10 @@ def _refine(table_theta: np.ndarray, table_x: np.ndarray, table_y: np.ndarray, t
     return min(max(theta, table_theta[0]), table_theta[-1])
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _refine_all(table_theta: np.ndarray, table_x: np.ndarray, table_y: np.ndarray, table_phi: np.ndarray,
                 theta: np.ndarray, x: np.ndarray, y: np.ndarray) -> np.ndarray:
+    """``_refine`` of every ``theta [C]`` toward its point ``(x, y) [C]``."""
     out = np.empty(len(theta))
     for c in range(len(theta)):
         out[c] = _refine(table_theta, table_x, table_y, table_phi, theta[c], x[c], y[c])
@@ -79,7 +80,7 @@ def on_reference(reference: ReferencePath, ego_state: np.ndarray) -> np.ndarray:
     return np.concatenate([np.asarray(ego_state[:5], dtype=float), theta])
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _step(states: np.ndarray, desired: np.ndarray, offsets: np.ndarray, table_theta: np.ndarray, table_x: np.ndarray,
           table_y: np.ndarray, table_phi: np.ndarray, Ts: float, wheelbase: float, speed_limit: float,
           delta_max: float, delta_dot_max: float, a_min: float, nxt: np.ndarray, controls: np.ndarray) -> None:
@@ -104,7 +105,7 @@ def _step(states: np.ndarray, desired: np.ndarray, offsets: np.ndarray, table_th
         controls[c, 0], controls[c, 1], controls[c, 2] = delta_dot, a, (ntheta - theta) / Ts
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _rollout(states: np.ndarray, table: np.ndarray, offsets: np.ndarray, table_theta: np.ndarray,
              table_x: np.ndarray, table_y: np.ndarray, table_phi: np.ndarray, Ts: float, wheelbase: float,
              speed_limit: float, delta_max: float, delta_dot_max: float, a_min: float, controls: np.ndarray) -> None:
