@@ -8,10 +8,12 @@ from riskplan.prediction.base import AgentPrediction, Scene
 
 
 def constant_speed_poses(state: np.ndarray, dt: float, steps: int) -> np.ndarray:
-    """``[steps, 3]`` world poses at ``dt, 2 dt, ...`` driving straight on from ``state`` (x, y, yaw, v, ...)."""
-    x, y, yaw, v = state[:4]
+    """World poses ``[..., steps, 3]`` (m, m, rad) at ``dt, 2 dt, ...`` (s) driving straight on from ``state [..., >=4]``
+    (x, y, yaw, v, ...; one state or a stack of them)."""
+    x, y, yaw, v = (np.asarray(state, dtype=float)[..., i, None] for i in range(4))
     t = dt * np.arange(1, steps + 1)
-    return np.stack([x + v * np.cos(yaw) * t, y + v * np.sin(yaw) * t, np.full_like(t, yaw)], axis=1)
+    along_x, along_y = x + v * np.cos(yaw) * t, y + v * np.sin(yaw) * t
+    return np.stack([along_x, along_y, np.broadcast_to(yaw, along_x.shape)], axis=-1)
 
 
 class ConstantSpeedPredictor:
@@ -24,8 +26,10 @@ class ConstantSpeedPredictor:
         self.dt = dt
 
     def predict(self, scene: Scene) -> dict[str, AgentPrediction]:
-        steps = int(round(self.horizon / self.dt))
-        return {
-            agent_id: AgentPrediction(agent_id, constant_speed_poses(track.current, self.dt, steps)[None], np.ones(1), self.dt)
-            for agent_id, track in scene.others().items()
-        }
+        tracks = scene.others()
+        if not tracks:
+            return {}
+        poses = constant_speed_poses(np.stack([track.current for track in tracks.values()]), self.dt,
+                                     int(round(self.horizon / self.dt)))  # every agent at once: [A, steps, 3]
+        return {agent_id: AgentPrediction(agent_id, poses[i][None], np.ones(1), self.dt)
+                for i, agent_id in enumerate(tracks)}

@@ -147,7 +147,8 @@ def risk_parameters(
     times = np.asarray(times, dtype=float)
     params = RiskParameters.empty(len(times), max_agents * max_modes, config)
     pruned = {aid: pred.pruned(mode_coverage, max_modes) for aid, pred in predictions.items()}
-    poses = {aid: pred.at_times(np.concatenate([[0.0], times])) for aid, pred in pruned.items()}  # one call: now too
+    now_and_times = np.concatenate([[0.0], times])
+    poses = {aid: pred.at_times(now_and_times) for aid, pred in pruned.items()}  # one call: now too
     ego = np.asarray(ego_xy)[:2]
     distance = {aid: float(np.min(np.linalg.norm(p[:, 0, :2] - ego, axis=1))) for aid, p in poses.items()}
     nearest = sorted(predictions, key=lambda aid: (distance[aid], aid))[:max_agents]
