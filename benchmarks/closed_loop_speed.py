@@ -1,6 +1,7 @@
 """Whole closed-loop episodes against the clock: simulated seconds per wall second (the real-time factor) of the
 shipped CSP + MPCC config with each solver backend, in one process on the same tuning seeds, and where the time
-goes (planner = MPCC + safety layer, as the loop waits for it).
+goes (planner = MPCC + safety layer, as the loop waits for it; solver = the MPCC's solver calls within it, Python
+wrapper included). The warm-up episode also loads (or, the first time, compiles) the numba kernels.
 
     OMP_NUM_THREADS=1 .venv/bin/python benchmarks/closed_loop_speed.py [--episodes 5] [--backend ipopt acados]
 """
@@ -10,6 +11,8 @@ from __future__ import annotations
 import argparse
 import time
 from pathlib import Path
+
+import numpy as np
 
 from mpcc_solve_time import machine
 
@@ -33,7 +36,7 @@ def main() -> None:
                                                              "planner": {"solver": {"backend": backend}}})
             loop = ClosedLoop(config)
             loop.run(1999)  # warm-up: solver build or compile, map pieces
-            simulated = wall = cpu = planner = 0.0
+            simulated = wall = cpu = planner = solver = 0.0
             for seed in range(1000, 1000 + args.episodes):
                 start, start_cpu = time.perf_counter(), time.process_time()
                 record = loop.run(seed)
@@ -41,9 +44,10 @@ def main() -> None:
                 cpu += time.process_time() - start_cpu
                 simulated += record.t_end
                 planner += sum(s.planner_time_s for s in record.steps)
+                solver += float(np.nansum([s.solve_time_s for s in record.steps]))  # nan: steps without a solve
             print(f"{scenario:10s} {backend:7s} {args.episodes} episodes, {simulated:6.1f} s simulated: "
                   f"{simulated / wall:5.1f}x real time (wall), {simulated / cpu:5.1f}x (CPU); planner "
-                  f"{planner / wall:.0%} of the wall time")
+                  f"{planner / wall:.0%} of the wall time, its solver {solver / wall:.0%}")
 
 
 if __name__ == "__main__":
