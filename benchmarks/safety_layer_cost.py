@@ -1,9 +1,10 @@
 """What the safety layer adds per planner step: closed-loop SUMO episodes (tuning seeds) with the shipped CSP + MPCC
 config, the inner MPCC timed separately from the whole step (layer = step - MPCC call).
 
-Prints the machine and, over all steps, median / p95 / p99 of: the IPOPT solve, the MPCC ``plan`` call (risk
-parameters + solve), the safety layer's own work (predicted boxes, plan check, fallback rollouts), the whole step;
-and how many steps the layer replaced and how many skipped the planner (yielding, planner consulted every 4th step).
+Prints the machine and, over all steps, median / p95 / p99 of: the solver call (acados or IPOPT), the MPCC ``plan``
+call (risk parameters + solve), the safety layer's own work (predicted boxes, plan check, fallback rollouts), the
+whole step; and how many steps the layer replaced and how many skipped the planner (yielding, planner consulted every
+4th step).
 
     OMP_NUM_THREADS=1 .venv/bin/python benchmarks/safety_layer_cost.py [--scenario left_turn] [--seeds 1000 1001 ...]
 """
@@ -69,7 +70,7 @@ def main() -> None:
     print(f"{args.scenario}, seeds {args.seeds}: {len(steps)} steps, statuses {dict(Counter(s.status for s in steps))}")
     print(f"steps that consulted the MPCC: {len(called)} ({len(steps) - len(called)} yielding steps skipped it)")
     print(f"{'':32s} median  /   p95   /   p99")
-    print(f"{'IPOPT solve':32s}{stats([s.solve_time_s for s in called])}")
+    print(f"{'solver call':32s}{stats([s.solve_time_s for s in called])}")
     print(f"{'MPCC plan call':32s}{stats(inner)}")
     layer = [s.planner_time_s - t for s, t in zip(called, inner)]
     print(f"{'safety layer (steps with MPCC)':32s}{stats(layer)}")
