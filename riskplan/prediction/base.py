@@ -136,13 +136,12 @@ def _poses_at(trajectories: np.ndarray, dt: float, times: np.ndarray) -> np.ndar
 @njit(cache=True, error_model="numpy")
 def _derivative(positions: np.ndarray, k: int, c: int, times: np.ndarray, s: int, uniform: bool) -> float:
     """``np.gradient(positions[k, :, c], times)[s]`` (``uniform``: the spacing of ``times`` is exactly the same
-    everywhere)."""
+    everywhere: the central difference inside)."""
     last = len(times) - 1
     if s == 0:
         return (positions[k, 1, c] - positions[k, 0, c]) / (times[1] - times[0])
     if s == last:
-        return (positions[k, last, c] - positions[k, last - 1, c]) / (
-            times[1] - times[0] if uniform else times[last] - times[last - 1])
+        return (positions[k, last, c] - positions[k, last - 1, c]) / (times[last] - times[last - 1])
     if uniform:
         return (positions[k, s + 1, c] - positions[k, s - 1, c]) / (2.0 * (times[1] - times[0]))
     dx1, dx2 = times[s] - times[s - 1], times[s + 1] - times[s]
