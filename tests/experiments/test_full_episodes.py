@@ -1,6 +1,7 @@
 """Whole episodes to the goal (issue 9): the shipped planner (configs/simulate_csp.yaml: CSP + MPCC + safety layer)
-in the paper's two scenarios and a dense variant, on fixed reporting seeds, reaches the goal without touching
-anyone; every recorded gap is checked against shapely on the recorded boxes."""
+in the paper's two scenarios, a dense variant, the roundabout and the on-ramp (its route changes lanes into a gap of
+the main-road platoon), on fixed reporting seeds, reaches the goal without touching anyone; every recorded gap is
+checked against shapely on the recorded boxes."""
 
 from __future__ import annotations
 
@@ -18,7 +19,8 @@ CONFIG = Path(__file__).resolve().parents[2] / "configs" / "simulate_csp.yaml"
 pytestmark = pytest.mark.slow
 
 
-@pytest.mark.parametrize(("scenario", "seed"), [("left_turn", 1), ("merge", 2), ("left_turn_dense", 1)])
+@pytest.mark.parametrize(("scenario", "seed"), [("left_turn", 1), ("merge", 2), ("left_turn_dense", 1),
+                                              ("roundabout", 0), ("on_ramp", 5)])
 def test_episode_reaches_the_goal_without_contact(scenario, seed):
     config = load_config(SimulationConfig, CONFIG, {"scenario": scenario})
     record = ClosedLoop(config).run(seed, keep_details=True)
