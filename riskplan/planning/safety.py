@@ -69,8 +69,6 @@ class SafetyConfig(StrictModel):
     hold_stop_point: bool = Field(False, description="while yielding below creep_speed, the stop point never moves "
                                   "forward: the ego waits where it stopped until its planner's plan passes")
     creep_speed: float = Field(1.0, ge=0.0, description="below this a yielding ego holds its stop point [m/s]")
-    merge_aware_followers: bool = Field(False, description="only vehicles already behind the ego count as followers "
-                                        "(a plan cutting in front of a vehicle is checked against it)")
 
 
 @dataclass
@@ -144,7 +142,7 @@ def ego_boxes(states: np.ndarray, ego: EgoGeometry, margin_front: float, margin_
 def boxes_overlap(a: BoxSet, b: BoxSet) -> np.ndarray:
     """Separating-axis test of every box of ``a`` ``[C, S]`` against every box of ``b`` ``[M, S]`` at the same
     stage: ``[C, M, S]`` True where they overlap or touch (compiled)."""
-    return _overlaps(*_box_arrays(a, b), np.zeros((a.size, b.size), dtype=np.bool_))
+    return _overlaps(*_box_arrays(a, b), False)
 
 
 def _box_arrays(a: BoxSet, b: BoxSet) -> tuple[np.ndarray, ...]:
@@ -166,11 +164,11 @@ def _apart_along(ux: float, uy: float, dx: float, dy: float, ca: float, sa: floa
 @njit(cache=True, error_model="numpy")
 def _overlaps(centres_a: np.ndarray, yaw_a: np.ndarray, half_length_a: np.ndarray, half_width_a: np.ndarray,
               centres_b: np.ndarray, yaw_b: np.ndarray, half_length_b: np.ndarray, half_width_b: np.ndarray,
-              followers: np.ndarray) -> np.ndarray:
+              skip_followers: bool) -> np.ndarray:
     """``boxes_overlap`` on the box arrays (``BoxSet`` fields of ``a [C, S]`` and ``b [M, S]``): ``[C, M, S]``;
-    where ``followers [C, M]`` is set, a box of ``b`` behind the centre of the box of ``a`` and heading its way
-    (within ``ALIGNED_YAW``) never counts (a follower: braking does not avoid it, and hitting it from behind is not
-    the ego's doing)."""
+    ``skip_followers``: a box of ``b`` behind the centre of the box of ``a`` and heading its way (within
+    ``ALIGNED_YAW``) never counts (a follower: braking does not avoid it, and hitting it from behind is not the
+    ego's doing)."""
     C, S = yaw_a.shape
     M = yaw_b.shape[0]
     cos_a, sin_a, cos_b, sin_b = np.cos(yaw_a), np.sin(yaw_a), np.cos(yaw_b), np.sin(yaw_b)
@@ -180,7 +178,7 @@ def _overlaps(centres_a: np.ndarray, yaw_a: np.ndarray, half_length_a: np.ndarra
             for s in range(S):
                 dx, dy = centres_b[m, s, 0] - centres_a[c, s, 0], centres_b[m, s, 1] - centres_a[c, s, 1]
                 ca, sa, cb, sb = cos_a[c, s], sin_a[c, s], cos_b[m, s], sin_b[m, s]
-                if followers[c, m] and dx * ca + dy * sa < 0 and abs(
+                if skip_followers and dx * ca + dy * sa < 0 and abs(
                         (yaw_b[m, s] - yaw_a[c, s] + np.pi) % (2 * np.pi) - np.pi) < ALIGNED_YAW:
                     out[c, m, s] = False
                     continue
@@ -191,25 +189,11 @@ def _overlaps(centres_a: np.ndarray, yaw_a: np.ndarray, half_length_a: np.ndarra
     return out
 
 
-def following_now(ego: BoxSet, others: BoxSet) -> np.ndarray:
-    """``[C, M]``: the other box is behind the ego's centre and heads its way at the first stage (it follows the
-    ego already)."""
-    d = others.centres[None, :, 0] - ego.centres[:, None, 0]  # [C, M, 2]
-    yaw_a, yaw_b = ego.yaw[:, None, 0], others.yaw[None, :, 0]
-    behind = d[..., 0] * np.cos(yaw_a) + d[..., 1] * np.sin(yaw_a) < 0
-    return behind & (np.abs((yaw_b - yaw_a + np.pi) % (2 * np.pi) - np.pi) < ALIGNED_YAW)
-
-
 def conflicts(states: np.ndarray, others: BoxSet, ego: EgoGeometry, margin_front: float = 0.0,
-              margin_side: float = 0.0, merging: bool = False) -> np.ndarray:
+              margin_side: float = 0.0) -> np.ndarray:
     """``[C, M, S]`` overlaps of plans ``states [C, S, >=3]`` with ``others``, followers (see ``_overlaps``)
-    excluded. ``merging``: only vehicles that follow the ego already (``following_now``) may count as followers,
-    so a plan that cuts in front of a vehicle (entering a roundabout ahead of a circulating car, merging into a
-    platoon) is checked against it; without, any stage where a box is behind and aligned is skipped (the search
-    of where boxes pass, ``conflict_point``, whose "stages" are not times)."""
-    boxes = ego_boxes(states, ego, margin_front, margin_side)
-    followers = following_now(boxes, others) if merging else np.ones((boxes.size, others.size), dtype=np.bool_)
-    return _overlaps(*_box_arrays(boxes, others), followers)
+    excluded."""
+    return _overlaps(*_box_arrays(ego_boxes(states, ego, margin_front, margin_side), others), True)
 
 
 def first_conflict_step(hits: np.ndarray) -> np.ndarray:
@@ -359,8 +343,7 @@ class SafetyFilter:
         """First conflicting stage ``[C]`` of plans ``states [C, >=S, 6]`` within the checked horizon."""
         cfg = self.config
         front, side = (cfg.ego_margin_front_m, cfg.ego_margin_side_m) if margins else (0.0, 0.0)
-        return first_conflict_step(conflicts(states[:, : self.steps], others, self.context.ego, front, side,
-                                             merging=cfg.merge_aware_followers))
+        return first_conflict_step(conflicts(states[:, : self.steps], others, self.context.ego, front, side))
 
     def _stop_point(self, theta0: float, v0: float, conflict: float) -> float:
         """Where the yield plan stops the rear axle: ``stop_margin_m`` before the conflict, or before the junction

@@ -212,31 +212,3 @@ def test_a_slow_yield_holds_its_stop_point_while_the_conflict_moves_on(hold):
         assert plan.states[-1, 5] <= stops[1] + 1e-6
     else:
         assert stops[-1] == pytest.approx(stops[0] + 1.5, abs=1.0)  # followed the conflict (1 m search spacing)
-
-
-def test_a_car_the_ego_cuts_in_front_of_is_not_a_follower_when_merges_are_checked():
-    """A car arrives from the side (heading north, perpendicular to the ego), turns onto the ego's road behind it
-    and, 6 m/s faster, runs into its rear (and stays there): a roundabout entry or merge cut in front of traffic. Per-stage follower
-    exclusion skips every stage where it is behind and aligned, so the plan looks clear; with
-    ``merge_aware_followers`` only vehicles already following the ego at the first stage are skipped."""
-    times = TS * np.arange(61)
-    ego_states = np.stack([4.0 * times, np.zeros_like(times), np.zeros_like(times)], axis=1)[None]  # x = 4 t
-    turn = 0.6  # s: north along x = -4 until y = 0, then east at 10 m/s
-    x = np.where(times < turn, -4.0, -4.0 + 10.0 * (times - turn))
-    x = np.minimum(x, 4.0 * times + 1.35 - 1.0)  # then it stays pressed 1 m behind the ego's box centre
-    y = np.where(times < turn, -6.0 + 10.0 * times, 0.0)
-    yaw = np.where(times < turn, np.pi / 2, 0.0)
-    car = AgentPrediction("car", np.stack([x, y, yaw], axis=1)[None, 1:], np.ones(1), TS)
-    boxes = predicted_boxes({"car": car}, {}, times, 0.05, 0.0)
-    # Independent: the car's true box overlaps the ego's (shapely) once it has caught up.
-    contact = [k for k in range(len(times)) if k * TS > turn and shapely.intersects(
-        VehicleBox("e", 4.0 * times[k] + 1.35, 0.0, 0.0, 0.0, 4.5, 1.8).polygon(),
-        VehicleBox("c", x[k], y[k], yaw[k], 0.0, 4.5, 1.8).polygon())]
-    assert contact
-    assert not conflicts(ego_states, boxes, EGO).any()  # per-stage exclusion: looks clear
-    merging = conflicts(ego_states, boxes, EGO, merging=True)
-    assert merging.any() and np.flatnonzero(merging[0, 0])[0] <= contact[0] + 1
-    # A car that follows the ego already (behind it, same heading, at the first stage) stays excluded.
-    follower = AgentPrediction("car", np.stack([-6.0 + 5.0 * times[1:], np.zeros(60), np.zeros(60)], axis=1)[None],
-                               np.ones(1), TS)
-    assert not conflicts(ego_states, predicted_boxes({"car": follower}, {}, times, 0.05, 0.0), EGO, merging=True).any()
