@@ -29,7 +29,9 @@ class PredictorConfig(StrictModel):
         60.0, gt=0.0, description="trtp predicts agents this close to the ego; farther ones get constant velocity"
     )
     full_history: bool = Field(
-        True, description="trtp only for tracks spanning its 2 s history; younger ones get constant velocity"
+        False, description="true: trtp only for tracks spanning its 2 s history, younger ones get constant velocity; "
+        "false: trtp from a vehicle's first observation on (history padded; a constant-velocity mode for a car "
+        "just seen on a roundabout points off the ring)"
     )
 
 
