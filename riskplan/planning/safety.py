@@ -19,8 +19,7 @@ yielding the planner is consulted every ``replan_while_yielding_steps`` steps (i
 cost), the fallback is rebuilt every step. Plans that enter a junction and would stand in it are replaced like
 conflicting ones (waiting inside a junction makes crossing traffic wait for the ego and the ego for it), and an ego
 and a vehicle that have both stood for ``standing_after_s`` check that vehicle as standing until it moves (mutual
-waiting). With ``hold_stop_point`` a yield below ``creep_speed`` keeps its stop point until the planner's plan
-passes again (no creeping forward as the conflict point moves).
+waiting).
 
 Frames: world metres, yaw rad CCW from +x; ego states ``[x, y, yaw, delta, v, theta]`` of the rear axle.
 """
@@ -66,9 +65,6 @@ class SafetyConfig(StrictModel):
                                              "this many steps (the fallback is rebuilt every step) [steps]")
     junction_speed: float = Field(2.0, ge=0.0, description="a plan entering a junction and slower than this at the "
                                   "horizon's end would stand in it: replaced by one that waits before it [m/s]")
-    hold_stop_point: bool = Field(False, description="while yielding below creep_speed, the stop point never moves "
-                                  "forward: the ego waits where it stopped until its planner's plan passes")
-    creep_speed: float = Field(1.0, ge=0.0, description="below this a yielding ego holds its stop point [m/s]")
 
 
 @dataclass
@@ -240,7 +236,6 @@ class SafetyFilter:
         self._conflict = 0.0  # its conflict arc length
         self._standing: dict[str, int] = {}  # steps each agent (and "" the ego) has been standing
         self._waiting: set[str] = set()  # agents found waiting for the ego: checked as standing until they move
-        self._stop_hold: float | None = None  # the held stop point of a slow yield (hold_stop_point)
 
     def _deadlock_aware(self, predictions: dict[str, AgentPrediction], agents: dict[str, AgentState],
                         ego_speed: float) -> dict[str, AgentPrediction]:
@@ -293,7 +288,6 @@ class SafetyFilter:
         entry = self._stands_in_junction(states)
         if first >= self.steps and entry is None:
             self._yielding = False
-            self._stop_hold = None
             plan.meta["safety"] = "pass"
             return plan
         hard = predicted.boxes(0.0)
@@ -368,11 +362,6 @@ class SafetyFilter:
         theta0, v0 = float(x0[5]), float(x0[4])
         point = conflict_point(ctx.reference, theta0, theta_conflict, soft, ctx.ego, cfg)
         stop_at = self._stop_point(theta0, v0, point if point is not None else theta_conflict)
-        creeping = cfg.hold_stop_point and self._yielding and v0 < cfg.creep_speed
-        if creeping and self._stop_hold is not None:
-            # The conflict point follows the predicted boxes as they sweep on; a stop point that followed it let a
-            # yielding ego creep into the junction at walking speed, in front of cars turning across (issue 9).
-            stop_at = min(stop_at, self._stop_hold)
         lim = ctx.limits
         stop_profile, feasible = stopping_accelerations(v0, stop_at - theta0, self.N, ctx.Ts, lim.a_min)
         profiles = np.vstack([stop_profile[None], constant_accelerations(cfg.accelerations, self.N)])
@@ -403,6 +392,5 @@ class SafetyFilter:
             latest = np.flatnonzero(firsts == firsts.max())
             choice = (int(latest[np.argmax(progress[latest])]), "unsafe")
         index, status = choice
-        self._stop_hold = stop_at if creeping and status == "yield" else None
         return replace(plan, states=states[index], controls=controls[index], status=status, cost=float("nan"), dt=None,
                        meta={**plan.meta, "safety": status, "planner_status": plan.status, "stop_at": stop_at})

@@ -192,23 +192,3 @@ def test_a_vehicle_found_waiting_for_the_ego_stays_standing_until_it_moves():
     # The car moves again: its crossing mode is checked again and the accelerating plan is replaced.
     plan = layer.plan(ego, pred, 10.0, {"car": AgentState(4.5, 1.8, 1.0)})
     assert plan.meta["safety"] != "pass"
-
-
-@pytest.mark.parametrize("hold", [False, True])
-def test_a_slow_yield_holds_its_stop_point_while_the_conflict_moves_on(hold):
-    """The creeping failure (issue 9): the ego yields at walking speed while the conflict point moves 0.3 m further
-    every step (a car's predicted box sweeping on). Without the hold the stop point follows it and the ego creeps;
-    with ``hold_stop_point`` it stays where it was first set, and the ego's plan stops there."""
-    layer = SafetyFilter(Straight(acceleration=1.0), SafetyConfig(hold_stop_point=hold), context())
-    layer.reset()
-    ego = np.array([0.0, 0.0, 0.0, 0.0, 0.5])
-    stops = []
-    for k in range(6):
-        plan = layer.plan(ego, {"car": crossing(12.0 + 0.3 * k, 0.0, 0.0)}, 10.0)
-        assert plan.status == "yield"
-        stops.append(plan.meta["stop_at"])
-    if hold:
-        assert stops[1:] == pytest.approx([stops[1]] * 5)  # held from the first slow yield on
-        assert plan.states[-1, 5] <= stops[1] + 1e-6
-    else:
-        assert stops[-1] == pytest.approx(stops[0] + 1.5, abs=1.0)  # followed the conflict (1 m search spacing)
