@@ -43,6 +43,7 @@ RISK_CMAP = LinearSegmentedColormap.from_list(
     "risk", [(1.0, 0.95, 0.4, 0.0), (1.0, 0.75, 0.2, 0.45), (0.9, 0.3, 0.1, 0.7), (0.55, 0.0, 0.05, 0.85)]
 )
 CAR_PAD = 5.0  # m around a nearby vehicle's centre kept in view
+VIEW_PAD_M = 20.0  # lanes this far outside the view are still drawn (their edges stay outside the picture)
 RISK_MAX = 1.0  # colour scale top: one certain agent's peak (undiscounted)
 
 
@@ -105,7 +106,8 @@ def draw_map(ax: Axes, lane_graph: LaneGraph, view: View, reference_xy: np.ndarr
     """Road surface from the lane polygons (junction lanes a shade darker), solid road edges, dashed lane
     dividers, and the ego's reference path."""
     ax.set_facecolor(BACKGROUND)
-    lanes = list(lane_graph.lanes.values())
+    around = shapely.box(view.x0 - VIEW_PAD_M, view.y0 - VIEW_PAD_M, view.x1 + VIEW_PAD_M, view.y1 + VIEW_PAD_M)
+    lanes = [lane for lane in lane_graph.lanes.values() if lane.line.intersects(around)]  # a town: the part in view
     polygons = {lane.id: lane.line.buffer(lane.width / 2.0, cap_style="flat") for lane in lanes}
     road = shapely.union_all(list(polygons.values()))
     _fill_geometry(ax, shapely.union_all([polygons[la.id] for la in lanes if not la.is_junction]), ROAD, 0.0)
