@@ -46,11 +46,16 @@ def free_flow_time(config: SimulationConfig, folder: RunFolder) -> float | None:
     path = folder.path / FREE_FLOW_FILE
     if path.is_file():
         return json.loads(path.read_text())["time_s"]
-    empty = config.model_copy(update={"scenario_overrides": {**config.scenario_overrides, "traffic": []}})
-    record = ClosedLoop(empty, predictor=closed_loop_for(config).predictor).run(config.seed)
+    record = free_flow_episode(config)
     time_s = record.t_end if record.outcome == "success" else None
     path.write_text(json.dumps({"time_s": time_s, "outcome": record.outcome, "seed": config.seed}) + "\n")
     return time_s
+
+
+def free_flow_episode(config: SimulationConfig) -> EpisodeRecord:
+    """The episode of ``config``'s first seed in its scenario with every traffic group removed."""
+    empty = config.model_copy(update={"scenario_overrides": {**config.scenario_overrides, "traffic": []}})
+    return ClosedLoop(empty, predictor=closed_loop_for(config).predictor).run(config.seed)
 
 
 def episode_seeds(config: SimulationConfig) -> list[int]:

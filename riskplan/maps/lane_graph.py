@@ -140,16 +140,15 @@ class LaneGraph:
     @cached_property
     def graph(self) -> nx.DiGraph:
         """Successor graph; an edge a->b weighs the length of b, so a path's weight is what is driven after a. A lane
-        change a->b onto a neighbour weighs ``LANE_CHANGE_COST_M`` (``change=True``): routes change lanes only
-        where they must."""
+        change a->b onto a neighbour weighs ``LANE_CHANGE_COST_M``: routes change lanes only where they must."""
         g = nx.DiGraph()
         for lane in self.lanes.values():
             g.add_node(lane.id)
             for succ in lane.successors:
-                g.add_edge(lane.id, succ, weight=self.lanes[succ].length, change=False)
+                g.add_edge(lane.id, succ, weight=self.lanes[succ].length)
             for side in lane.neighbours:
                 if side in self.lanes and not g.has_edge(lane.id, side):
-                    g.add_edge(lane.id, side, weight=LANE_CHANGE_COST_M, change=True)
+                    g.add_edge(lane.id, side, weight=LANE_CHANGE_COST_M)
         return g
 
     def is_lane_change(self, a: str, b: str) -> bool:

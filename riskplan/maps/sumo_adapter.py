@@ -22,6 +22,17 @@ def _successors(lane) -> list[str]:
     return out
 
 
+def edge_of(lane_id: str) -> str:
+    """The SUMO edge of a lane id (``E2C_1`` -> ``E2C``, junction lane ``:C_3_0`` -> ``:C_3``)."""
+    return lane_id.rsplit("_", 1)[0]
+
+
+def route_edges(lane_ids: list[str]) -> list[str]:
+    """The normal SUMO edges a lane route runs along, in order (junction lanes skipped, a lane change's two lanes
+    of one edge counted once): what a SUMO route of that path lists."""
+    return list(dict.fromkeys(edge_of(lid) for lid in lane_ids if not lid.startswith(":")))
+
+
 def _neighbours(lane, vclass: str) -> list[str]:
     """The lanes right and left of a lane on the same normal edge (same direction) that ``vclass`` may use."""
     edge = lane.getEdge()

@@ -5,8 +5,9 @@ minor road into the main road); the builder finds its approach and exit lanes in
 their right of way), every approach whose paths cross or merge with the ego's inside the junction (the conflict
 points: where the route centerlines meet), and places one traffic group on each, timed to reach its conflict point
 when the ego does, with the paper's rule-breaking behaviour (right of way ignored, leaders ignored half the time).
-The timing uses free-flow estimates (the ego at its start speed, traffic at 75-100 % of its lane's limit), so the
-groups meet the ego within about a second and the seed decides who comes first.
+The timing comes from lone SUMO runs of the ego and of a vehicle on each route (SUMO's driver slows for curves and
+junctions, which distance over speed leaves out); traffic drives at 75-100 % of its lane's limit and departs within
+a 2.5 s window, so the seed decides who comes first.
 """
 
 from __future__ import annotations
@@ -27,7 +28,7 @@ from riskplan.config import StrictModel
 from riskplan.errors import UserError
 from riskplan.maps.lane_graph import LaneGraph
 from riskplan.maps.netconvert import convert_network
-from riskplan.maps.sumo_adapter import load_sumo_net
+from riskplan.maps.sumo_adapter import edge_of, load_sumo_net, route_edges
 from riskplan.sim.scenario import SCENARIO_FILE, load_scenario
 
 Manoeuvre = Literal["left", "right", "straight", "merge"]
@@ -78,8 +79,8 @@ def meeting_point(ego_line: LineString, other_line: LineString) -> tuple[float, 
 
 def lane_route_for_edges(lane_graph: LaneGraph, edges: list[str]) -> list[str]:
     """The shortest lane route whose normal lanes run along ``edges`` (SUMO edge ids), any start and end lane."""
-    starts = [lid for lid in lane_graph.lanes if lid.rsplit("_", 1)[0] == edges[0]]
-    ends = [lid for lid in lane_graph.lanes if lid.rsplit("_", 1)[0] == edges[-1]]
+    starts = [lid for lid in lane_graph.lanes if edge_of(lid) == edges[0]]
+    ends = [lid for lid in lane_graph.lanes if edge_of(lid) == edges[-1]]
     best: list[str] | None = None
     for start in starts:
         for end in ends:
@@ -87,8 +88,7 @@ def lane_route_for_edges(lane_graph: LaneGraph, edges: list[str]) -> list[str]:
                 lanes = lane_graph.route(start, end)
             except UserError:
                 continue
-            normal = list(dict.fromkeys(lid.rsplit("_", 1)[0] for lid in lanes if not lid.startswith(":")))
-            if normal == list(edges) and (best is None or len(lanes) < len(best)):
+            if route_edges(lanes) == list(edges) and (best is None or len(lanes) < len(best)):
                 best = lanes
     if best is None:
         raise UserError(f"map {lane_graph.name!r}: no lane route along edges {edges}")
@@ -208,9 +208,9 @@ class ScenarioBuilder:
         return chain, lane_index
 
     # ----- conflicts ------------------------------------------------------------------------------------------
-    def conflicts(self, node, ego_conn, ego_lanes: list[str], ego_start_s: float) -> list[Conflict]:
-        """Every connection of another approach through ``node`` whose route meets the ego's route."""
-        ego_line = LineString(self.lane_graph.route_centerline(ego_lanes))
+    def conflicts(self, node, ego_conn, ego_line: LineString, ego_start_s: float) -> list[Conflict]:
+        """Every connection of another approach through ``node`` whose route meets the ego's route ``ego_line``
+        (its centerline; the ego starts ``ego_start_s`` m along it)."""
         ego_minor = ego_conn.getState() in MINOR_LINKS
         out = []
         for conn in self._connections(node):
@@ -249,9 +249,9 @@ class ScenarioBuilder:
         except UserError:
             raise UserError(f"junction {junction_id!r}: the {manoeuvre} manoeuvre from {start_lane!r} has no lane "
                             f"route to {exit_lane.getID()!r}") from None
-        start_s = LineString(self.lane_graph.route_centerline(ego_lanes)).project(
-            Point(self.lane_graph[start_lane].pose_at(front_pos)[:2]))
-        conflicts = self.conflicts(node, conn, ego_lanes, start_s)
+        ego_line = LineString(self.lane_graph.route_centerline(ego_lanes))
+        start_s = ego_line.project(Point(self.lane_graph[start_lane].pose_at(front_pos)[:2]))
+        conflicts = self.conflicts(node, conn, ego_line, start_s)
         if not conflicts:
             raise UserError(f"junction {junction_id!r}: no other approach meets the ego's {manoeuvre} path, so there "
                             "is no interaction to build a scenario from")

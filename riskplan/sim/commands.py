@@ -26,12 +26,11 @@ def new(
 ) -> None:
     """Build a scenario folder (net + scenario.yaml): the ego's route through the junction, and traffic on every
     approach whose path meets it, timed to arrive with the ego and breaking the rules as in the paper."""
-    from riskplan.sim.builder import BuilderOptions, write_scenario
+    from riskplan.errors import UserError
+    from riskplan.sim.builder import DIRECTIONS, BuilderOptions, write_scenario
 
-    if manoeuvre not in ("left", "right", "straight", "merge"):
-        from riskplan.errors import UserError
-
-        raise UserError(f"unknown manoeuvre {manoeuvre!r}: use left, right, straight or merge")
+    if manoeuvre not in DIRECTIONS:
+        raise UserError(f"unknown manoeuvre {manoeuvre!r}: use {', '.join(DIRECTIONS)}")
     options = BuilderOptions(vehicles_per_approach=vehicles, approach_m=approach_m)
     path = write_scenario(map_path, out, junction, manoeuvre, approach, options)  # type: ignore[arg-type]
     typer.echo(f"wrote {path} (run it: riskplan simulate --scenario {path.parent})")
@@ -60,13 +59,12 @@ def list_(
 
 def _free_flow_cell(name: str) -> str:
     from riskplan.config import load_config
-    from riskplan.experiments.closed_loop import ClosedLoop
     from riskplan.experiments.config import SimulationConfig
+    from riskplan.experiments.experiment import free_flow_episode
 
     root = Path(__file__).resolve().parents[2] / "configs" / "simulate_csp.yaml"
-    config = load_config(SimulationConfig, root if root.is_file() else None,
-                         {"scenario": name, "scenario_overrides": {"traffic": []}})  # fmt: skip
-    record = ClosedLoop(config).run(config.seed)
+    config = load_config(SimulationConfig, root if root.is_file() else None, {"scenario": name})
+    record = free_flow_episode(config)
     return f"{record.t_end:.2f}" if record.outcome == "success" else record.outcome
 
 

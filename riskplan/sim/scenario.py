@@ -13,6 +13,7 @@ from pydantic import Field, PrivateAttr, field_validator, model_validator
 
 from riskplan.config import StrictModel, load_config
 from riskplan.errors import UserError
+from riskplan.maps.sumo_adapter import edge_of, load_sumo_net
 
 SCENARIO_ROOT = Path(__file__).resolve().parent.parent / "scenarios"
 SCENARIO_FILE = "scenario.yaml"
@@ -154,8 +155,6 @@ def _scenario_file(name_or_path: str | Path) -> Path:
 
 def _check_net(spec: ScenarioSpec, source: Path) -> None:
     """The net exists and holds the lanes and edges the spec names."""
-    from riskplan.maps.sumo_adapter import load_sumo_net
-
     if not spec.net_path.is_file():
         raise UserError(
             f"scenario {source}: net file {spec.net_path} not found (run `python -m riskplan.sim.build_nets`)"
@@ -175,24 +174,20 @@ def _check_net(spec: ScenarioSpec, source: Path) -> None:
                     raise UserError(f"scenario {source}: traffic group {group.name!r}: no connection from {a} to {b}")
 
 
-def _edge_of(lane_id: str) -> str:
-    return lane_id.rsplit("_", 1)[0]
-
-
 def _next_edges(lanes: dict) -> dict[str, set[str]]:
     """For every normal edge, the normal edges reachable from it through junction lanes."""
     out: dict[str, set[str]] = {}
     for lane in lanes.values():
         if lane.is_junction:
             continue
-        reached = out.setdefault(_edge_of(lane.id), set())
+        reached = out.setdefault(edge_of(lane.id), set())
         stack = list(lane.successors)
         while stack:
             nxt = lanes[stack.pop()]
             if nxt.is_junction:
                 stack.extend(nxt.successors)
             else:
-                reached.add(_edge_of(nxt.id))
+                reached.add(edge_of(nxt.id))
     return out
 
 

@@ -21,7 +21,7 @@ from shapely.geometry import LineString, Point
 from riskplan.errors import UserError
 from riskplan.maps.lane_graph import arc_lengths, wrap_angle
 from riskplan.maps.reference_path import ReferencePath
-from riskplan.maps.sumo_adapter import load_sumo_net
+from riskplan.maps.sumo_adapter import load_sumo_net, route_edges
 from riskplan.planning.bicycle import rk4_step
 from riskplan.prediction.base import AgentTrack, Scene
 from riskplan.sim.collision import Collision, VehicleBox, find_collision
@@ -89,7 +89,7 @@ class SumoSimulation:
         back = ego.length - ego.rear_overhang
         self._state = np.array([fx - back * np.cos(yaw), fy - back * np.sin(yaw), yaw, 0.0, ego.speed])
         self._build_reference()
-        self._ego_edges = tuple(dict.fromkeys(lid.rsplit("_", 1)[0] for lid in self.ego_route if not lid.startswith(":")))
+        self._ego_edges = tuple(route_edges(self.ego_route))
         self.traffic = draw_traffic(spec, self.seed)
         self._plans = {v.id: v for v in self.traffic}
         self._inserted: dict[str, float] = {}  # vehicle id -> episode time SUMO inserted it
