@@ -14,12 +14,14 @@ part. Per step:
    the stop point at the horizon's end (or past the conflict), the one with the most progress is taken ("yield":
    slow down or stop before the conflict); else the clear one with the most progress ("commit": clear it); the
    same against the bare boxes; else the candidate whose first contact comes latest ("unsafe").
-After a yield the planner's own plan must pass with ``entry_time_gap_s`` (gap acceptance) before it drives again; while
-yielding the planner is consulted every ``replan_while_yielding_steps`` steps (its solves dominate a waiting ego's
-cost), the fallback is rebuilt every step. Plans that enter a junction and would stand in it are replaced like
-conflicting ones (waiting inside a junction makes crossing traffic wait for the ego and the ego for it), and an ego
-and a vehicle that have both stood for ``standing_after_s`` check that vehicle as standing until it moves (mutual
-waiting).
+A yielding ego slower than ``crawl_speed`` does not commit: when standing touches no bare box it stops instead (the
+creeping failure: an ego that had waited crept into the junction at 0.3-2.6 m/s and was hit front-first by the car
+it waited for; Town04 tuning seed 1040). After a yield the planner's own plan must pass with ``entry_time_gap_s``
+(gap acceptance) before it drives again; while yielding the planner is consulted every
+``replan_while_yielding_steps`` steps (its solves dominate a waiting ego's cost), the fallback is rebuilt every step.
+Plans that enter a junction and would stand in it are replaced like conflicting ones (waiting inside a junction makes
+crossing traffic wait for the ego and the ego for it), and an ego and a vehicle that have both stood for
+``standing_after_s`` check that vehicle as standing until it moves (mutual waiting).
 
 Frames: world metres, yaw rad CCW from +x; ego states ``[x, y, yaw, delta, v, theta]`` of the rear axle.
 """
@@ -61,10 +63,15 @@ class SafetyConfig(StrictModel):
     standing_after_s: float = Field(2.0, gt=0.0, description="ego and a vehicle both standing this long: the "
                                     "vehicle is checked as standing until it moves (breaks mutual waiting) [s]")
     standing_speed: float = Field(0.3, ge=0.0, description="slower than this counts as standing [m/s]")
+    waiting_ego_speed: float = Field(0.3, ge=0.0, description="an ego slower than this counts as waiting for the "
+                                     "mutual-waiting rule [m/s]")
     replan_while_yielding_steps: int = Field(4, ge=1, description="while yielding, the planner is consulted every "
                                              "this many steps (the fallback is rebuilt every step) [steps]")
     junction_speed: float = Field(2.0, ge=0.0, description="a plan entering a junction and slower than this at the "
                                   "horizon's end would stand in it: replaced by one that waits before it [m/s]")
+    crawl_speed: float = Field(2.5, ge=0.0, description="a yielding ego slower than this does not commit: where the "
+                               "fallback would commit or finds nothing clear and standing touches no bare predicted "
+                               "box, it stops (0: off) [m/s]")
 
 
 @dataclass
@@ -246,8 +253,9 @@ class SafetyFilter:
         and stopped again for ever, tuning seeds 1021 and 1039 of left_turn_dense)."""
         cfg = self.config
         for agent_id in [*agents, ""]:
-            speed = ego_speed if agent_id == "" else agents[agent_id].speed
-            self._standing[agent_id] = self._standing.get(agent_id, 0) + 1 if speed < cfg.standing_speed else 0
+            speed, slow = (ego_speed, cfg.waiting_ego_speed) if agent_id == "" else (agents[agent_id].speed,
+                                                                                   cfg.standing_speed)
+            self._standing[agent_id] = self._standing.get(agent_id, 0) + 1 if speed < slow else 0
         limit = int(round(cfg.standing_after_s / self.context.Ts))
         self._waiting = {a for a in self._waiting if self._standing.get(a, 0) > 0}  # moving again: predicted again
         if self._standing[""] >= limit:
@@ -392,5 +400,8 @@ class SafetyFilter:
             latest = np.flatnonzero(firsts == firsts.max())
             choice = (int(latest[np.argmax(progress[latest])]), "unsafe")
         index, status = choice
+        if (status != "yield" and self._yielding and v0 < cfg.crawl_speed
+                and self._first_conflicts(states[:1], hard, False)[0] >= self.steps):
+            index, status = 0, "yield"  # a yielding ego creeping into the conflict it waited for is how it gets hit
         return replace(plan, states=states[index], controls=controls[index], status=status, cost=float("nan"), dt=None,
                        meta={**plan.meta, "safety": status, "planner_status": plan.status, "stop_at": stop_at})

@@ -80,6 +80,17 @@ class TrafficGroup(StrictModel):
 
     _ranges = field_validator("depart_time", "depart_pos", "spacing", "speed")(_check_range)
 
+    @model_validator(mode="after")
+    def _platoon_fits_its_edge(self) -> TrafficGroup:
+        """Every platoon member must start on the first edge (one drawn behind its start was put at 0 m, on top of
+        the one ahead: SUMO then inserted it late and the episode's traffic was invalid)."""
+        behind = self.depart_pos[0] - (self.count - 1) * self.spacing[1]
+        if behind < 0:
+            raise ValueError(f"group {self.name!r}: its last vehicle can start {-behind:.1f} m before its first edge "
+                             f"(depart_pos {self.depart_pos[0]} - ({self.count} - 1) x spacing {self.spacing[1]}); "
+                             "raise depart_pos, lower spacing or start a separate group on the edge before")
+        return self
+
 
 class BehaviourSpec(StrictModel):
     """How traffic breaks the rules (paper: ignores other vehicles 50 %, right of way 100 %). A vehicle that

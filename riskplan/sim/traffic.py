@@ -79,7 +79,7 @@ def _draw_group(group: TrafficGroup, spec: ScenarioSpec, rng: np.random.Generato
                 group=group.name,
                 edges=tuple(route.edges),
                 depart_time=depart_time,
-                depart_pos=max(pos, 0.0),
+                depart_pos=pos,
                 speed=_uniform(rng, group.speed),
                 ignores_leader=bool(rng.random() < p_leader),
                 ignores_right_of_way=bool(rng.random() < p_row),

@@ -192,3 +192,22 @@ def test_a_vehicle_found_waiting_for_the_ego_stays_standing_until_it_moves():
     # The car moves again: its crossing mode is checked again and the accelerating plan is replaced.
     plan = layer.plan(ego, pred, 10.0, {"car": AgentState(4.5, 1.8, 1.0)})
     assert plan.meta["safety"] != "pass"
+
+
+@pytest.mark.parametrize("crawl_speed, expected", [(0.0, "commit"), (2.5, "yield")])
+def test_a_crawling_yielding_ego_stops_instead_of_committing(crawl_speed, expected):
+    """The creeping failure: a yielding ego at 1.5 m/s, a car crossing 1.6 m ahead of its front bumper (x = 5.2 m)
+    from y = -20 m at 8 m/s. The grown ego box touches the car's path where the ego stands, so standing is not clear
+    of the stretched boxes while accelerating through is: without the crawl rule the layer commits. With it, the ego
+    stops (standing touches no bare box) and its front never enters the car's path."""
+    layer = SafetyFilter(Straight(acceleration=2.0), SafetyConfig(crawl_speed=crawl_speed), context())
+    layer._yielding, layer._held = True, SafetyConfig().replan_while_yielding_steps  # yielding, planner consulted
+    plan = layer.plan(np.array([0.0, 0.0, 0.0, 0.0, 1.5]), {"car": crossing(5.2, -20.0, 8.0)}, 10.0,
+                      {"car": AgentState(4.5, 1.8, 8.0)})
+    assert plan.status == expected
+    if expected == "yield":
+        assert plan.states[-1, 4] == pytest.approx(0.0, abs=1e-6)
+        # Independent: the front bumper stays clear of the car's box (x >= 5.2 - 0.9 m); braking at -6 m/s^2
+        # from 1.5 m/s takes 1.5^2 / 12 = 0.19 m.
+        assert (plan.states[:, 0] + EGO.front_offset).max() == pytest.approx(EGO.front_offset + 1.5**2 / 12, abs=0.02)
+        assert (plan.states[:, 0] + EGO.front_offset).max() < 5.2 - 0.9

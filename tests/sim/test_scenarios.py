@@ -128,3 +128,13 @@ def test_unconnected_traffic_route_is_a_user_error():
         load_scenario("merge", overrides={"traffic": [bad]})
     with pytest.raises(UserError, match=r"unknown edges \['X2C'\]"):
         load_scenario("merge", overrides={"traffic": [{"name": "x", "routes": [{"edges": ["X2C"]}]}]})
+
+
+def test_a_platoon_that_can_start_before_its_first_edge_is_a_user_error():
+    """count 3, spacing up to 12 m from 10 m along the edge: the last car could be drawn 14 m before the edge's
+    start (it used to be put at 0 m, on top of the car ahead, and SUMO inserted it late)."""
+    platoon = {"name": "p", "count": 3, "routes": [{"edges": ["E2C", "C2W"]}], "depart_pos": [10.0, 20.0],
+               "spacing": [10.0, 12.0]}
+    with pytest.raises(UserError, match="group 'p': its last vehicle can start 14.0 m before its first edge"):
+        load_scenario("left_turn", {"traffic": [platoon]})
+    load_scenario("left_turn", {"traffic": [{**platoon, "depart_pos": [24.0, 30.0]}]})  # 24 - 2 x 12 = 0: fits

@@ -17,14 +17,20 @@ behaviour:
   p_ignore_right_of_way: 1.0
 traffic:
   - name: circulating  # already on the ring, reaching the ego's entry 2-4 s in
-    count: 2
     routes:
       - {edges: [RW2RS, RS2RE, RE2E], probability: 0.5}
       - {edges: [RW2RS, RS2RE, RE2RN, RN2N], probability: 0.3}
       - {edges: [RW2RS, RS2S], probability: 0.2}
     depart_time: [0.0, 1.0]
     depart_pos: [2.0, 16.0]
-    spacing: [14.0, 24.0]
+    speed: [6.5, 8.3]
+  - name: circulating_behind  # a quarter turn further back (on its own edge: the ring edges are 20 m long)
+    routes:
+      - {edges: [RN2RW, RW2RS, RS2RE, RE2E], probability: 0.5}
+      - {edges: [RN2RW, RW2RS, RS2RE, RE2RN, RN2N], probability: 0.3}
+      - {edges: [RN2RW, RW2RS, RS2S], probability: 0.2}
+    depart_time: [0.0, 1.0]
+    depart_pos: [0.0, 12.0]
     speed: [6.5, 8.3]
   - name: from_east    # enters the ring at the ego's first exit, about when the ego passes it
     routes:

@@ -9,7 +9,6 @@ time_limit: 30.0
 behaviour: {p_ignore_leader: 0.5, p_ignore_right_of_way: 1.0}
 traffic:
 - name: circulating
-  count: 2
   routes:
   - edges: [RW2RS, RS2RE, RE2E]
     probability: 0.5
@@ -19,7 +18,17 @@ traffic:
     probability: 0.2
   depart_time: [0.0, 1.0]
   depart_pos: [2.0, 16.0]
-  spacing: [14.0, 24.0]
+  speed: [6.5, 9.3]
+- name: circulating_behind
+  routes:
+  - edges: [RN2RW, RW2RS, RS2RE, RE2E]
+    probability: 0.5
+  - edges: [RN2RW, RW2RS, RS2RE, RE2RN, RN2N]
+    probability: 0.3
+  - edges: [RN2RW, RW2RS, RS2S]
+    probability: 0.2
+  depart_time: [0.0, 1.0]
+  depart_pos: [0.0, 12.0]
   speed: [6.5, 9.3]
 - name: from_east
   routes:
