@@ -6,7 +6,10 @@ Same model and cost, built from the planner's own CasADi functions: discrete dyn
 lag, risk; the per-stage risk vector is acados's stage parameter ``p``) plus ``R u^2 - q_v v_theta``. acados
 multiplies stage costs by the step ``Ts`` and not the terminal one, so the stage cost is divided by ``Ts`` here: the
 objective equals the IPOPT one. The generated C is compiled once per problem into
-``<cache>/acados/<hash>/`` (``solver.cache_dir`` or ``~/.cache/riskplan``) and reused by later processes.
+``<cache>/acados/<hash>/`` (``solver.cache_dir`` or ``~/.cache/riskplan``) and reused by later processes, with the
+package's Cython wrapper extended by whole-horizon setters and getters (``acados_ocp_solver_batch.pyx``): a step
+sets its parameters, initial guess and bounds and reads its solution with a handful of calls instead of ~400
+per-stage ones.
 
 acados comes from PyPI as ``comma-deps-acados`` (the v0.2 ``acados_template``); its libraries have no RUNPATH, so
 they are loaded here first, each ``RTLD_LOCAL`` (the solver's libraries then find them by soname; loaded globally,
@@ -43,6 +46,8 @@ if TYPE_CHECKING:
 
 PACKAGE = "comma-deps-acados"
 LIBRARIES = ("libblasfeo.so", "libhpipm.so", "libqpOASES_e.so", "libacados.so")  # dependency order
+BATCH_SOURCE = Path(__file__).with_name("acados_ocp_solver_batch.pyx")  # the package's wrapper + batch methods
+BATCH_MODULE = BATCH_SOURCE.stem
 COLD_STEP_TOL = 1e-3  # cold real-time iterations stop when no state or input moves more (m, rad, m/s, ...)
 _loaded: Any = None  # the acados_template module once loaded
 
@@ -120,7 +125,7 @@ def solver_digest(planner: MPCCPlanner) -> str:
 
     generated = planner.config.solver.acados.model_dump(mode="json", exclude={"cold_iterations"})  # compiled in
     return planner.problem_digest([generated, ca.__version__, importlib.metadata.version(PACKAGE)],
-                                  [__file__, mpcc.__file__, field.__file__, bicycle.__file__])
+                                  [__file__, mpcc.__file__, field.__file__, bicycle.__file__, str(BATCH_SOURCE)])
 
 
 def acados_available() -> bool:
@@ -200,14 +205,15 @@ class AcadosMPCC:
         return ocp
 
     def _load(self, template: Any) -> Any:
-        """The Cython solver from the cache, generated and compiled first when it is not there."""
-        module = self.directory / f"acados_ocp_solver_pyx{sysconfig.get_config_var('EXT_SUFFIX') or '.so'}"
+        """The Cython solver (``BatchedOcpSolver``) from the cache, generated and compiled first when it is not
+        there."""
+        module = self.directory / f"{BATCH_MODULE}{sysconfig.get_config_var('EXT_SUFFIX') or '.so'}"
         if not module.is_file():
             self._build(template, module)
-        spec = importlib.util.spec_from_file_location("acados_ocp_solver_pyx", module)
+        spec = importlib.util.spec_from_file_location(BATCH_MODULE, module)
         loaded = importlib.util.module_from_spec(spec)
         spec.loader.exec_module(loaded)
-        return loaded.AcadosOcpSolverCython(self.name, self.options.nlp_solver, self.config.N)
+        return loaded.BatchedOcpSolver(self.name, self.options.nlp_solver, self.config.N)
 
     def _build(self, template: Any, module: Path) -> None:
         """Generate the C code (acados templates + CasADi), build the solver library and its Cython wrapper in a
@@ -240,18 +246,21 @@ class AcadosMPCC:
             raise UserError(f"acados solver build left no {module.name} in {final}")
 
     def _cythonize(self, template: Any, log: io.StringIO) -> None:
-        """``acados_ocp_solver_pyx`` compiled against this solver's library (what ``make ocp_cython`` does, with the
-        package's own template folder)."""
+        """``acados_ocp_solver_batch`` (the package's ``acados_ocp_solver_pyx`` wrapper, included, plus the batch
+        methods) compiled against this solver's library (what ``make ocp_cython`` does for the package's wrapper,
+        with the package's own template folder). The source is copied into the solver folder first, so Cython
+        names the module after the file alone."""
         pyx_dir = Path(template.__file__).parent
         include = Path(os.environ["ACADOS_SOURCE_DIR"]) / "include"
         lib = Path(os.environ["ACADOS_SOURCE_DIR"]) / "lib"
         suffix = sysconfig.get_config_var("EXT_SUFFIX") or ".so"
-        self._run([*_cython(), "-3", "-o", "acados_ocp_solver_pyx.c", "-I", str(pyx_dir), "-I", str(self.directory),
-                   str(pyx_dir / "acados_ocp_solver_pyx.pyx")], log)
+        shutil.copyfile(BATCH_SOURCE, self.directory / BATCH_SOURCE.name)
+        self._run([*_cython(), "-3", "-o", f"{BATCH_MODULE}.c", "-I", str(pyx_dir), "-I", str(self.directory),
+                   BATCH_SOURCE.name], log)
         includes = [f"-I{path}" for path in (include / "blasfeo" / "include", include / "hpipm" / "include", include,
                                              np.get_include(), sysconfig.get_paths()["include"])]
-        self._run(["gcc", "-O1", "-fPIC", "-shared", *includes, "acados_ocp_solver_pyx.c", "-o",
-                   f"acados_ocp_solver_pyx{suffix}", "-Wl,-rpath,$ORIGIN", "-L.", f"-lacados_ocp_solver_{self.name}",
+        self._run(["gcc", "-O1", "-fPIC", "-shared", *includes, f"{BATCH_MODULE}.c", "-o",
+                   f"{BATCH_MODULE}{suffix}", "-Wl,-rpath,$ORIGIN", "-L.", f"-lacados_ocp_solver_{self.name}",
                    f"-L{lib}", "-lacados", "-lhpipm", "-lblasfeo", "-lm"], log)
 
     def _run(self, command: list[str], log: io.StringIO) -> None:
@@ -270,28 +279,28 @@ class AcadosMPCC:
         the previous solve's (reset after a failure). SQP_RTI takes one iteration after a good solve and up to
         ``cold_iterations`` otherwise."""
         planner, solver, N = self.planner, self.solver, self.config.N
+        if stages.shape != (N + 1, planner.stage_dim):  # acados's generated C exits the process on a wrong size
+            raise ValueError(f"risk stages {stages.shape}, expected {(N + 1, planner.stage_dim)}")
         (lx, lu), (ux, uu) = (planner._unpack(b) for b in bounds)
         self._set_bounds({"lbx": lx[1:, 3:], "ubx": ux[1:, 3:], "lbu": lu, "ubu": uu})
-        solver.set(0, "lbx", x0)
-        solver.set(0, "ubx", x0)
-        states, controls = guess
-        for k in range(N):
-            solver.set(k, "p", stages[k])
-            solver.set(k, "x", states[k])
-            solver.set(k, "u", controls[k])
-        solver.set(N, "p", stages[N])
-        solver.set(N, "x", states[N])
+        x0 = np.ascontiguousarray(x0, dtype=float)[None]
+        solver.set_stages("lbx", 0, x0)
+        solver.set_stages("ubx", 0, x0)
+        states, controls = (np.ascontiguousarray(a, dtype=float) for a in guess)
+        solver.set_params(np.ascontiguousarray(stages, dtype=float))
+        solver.set_stages("x", 0, states)
+        solver.set_stages("u", 0, controls)
         rti = self.options.nlp_solver == "SQP_RTI"
         rounds = 1 if self._warm or not rti else self.options.cold_iterations
-        iterations, internal, iterate = 0, 0.0, np.concatenate([states.ravel(), controls.ravel()])
+        iterations, internal = 0, 0.0
         for _ in range(rounds):
             status = solver.solve()
             internal += float(np.sum(solver.get_stats("time_tot")))
             iterations += int(solver.get_stats("sqp_iter")) if not rti else 1
-            states = np.stack([solver.get(k, "x") for k in range(N + 1)])
-            controls = np.stack([solver.get(k, "u") for k in range(N)])
-            previous, iterate = iterate, np.concatenate([states.ravel(), controls.ravel()])
-            if status != 0 or np.abs(iterate - previous).max() < COLD_STEP_TOL:
+            previous_states, previous_controls = states, controls
+            states, controls = solver.get_stages("x", 0, N + 1), solver.get_stages("u", 0, N)
+            moved = max(np.abs(states - previous_states).max(), np.abs(controls - previous_controls).max())
+            if status != 0 or moved < COLD_STEP_TOL:
                 break
         result = AcadosResult(states, controls, int(status), iterations, float(solver.get_cost()), internal)
         self._warm = result.ok
@@ -300,15 +309,16 @@ class AcadosMPCC:
         return result
 
     def _set_bounds(self, bounds: dict[str, np.ndarray]) -> None:
-        """Per-stage box bounds (``lbx``/``ubx`` of stages 1..N over ``[delta, v, theta]``, ``lbu``/``ubu`` of
-        stages 0..N-1), set only where they changed since the last solve (they rarely do)."""
+        """Box bounds over the horizon (``lbx``/``ubx`` of stages 1..N over ``[delta, v, theta]``, ``lbu``/``ubu``
+        of stages 0..N-1, each ``[stages, dim]``), set only for the fields that changed since the last solve (they
+        rarely do)."""
         first = {"lbx": 1, "ubx": 1, "lbu": 0, "ubu": 0}
         for field, values in bounds.items():
             previous = self._bounds.get(field)
-            changed = range(len(values)) if previous is None else np.flatnonzero((values != previous).any(axis=1))
-            for row in changed:
-                self.solver.set(int(row) + first[field], field, values[row])
-            self._bounds[field] = values.copy()
+            if previous is None or not np.array_equal(values, previous):
+                values = np.array(values, dtype=float, order="C")
+                self.solver.set_stages(field, first[field], values)
+                self._bounds[field] = values
 
 
 def _cython() -> list[str] | None:

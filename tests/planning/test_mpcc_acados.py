@@ -1,7 +1,8 @@
 """acados backend of the MPCC (riskplan.planning.mpcc_acados) against the IPOPT one on the same inputs: converged
 SQP gives IPOPT's plan, RTI after a warm-up stays near it, a failed acados solve is solved by IPOPT (counted in
-``plan.meta['backend']``), and asking for acados without the package is a one-line config error. A 2 s horizon and
-4 risk slots keep the compile (once per problem, cached) and the solves fast."""
+``plan.meta['backend']``), asking for acados without the package is a one-line config error, and the whole-horizon
+(batched) solver calls store and give exactly what the package's per-stage calls do. A 2 s horizon and 4 risk slots
+keep the compile (once per problem, cached) and the solves fast."""
 
 import subprocess
 import sys
@@ -16,7 +17,8 @@ from riskplan.maps.reference_path import ReferencePath
 from riskplan.planning import mpcc_acados
 from riskplan.planning.bicycle import rk4_step
 from riskplan.planning.mpcc import MPCCConfig, MPCCPlanner, SolverOptions
-from riskplan.planning.mpcc_acados import AcadosOptions, acados_available, solver_digest
+from riskplan.planning.mpcc_acados import COLD_STEP_TOL, AcadosMPCC, AcadosOptions, AcadosResult, acados_available, \
+    solver_digest
 from riskplan.prediction.base import AgentPrediction
 from riskplan.risk.field import risk_parameters
 
@@ -173,9 +175,88 @@ def test_nan_inputs_fall_back_to_ipopt_then_the_shifted_plan_and_acados_recovers
     assert np.isfinite(recovered.states).all()
 
 
+def per_stage_solve(acados: AcadosMPCC, x0: np.ndarray, stages: np.ndarray, bounds, guess) -> AcadosResult:
+    """``AcadosMPCC.solve`` as it was before the batched calls: every stage's bounds, parameters and guess set, and
+    the solution read, with the package's own per-stage ``set`` / ``get`` (the reference of the batched path)."""
+    planner, solver, N = acados.planner, acados.solver, acados.config.N
+    (lx, lu), (ux, uu) = (planner._unpack(b) for b in bounds)
+    for k in range(N):
+        solver.set(k + 1, "lbx", lx[k + 1, 3:])
+        solver.set(k + 1, "ubx", ux[k + 1, 3:])
+        solver.set(k, "lbu", lu[k])
+        solver.set(k, "ubu", uu[k])
+    solver.set(0, "lbx", x0)
+    solver.set(0, "ubx", x0)
+    states, controls = guess
+    for k in range(N):
+        solver.set(k, "p", stages[k])
+        solver.set(k, "x", states[k])
+        solver.set(k, "u", controls[k])
+    solver.set(N, "p", stages[N])
+    solver.set(N, "x", states[N])
+    rounds = 1 if acados._warm else acados.options.cold_iterations
+    iterations, internal, iterate = 0, 0.0, np.concatenate([states.ravel(), controls.ravel()])
+    for _ in range(rounds):
+        status = solver.solve()
+        internal += float(np.sum(solver.get_stats("time_tot")))
+        iterations += 1
+        states = np.stack([solver.get(k, "x") for k in range(N + 1)])
+        controls = np.stack([solver.get(k, "u") for k in range(N)])
+        previous, iterate = iterate, np.concatenate([states.ravel(), controls.ravel()])
+        if status != 0 or np.abs(iterate - previous).max() < COLD_STEP_TOL:
+            break
+    result = AcadosResult(states, controls, int(status), iterations, float(solver.get_cost()), internal)
+    acados._warm = result.ok
+    if not result.ok:
+        acados.reset()
+    return result
+
+
+@needs_acados
+def test_batched_calls_store_and_read_what_the_per_stage_calls_do(rti):
+    solver, N = rti._acados.solver, BASE.N
+    rng = np.random.default_rng(0)
+    states, controls = rng.normal(size=(N + 1, 6)), rng.normal(size=(N, 3))
+    solver.set_stages("x", 0, states)
+    solver.set_stages("u", 0, controls)
+    assert np.array_equal(np.stack([solver.get(k, "x") for k in range(N + 1)]), states)
+    assert np.array_equal(np.stack([solver.get(k, "u") for k in range(N)]), controls)
+    for k in range(N):
+        solver.set(k, "u", controls[k] + 1.0)
+    assert np.array_equal(solver.get_stages("u", 0, N), controls + 1.0)
+    assert np.array_equal(solver.get_stages("x", 3, 2), states[3:5])
+    for bad in (lambda: solver.set_stages("x", 0, np.zeros((N + 1, 5))),  # wrong dimension
+                lambda: solver.set_stages("u", 1, np.zeros((N, 3))),  # past the last input stage
+                lambda: solver.set_stages("lbx", 0, np.zeros((2, 3))),  # stage 0 bounds the whole state
+                lambda: solver.set_stages("p", 0, np.zeros((1, 6))),  # parameters go through set_params
+                lambda: solver.set_params(np.zeros((N, rti.stage_dim)))):
+        with pytest.raises(ValueError):
+            bad()
+    rti.reset()
+
+
+@needs_acados
+def test_batched_solves_give_the_per_stage_solves_bit_for_bit(road, rti):
+    # Two planners on the same problem in closed loop (the cold start, then warm real-time iterations) behind the
+    # slower car, one of them solving with the per-stage calls: every plan is the same to the last bit.
+    reference = MPCCPlanner(config("acados"), road)
+    reference._acados.solve = lambda *args: per_stage_solve(reference._acados, *args)
+    rti.reset()
+    ego, car_x = np.array([5.0, 0.3, 0.02, 0.0, 7.0]), 30.0
+    for step in range(8):
+        predictions = slower_car(car_x)
+        plan, expected = rti.plan(ego, predictions, SPEED_LIMIT), reference.plan(ego, predictions, SPEED_LIMIT)
+        assert plan.meta["backend"] == expected.meta["backend"] == "acados"
+        assert plan.iterations == expected.iterations and (plan.iterations > 1) == (step == 0)
+        assert np.array_equal(plan.states, expected.states) and np.array_equal(plan.controls, expected.controls)
+        assert plan.cost == expected.cost
+        ego = rk4_step(ego, plan.controls[0, :2], BASE.Ts, BASE.wheelbase)
+        car_x += 3.0 * BASE.Ts
+
+
 @needs_acados
 def test_compiled_solver_is_reused_from_the_cache(rti, road):
-    library = next(rti._acados.directory.glob("acados_ocp_solver_pyx*"))
+    library = next(rti._acados.directory.glob(f"{mpcc_acados.BATCH_MODULE}*.so"))
     built = library.stat().st_mtime_ns
     again = MPCCPlanner(config("acados"), road)
     assert again._acados.directory == rti._acados.directory
