@@ -1,7 +1,9 @@
 """Whole closed-loop episodes against the clock: simulated seconds per wall second (the real-time factor) of the
 shipped CSP + MPCC config with each solver backend, in one process on the same tuning seeds, and where the time
 goes (planner = MPCC + safety layer, as the loop waits for it; solver = the MPCC's solver calls within it, Python
-wrapper included). The warm-up episode also loads (or, the first time, compiles) the numba kernels.
+wrapper included), with the median / p95 over the steps of the planner's and of the solver's time (ms; steps
+without a solve, while the safety layer holds, are left out of the solver's). The warm-up episode also loads (or,
+the first time, compiles) the numba kernels.
 
     OMP_NUM_THREADS=1 .venv/bin/python benchmarks/closed_loop_speed.py [--episodes 5] [--backend ipopt acados]
 """
@@ -36,18 +38,23 @@ def main() -> None:
                                                              "planner": {"solver": {"backend": backend}}})
             loop = ClosedLoop(config)
             loop.run(1999)  # warm-up: solver build or compile, map pieces
-            simulated = wall = cpu = planner = solver = 0.0
+            simulated = wall = cpu = 0.0
+            planner_ms, solver_ms = [], []
             for seed in range(1000, 1000 + args.episodes):
                 start, start_cpu = time.perf_counter(), time.process_time()
                 record = loop.run(seed)
                 wall += time.perf_counter() - start
                 cpu += time.process_time() - start_cpu
                 simulated += record.t_end
-                planner += sum(s.planner_time_s for s in record.steps)
-                solver += float(np.nansum([s.solve_time_s for s in record.steps]))  # nan: steps without a solve
+                planner_ms += [1e3 * s.planner_time_s for s in record.steps]
+                solver_ms += [1e3 * s.solve_time_s for s in record.steps]  # nan: steps without a solve
+            planner_ms, solver_ms = np.array(planner_ms), np.array(solver_ms, dtype=float)
+            solver_ms = solver_ms[np.isfinite(solver_ms)]
+            q = lambda ms: f"{np.median(ms):.2f}/{np.percentile(ms, 95):.2f} ms"  # noqa: E731
             print(f"{scenario:10s} {backend:7s} {args.episodes} episodes, {simulated:6.1f} s simulated: "
                   f"{simulated / wall:5.1f}x real time (wall), {simulated / cpu:5.1f}x (CPU); planner "
-                  f"{planner / wall:.0%} of the wall time, its solver {solver / wall:.0%}")
+                  f"{planner_ms.sum() / 1e3 / wall:.0%} of the wall time, its solver {solver_ms.sum() / 1e3 / wall:.0%}; "
+                  f"per step p50/p95: planner {q(planner_ms)}, solver {q(solver_ms)} ({len(solver_ms)} solves)")
 
 
 if __name__ == "__main__":

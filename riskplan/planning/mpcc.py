@@ -394,15 +394,17 @@ class MPCCPlanner:
         """Box bounds on ``w``; stage 0 is free (fixed by the equality), speed and steering bounds are relaxed to
         what full braking / steering at the maximal rate can reach when the ego starts outside them."""
         cfg, b = self.config, self.config.bounds
-        t = self.times
+        t, N = self.times, cfg.N
         v_ub = np.maximum(speed_limit, x0[4] + b.a_min * t)
         d_ub = np.maximum(b.delta_max, abs(x0[3]) - b.delta_dot_max * t)
-        lx = np.stack([-np.inf * np.ones_like(t)] * 3 + [-d_ub, np.zeros_like(t), np.full_like(t, self.reference.theta[0])])
-        ux = np.stack([np.inf * np.ones_like(t)] * 3 + [d_ub, v_ub, np.full_like(t, self.reference.theta[-1])])
-        lx[:, 0], ux[:, 0] = -np.inf, np.inf
-        lu = np.tile([[-b.delta_dot_max], [b.a_min], [0.0]], (1, cfg.N))
-        uu = np.stack([np.full(cfg.N, b.delta_dot_max), np.full(cfg.N, b.a_max), b.progress_speed_factor * v_ub[:-1]])
-        return self._pack(lx.T, lu.T), self._pack(ux.T, uu.T)
+        lx, ux = np.full((N + 1, NX), -np.inf), np.full((N + 1, NX), np.inf)  # x, y, yaw free; stage 0 free
+        lx[1:, 3], lx[1:, 4], lx[1:, 5] = -d_ub[1:], 0.0, self.reference.theta[0]
+        ux[1:, 3], ux[1:, 4], ux[1:, 5] = d_ub[1:], v_ub[1:], self.reference.theta[-1]
+        lu = np.empty((N, NU))
+        lu[:] = (-b.delta_dot_max, b.a_min, 0.0)
+        uu = np.empty((N, NU))
+        uu[:, 0], uu[:, 1], uu[:, 2] = b.delta_dot_max, b.a_max, b.progress_speed_factor * v_ub[:-1]
+        return self._pack(lx, lu), self._pack(ux, uu)
 
     # ------------------------------------------------------------------------------------------ fallback
     def _fallback(self, x0: np.ndarray, params: RiskParameters, elapsed: float, iterations: int, status: str) -> Plan:
@@ -441,11 +443,14 @@ class MPCCPlanner:
         return w[:n_x].reshape(-1, NX).copy(), w[n_x:].reshape(-1, NU).copy()
 
     def _shift_primal(self, w: np.ndarray) -> np.ndarray:
-        """Previous solution advanced one stage, the last stage extrapolated with the last input."""
-        states, controls = self._unpack(w)
-        controls = np.vstack([controls[1:], controls[-1:]])
-        states = np.vstack([states[1:], self._step(states[-1], controls[-1])])
-        return self._pack(states, controls)
+        """Previous solution ``w`` advanced one stage (one shift of the flat layout per block), the last state
+        extrapolated with the last input, which is repeated."""
+        n_x = NX * (self.config.N + 1)
+        shifted = np.empty_like(w)
+        shifted[:n_x - NX], shifted[n_x:-NU] = w[NX:n_x], w[n_x + NU:]
+        shifted[-NU:] = w[-NU:]
+        shifted[n_x - NX:n_x] = self._step(w[n_x - NX:n_x], w[-NU:])
+        return shifted
 
     def _shift_dual(self, lam: np.ndarray, block_x: int, block_u: int | None) -> np.ndarray:
         """Multipliers advanced one stage (per-stage blocks of ``block_x``, then of ``block_u`` when given)."""
