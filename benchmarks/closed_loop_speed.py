@@ -53,7 +53,8 @@ def main() -> None:
             q = lambda ms: f"{np.median(ms):.2f}/{np.percentile(ms, 95):.2f} ms"  # noqa: E731
             print(f"{scenario:10s} {backend:7s} {args.episodes} episodes, {simulated:6.1f} s simulated: "
                   f"{simulated / wall:5.1f}x real time (wall), {simulated / cpu:5.1f}x (CPU); planner "
-                  f"{planner_ms.sum() / 1e3 / wall:.0%} of the wall time, its solver {solver_ms.sum() / 1e3 / wall:.0%}; "
+                  f"{planner_ms.sum() / 1e3 / wall:.0%} of the wall time, its solver "
+                  f"{solver_ms.sum() / 1e3 / wall:.0%}; "
                   f"per step p50/p95: planner {q(planner_ms)}, solver {q(solver_ms)} ({len(solver_ms)} solves)")
 
 

@@ -150,7 +150,8 @@ def risk_parameters(
     now_and_times = np.concatenate([[0.0], times])
     poses = {aid: pred.at_times(now_and_times) for aid, pred in pruned.items()}  # one call: now too
     ego = np.asarray(ego_xy)[:2]
-    distance = {aid: float(np.sqrt(np.min(np.add.reduce((p[:, 0, :2] - ego) ** 2, axis=1)))) for aid, p in poses.items()}
+    distance = {aid: float(np.sqrt(np.min(np.add.reduce((p[:, 0, :2] - ego) ** 2, axis=1))))  # linalg.norm's sums
+                for aid, p in poses.items()}
     nearest = sorted(predictions, key=lambda aid: (distance[aid], aid))[:max_agents]
     for i, agent_id in enumerate(nearest):
         pred = pruned[agent_id]
