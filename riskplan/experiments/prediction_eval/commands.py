@@ -93,7 +93,7 @@ def eval_prediction(
         raise UserError("--submission writes a nuScenes challenge file: use it with --source nuscenes")
     request = SourceRequest(data=data, split=split, options={"version": version})
     eval_data = load_source(source, request)
-    predictors = make_predictors(config.methods, eval_data.dt, ckpt)
+    predictors = make_predictors(config.methods, eval_data.dt, ckpt, config.trtp_decode)
     if limit is not None:
         eval_data.samples = eval_data.samples[:limit]
         eval_data.predictions = {k: v[:limit] for k, v in eval_data.predictions.items()}

@@ -22,6 +22,7 @@ from riskplan.experiments.prediction_eval.baselines import SamplePredictor
 from riskplan.experiments.prediction_eval.metrics import ModeSet, RankedBatch, off_road_rate, prediction_metrics
 from riskplan.experiments.prediction_eval.sources import EvalData
 from riskplan.maps.lane_graph import LaneGraph
+from riskplan.prediction.trtp.path_projection import TRTPDecodeConfig
 
 
 class PredictionEvalConfig(StrictModel):
@@ -42,6 +43,9 @@ class PredictionEvalConfig(StrictModel):
     plots: int = Field(12, ge=0, description="example pictures in the grid (0: none)")
     plot_method: str = Field("trtp", description="the method whose modes the pictures show")
     seed: int = Field(0, ge=0, description="picks the pictured examples")
+    trtp_decode: TRTPDecodeConfig = Field(
+        TRTPDecodeConfig(), description="inference-time repair of TRTP's modes against their own paths (off)"
+    )
 
 
 @dataclass

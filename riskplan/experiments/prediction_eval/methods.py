@@ -1,5 +1,6 @@
 """Registry of the methods ``riskplan eval-prediction`` can score, by name: TRTP from a checkpoint and the
-baselines. Factories take the samples' step ``dt`` (s) and the checkpoint path (used by learned methods only)."""
+baselines. Factories take the samples' step ``dt`` (s) and the checkpoint path (used by learned methods only);
+``make_predictors`` passes TRTP its inference-time ``TRTPDecodeConfig``."""
 
 from __future__ import annotations
 
@@ -7,6 +8,7 @@ from collections.abc import Callable
 from pathlib import Path
 
 from riskplan.errors import UserError
+from riskplan.prediction.trtp.path_projection import TRTPDecodeConfig
 from riskplan.experiments.prediction_eval.baselines import (
     ConstantSpeedPathsBaseline,
     ConstantVelocityBaseline,
@@ -15,10 +17,10 @@ from riskplan.experiments.prediction_eval.baselines import (
 )
 
 
-def _make_trtp(dt: float, checkpoint: Path | None) -> SamplePredictor:
+def _make_trtp(dt: float, checkpoint: Path | None, decode: TRTPDecodeConfig | None = None) -> SamplePredictor:
     from riskplan.experiments.prediction_eval.trtp_adapter import TRTPSamplePredictor
 
-    return TRTPSamplePredictor.from_checkpoint(checkpoint, dt=dt)
+    return TRTPSamplePredictor.from_checkpoint(checkpoint, dt=dt, decode=decode)
 
 
 METHODS: dict[str, Callable[[float, Path | None], SamplePredictor]] = {
@@ -38,7 +40,10 @@ def check_methods(methods: list[str], checkpoint: Path | None) -> None:
         raise UserError(f"TRTP checkpoint not found: {checkpoint} (train one with `riskplan train`, or --checkpoint)")
 
 
-def make_predictors(methods: list[str], dt: float, checkpoint: Path | None) -> list[SamplePredictor]:
-    """The predictors named in ``methods``, in order, rolling out on steps of ``dt`` seconds."""
+def make_predictors(
+    methods: list[str], dt: float, checkpoint: Path | None, trtp_decode: TRTPDecodeConfig | None = None
+) -> list[SamplePredictor]:
+    """The predictors named in ``methods``, in order, rolling out on steps of ``dt`` seconds; TRTP post-processes
+    its modes per ``trtp_decode`` (None: the network's output)."""
     check_methods(methods, checkpoint)
-    return [METHODS[m](dt, checkpoint) for m in methods]
+    return [_make_trtp(dt, checkpoint, trtp_decode) if m == "trtp" else METHODS[m](dt, checkpoint) for m in methods]

@@ -13,6 +13,7 @@ from riskplan.experiments.prediction_eval.metrics import ModeSet
 from riskplan.prediction.trtp.checkpoint import load_checkpoint
 from riskplan.prediction.trtp.inference import TracedTRTP, predict_samples
 from riskplan.prediction.trtp.model import TRTP
+from riskplan.prediction.trtp.path_projection import TRTPDecodeConfig, snap_modes
 
 
 class TRTPSamplePredictor:
@@ -21,15 +22,19 @@ class TRTPSamplePredictor:
     name = "TRTP"
     oracle = False
 
-    def __init__(self, model: TRTP, dt: float = 0.5):
+    def __init__(self, model: TRTP, dt: float = 0.5, decode: TRTPDecodeConfig | None = None):
         self.model = model.eval()
+        self.decode = decode or TRTPDecodeConfig()
+        self.dt = dt
         self.network = TracedTRTP(self.model)
         self._cv = ConstantVelocityBaseline(dt)
 
     @classmethod
-    def from_checkpoint(cls, path: Path, dt: float = 0.5) -> "TRTPSamplePredictor":
+    def from_checkpoint(
+        cls, path: Path, dt: float = 0.5, decode: TRTPDecodeConfig | None = None
+    ) -> "TRTPSamplePredictor":
         """Load the model of a TRTP checkpoint (a missing or incompatible file is a UserError)."""
-        return cls(load_checkpoint(path).model, dt)
+        return cls(load_checkpoint(path).model, dt, decode)
 
     def predict(self, samples: Sequence[Sample]) -> list[ModeSet]:
         with_paths = [s for s in samples if s.num_paths > 0]
@@ -38,6 +43,7 @@ class TRTPSamplePredictor:
         for s in samples:
             if s.num_paths > 0:
                 traj, probs = next(results)
+                traj = snap_modes(traj, s.paths, self.decode, self.dt)
                 out.append(ModeSet(traj, probs / probs.sum()))
             else:
                 out.extend(self._cv.predict([s]))
