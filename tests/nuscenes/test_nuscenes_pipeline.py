@@ -131,6 +131,30 @@ def test_our_metrics_equal_the_devkit_on_hand_made_modes(trainval_root, helper):
     assert 0.0 < theirs["OffRoadRate"] < 1.0
 
 
+def test_devkit_off_road_rate_is_one_for_modes_beside_the_road(trainval_root, helper):
+    """Every mode 25 m to either side of the truth, off the fixture's roads: the devkit's own OffRoadRate (its
+    raster of the drivable area) is exactly 1, and so is ours on the same modes."""
+    from riskplan.data.nuscenes_eval import load_eval_source, shared_reader
+    from riskplan.data.nuscenes_submission import devkit_config, devkit_metrics, submission
+    from riskplan.experiments.prediction_eval.evaluate import PredictionEvalConfig, score_predictions
+    from riskplan.experiments.prediction_eval.metrics import ModeSet
+    from riskplan.experiments.prediction_eval.sources import SourceRequest
+
+    request = SourceRequest(trainval_root.path, "val", {"version": "v1.0-trainval"})
+    shared_reader(str(trainval_root.path), "v1.0-trainval")._helper = helper
+    data = load_eval_source(request)
+    mode_sets = [ModeSet(np.stack([s.future[:, :2] + [0.0, 25.0], s.future[:, :2] - [0.0, 25.0]]), np.array([0.6, 0.4]))
+                 for s in data.samples]
+    area = data.lane_graphs["boston-seaport"].drivable_area
+    keep = [i for i, (s, m) in enumerate(zip(data.samples, mode_sets)) if _unambiguous(s, m, area)]
+    assert keep
+    samples, mode_sets = [data.samples[i] for i in keep], [mode_sets[i] for i in keep]
+    ours = score_predictions("beside", False, mode_sets, samples, data.lane_graphs, PredictionEvalConfig())
+    theirs = devkit_metrics(helper, submission(samples, mode_sets), devkit_config(helper))
+    assert theirs["OffRoadRate"] == 1.0
+    assert np.all(ours.values["OffRoadRate"] == 1.0)
+
+
 def test_cli_bad_dataroot_is_one_line_exit_2(tmp_path):
     result = subprocess.run(
         [RISKPLAN, "data", "build", "--source", "nuscenes", "--dataroot", str(tmp_path / "missing"), "--out",
