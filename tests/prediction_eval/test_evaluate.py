@@ -114,5 +114,7 @@ def test_cli_end_to_end_on_a_tiny_cache(tmp_path, monkeypatch, capsys):
     assert float(trtp["modes"]) == pytest.approx((1 + 2 + 1 + 2 + 1 + 1) / 6)  # one mode per path, CV without paths
     assert int(trtp["samples"]) == 6
     assert (out / "examples.png").stat().st_size > 10_000
+    header = (out / "offroad_breakdown.md").read_text().splitlines()[0]
+    assert "TRTP: off / modes" in header and "CS-paths: off / modes" in header and "CV" not in header
     doc = json.loads((out / "metrics.json").read_text())
     assert doc["checkpoint"]["path"] == str(ckpt) and len(doc["checkpoint"]["sha256"]) == 64

@@ -9,6 +9,8 @@ from typing import Optional
 
 import typer
 
+PATH_BASED_METHODS = ("TRTP", "CS-paths")  # one mode per candidate path: their off-road modes can be classified
+
 
 def _sha256(path: Path) -> str:
     return hashlib.sha256(path.read_bytes()).hexdigest()
@@ -46,13 +48,24 @@ def _plot_examples(samples, scores, data, config, out_dir: Path) -> Path | None:
     )
 
 
+def _write_offroad_breakdown(samples, scores, eval_data, out: Path) -> None:
+    """``offroad_breakdown.md``: where each path-based method's off-road modes leave the road (issue 13)."""
+    from riskplan.experiments.prediction_eval.offroad_breakdown import breakdown, markdown
+
+    results = {s.name: breakdown(samples, s.predictions, eval_data.lane_graphs) for s in scores
+               if s.name in PATH_BASED_METHODS}
+    if results:
+        (out / "offroad_breakdown.md").write_text(markdown(results))
+
+
 def eval_prediction(
     data: Path = typer.Option(..., "--data", help="dataset cache folder (from `riskplan data build`) or dataset root"),
     split: str = typer.Option("test", "--split", help="split of the dataset to score"),
     checkpoint: Optional[Path] = typer.Option(
         None, "--checkpoint", help="TRTP checkpoint; default: the shipped riskplan/checkpoints/trtp_sumo.pt"
     ),
-    out: Path = typer.Option(Path("runs/pred_eval"), "--out", help="folder for metrics.md/.csv/.json and examples.png"),
+    out: Path = typer.Option(Path("runs/pred_eval"), "--out", help="folder for metrics.md/.csv/.json, "
+                                    "offroad_breakdown.md and examples.png"),
     source: str = typer.Option("cache", "--source", help="where the samples come from: cache (a dataset cache) or nuscenes (a dataroot)"),
     config_path: Optional[Path] = typer.Option(None, "--config", help="YAML overriding PredictionEvalConfig keys"),
     methods: Optional[str] = typer.Option(
@@ -101,6 +114,7 @@ def eval_prediction(
     if "trtp" in config.methods:
         meta["checkpoint"] = {"path": str(ckpt), "sha256": _sha256(ckpt)}
     _rows, scores, samples = evaluate(eval_data, predictors, config, out, meta)
+    _write_offroad_breakdown(samples, scores, eval_data, out)
     figure = _plot_examples(samples, scores, eval_data, config, out) if config.plots else None
     typer.echo((out / "metrics.md").read_text())
     if submission is not None:
