@@ -63,8 +63,6 @@ class SafetyConfig(StrictModel):
     standing_after_s: float = Field(2.0, gt=0.0, description="ego and a vehicle both standing this long: the "
                                     "vehicle is checked as standing until it moves (breaks mutual waiting) [s]")
     standing_speed: float = Field(0.3, ge=0.0, description="slower than this counts as standing [m/s]")
-    waiting_ego_speed: float = Field(0.3, ge=0.0, description="an ego slower than this counts as waiting for the "
-                                     "mutual-waiting rule [m/s]")
     replan_while_yielding_steps: int = Field(4, ge=1, description="while yielding, the planner is consulted every "
                                              "this many steps (the fallback is rebuilt every step) [steps]")
     junction_speed: float = Field(2.0, ge=0.0, description="a plan entering a junction and slower than this at the "
@@ -253,9 +251,8 @@ class SafetyFilter:
         and stopped again for ever, tuning seeds 1021 and 1039 of left_turn_dense)."""
         cfg = self.config
         for agent_id in [*agents, ""]:
-            speed, slow = (ego_speed, cfg.waiting_ego_speed) if agent_id == "" else (agents[agent_id].speed,
-                                                                                   cfg.standing_speed)
-            self._standing[agent_id] = self._standing.get(agent_id, 0) + 1 if speed < slow else 0
+            speed = ego_speed if agent_id == "" else agents[agent_id].speed
+            self._standing[agent_id] = self._standing.get(agent_id, 0) + 1 if speed < cfg.standing_speed else 0
         limit = int(round(cfg.standing_after_s / self.context.Ts))
         self._waiting = {a for a in self._waiting if self._standing.get(a, 0) > 0}  # moving again: predicted again
         if self._standing[""] >= limit:
