@@ -1,0 +1,63 @@
+"""Wall time of one campaign with 1 worker and with 2 (issue 10's speed-up target, >= 1.8x on 2 cores): the same
+methods, scenarios and tuning seeds, each into a fresh folder, back to back in one command, after a warm-up run
+that compiles the solvers and numba kernels. Run it on an otherwise idle machine: the ratio is only meaningful
+when both runs have the cores to themselves (the load average is printed before and after).
+
+    OMP_NUM_THREADS=1 .venv/bin/python benchmarks/campaign_speedup.py [--episodes 20] [--workers 1 2]
+"""
+
+from __future__ import annotations
+
+import argparse
+import tempfile
+import time
+from pathlib import Path
+
+import yaml
+
+from mpcc_solve_time import machine
+
+from riskplan.experiments.campaign import run_campaign
+from riskplan.parallel import ParallelConfig
+
+CONFIGS = Path(__file__).resolve().parents[1] / "configs"
+
+
+def campaign_file(folder: Path, episodes: int, methods: list[str], scenarios: list[str]) -> Path:
+    """A campaign YAML over tuning seeds 1000+ with the shipped MPCC configs of ``methods`` (trtp, csp)."""
+    spec = {"name": "speedup", "scenarios": scenarios, "seed": 1000, "episodes": episodes,
+            "reference": f"{methods[0].upper()} + MPCC",
+            "methods": [{"label": f"{m.upper()} + MPCC", "config": str(CONFIGS / f"simulate_{m}.yaml")}
+                        for m in methods]}
+    path = folder / "campaign.yaml"
+    path.write_text(yaml.safe_dump(spec))
+    return path
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--episodes", type=int, default=20, help="episodes per scenario and method")
+    parser.add_argument("--workers", type=int, nargs="+", default=[1, 2])
+    parser.add_argument("--methods", nargs="+", choices=("trtp", "csp"), default=["trtp", "csp"])
+    parser.add_argument("--scenario", nargs="+", default=["left_turn", "merge"])
+    args = parser.parse_args()
+    print(machine())
+    with tempfile.TemporaryDirectory() as tmp:
+        folder = Path(tmp)
+        path = campaign_file(folder, args.episodes, args.methods, args.scenario)
+        run_campaign(path, folder / "warmup", show_progress=False, episodes=1)  # solver builds, kernels, maps
+        walls = {}
+        for workers in args.workers:
+            start = time.perf_counter()
+            run_campaign(path, folder / f"workers{workers}", ParallelConfig(workers=workers), show_progress=False)
+            walls[workers] = time.perf_counter() - start
+            episodes = args.episodes * len(args.methods) * len(args.scenario)
+            print(f"{workers} worker(s): {episodes} episodes (+ free-flow runs and the report) in {walls[workers]:.1f} s")
+        base = walls[args.workers[0]]
+        for workers, wall in walls.items():
+            print(f"speed-up of {workers} worker(s) over {args.workers[0]}: {base / wall:.2f}x")
+    print(machine())
+
+
+if __name__ == "__main__":
+    main()
