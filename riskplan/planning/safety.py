@@ -67,7 +67,7 @@ class SafetyConfig(StrictModel):
                                              "this many steps (the fallback is rebuilt every step) [steps]")
     junction_speed: float = Field(2.0, ge=0.0, description="a plan entering a junction and slower than this at the "
                                   "horizon's end would stand in it: replaced by one that waits before it [m/s]")
-    crawl_speed: float = Field(2.5, ge=0.0, description="a yielding ego slower than this does not commit: where the "
+    crawl_speed: float = Field(4.0, ge=0.0, description="a yielding ego slower than this does not commit: where the "
                                "fallback would commit or finds nothing clear and standing touches no bare predicted "
                                "box, it stops (0: off) [m/s]")
 
