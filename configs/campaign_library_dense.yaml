@@ -12,3 +12,5 @@ methods:
     config: simulate_trtp.yaml
   - label: CSP + MPCC
     config: simulate_csp.yaml
+  - label: SUMO driver
+    overrides: {planner: {name: sumo_driver}}
