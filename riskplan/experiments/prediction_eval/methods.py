@@ -1,6 +1,6 @@
 """Registry of the methods ``riskplan eval-prediction`` can score, by name: TRTP from a checkpoint and the
-baselines. Factories take the samples' step ``dt`` (s) and the checkpoint path (used by learned methods only);
-``make_predictors`` passes TRTP its inference-time ``TRTPDecodeConfig``."""
+baselines. Factories take the samples' step ``dt`` (s), the checkpoint path and TRTP's inference-time
+``TRTPDecodeConfig`` (both used by TRTP only)."""
 
 from __future__ import annotations
 
@@ -17,17 +17,17 @@ from riskplan.experiments.prediction_eval.baselines import (
 )
 
 
-def _make_trtp(dt: float, checkpoint: Path | None, decode: TRTPDecodeConfig | None = None) -> SamplePredictor:
+def _make_trtp(dt: float, checkpoint: Path | None, decode: TRTPDecodeConfig | None) -> SamplePredictor:
     from riskplan.experiments.prediction_eval.trtp_adapter import TRTPSamplePredictor
 
     return TRTPSamplePredictor.from_checkpoint(checkpoint, dt=dt, decode=decode)
 
 
-METHODS: dict[str, Callable[[float, Path | None], SamplePredictor]] = {
+METHODS: dict[str, Callable[[float, Path | None, TRTPDecodeConfig | None], SamplePredictor]] = {
     "trtp": _make_trtp,
-    "cv": lambda dt, _ckpt: ConstantVelocityBaseline(dt),
-    "cs_paths": lambda dt, _ckpt: ConstantSpeedPathsBaseline(dt),
-    "physics_oracle": lambda dt, _ckpt: PhysicsOracleBaseline(dt),
+    "cv": lambda dt, _ckpt, _decode: ConstantVelocityBaseline(dt),
+    "cs_paths": lambda dt, _ckpt, _decode: ConstantSpeedPathsBaseline(dt),
+    "physics_oracle": lambda dt, _ckpt, _decode: PhysicsOracleBaseline(dt),
 }
 
 
@@ -46,4 +46,4 @@ def make_predictors(
     """The predictors named in ``methods``, in order, rolling out on steps of ``dt`` seconds; TRTP post-processes
     its modes per ``trtp_decode`` (None: the network's output)."""
     check_methods(methods, checkpoint)
-    return [_make_trtp(dt, checkpoint, trtp_decode) if m == "trtp" else METHODS[m](dt, checkpoint) for m in methods]
+    return [METHODS[m](dt, checkpoint, trtp_decode) for m in methods]

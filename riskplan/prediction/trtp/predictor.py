@@ -3,8 +3,7 @@
 Per call: a sample per agent (``windows.samples_from_scene``: history on the model's grid, neighbours, paths), one
 batched forward pass of the traced network (``inference.TracedTRTP``), and the trajectories mapped back to the
 world. An agent TRTP cannot serve (beyond the radius, a track shorter than the model's history, no candidate path)
-gets one constant-velocity mode. ``decode`` (``TRTPDecodeConfig``, off by default) repairs every mode against its own
-path after the network (bounded lateral offset, no progress past the path's end).
+gets one constant-velocity mode.
 """
 
 from __future__ import annotations
@@ -19,7 +18,6 @@ from riskplan.prediction.csp import constant_speed_poses
 from riskplan.prediction.trtp.checkpoint import load_checkpoint
 from riskplan.prediction.trtp.inference import TracedTRTP, predict_samples
 from riskplan.prediction.trtp.model import TRTP
-from riskplan.prediction.trtp.path_projection import TRTPDecodeConfig, snap_modes
 
 
 class TRTPPredictor:
@@ -29,10 +27,7 @@ class TRTPPredictor:
 
     name = "trtp"
 
-    def __init__(
-        self, model: TRTP, sample_config, radius: float | None = None, full_history: bool = True,
-        decode: TRTPDecodeConfig | None = None,
-    ):
+    def __init__(self, model: TRTP, sample_config, radius: float | None = None, full_history: bool = True):
         if (sample_config.future_steps, sample_config.dt) != (model.cfg.future_steps, model.cfg.dt):
             raise ValueError("the model and the sample config disagree on the future steps or their spacing")
         self.model = model.eval()
@@ -40,23 +35,19 @@ class TRTPPredictor:
         self.sample_config = sample_config
         self.radius = radius
         self.dt = float(sample_config.dt)
-        self.decode = decode or TRTPDecodeConfig()
         # Shorter tracks would be padded by holding their oldest state: a stationary past the model reads as
         # "accelerating from rest" and under-predicts the speed of a car that entered the scene at speed.
         self.min_history_s = float(sample_config.history_steps * sample_config.dt) if full_history else 0.0
 
     @classmethod
-    def from_checkpoint(
-        cls, path: str | Path, radius: float | None = None, full_history: bool = True,
-        decode: TRTPDecodeConfig | None = None,
-    ) -> "TRTPPredictor":
+    def from_checkpoint(cls, path: str | Path, radius: float | None = None, full_history: bool = True) -> "TRTPPredictor":
         """Load a ``riskplan train`` checkpoint; a missing or broken file is a one-line ``UserError``."""
         from riskplan.config import build_config
         from riskplan.data.windows import SampleConfig
 
         ckpt = load_checkpoint(path)
         sample_config = build_config(SampleConfig, ckpt.sample_config, source=f"{path} sample config")
-        return cls(ckpt.model, sample_config, radius, full_history, decode)
+        return cls(ckpt.model, sample_config, radius, full_history)
 
     def _targets(self, scene: Scene) -> list[str]:
         """The agents TRTP predicts: non-ego, with enough history, within ``radius`` of the ego when both are known."""
@@ -81,7 +72,7 @@ class TRTPPredictor:
         for agent_id in scene.others():
             if agent_id in results:
                 traj, probs = results[agent_id]
-                world = samples[agent_id].to_world(snap_modes(traj, samples[agent_id].paths, self.decode, self.dt))
+                world = samples[agent_id].to_world(traj)
                 out[agent_id] = AgentPrediction(agent_id, world, probs / probs.sum(), self.dt, {"source": "trtp"})
             else:
                 cv = constant_speed_poses(scene.agents[agent_id].current, self.dt, steps)[None]
