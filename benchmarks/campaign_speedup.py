@@ -1,7 +1,9 @@
 """Wall time of one campaign with 1 worker and with 2 (issue 10's speed-up target, >= 1.8x on 2 cores): the same
 methods, scenarios and tuning seeds, each into a fresh folder, back to back in one command, after a warm-up run
 that compiles the solvers and numba kernels. Run it on an otherwise idle machine: the ratio is only meaningful
-when both runs have the cores to themselves (the load average is printed before and after).
+when both runs have the cores to themselves (the load average is printed before and after). Each wall time is split
+into the episodes (Ray's start and the workers' set-up included) and the serial tail in this process (free-flow runs
+and the report), so the speed-up of the parallel part is printed beside the whole's.
 
     OMP_NUM_THREADS=1 .venv/bin/python benchmarks/campaign_speedup.py [--episodes 20] [--workers 1 2]
 """
@@ -17,6 +19,7 @@ import yaml
 
 from mpcc_solve_time import machine
 
+import riskplan.experiments.campaign as campaign_module
 from riskplan.experiments.campaign import run_campaign
 from riskplan.parallel import ParallelConfig
 
@@ -46,16 +49,28 @@ def main() -> None:
         folder = Path(tmp)
         path = campaign_file(folder, args.episodes, args.methods, args.scenario)
         run_campaign(path, folder / "warmup", show_progress=False, episodes=1)  # solver builds, kernels, maps
-        walls = {}
+        walls, parallel_parts = {}, {}
         for workers in args.workers:
+            tail_start = []
+            free_flow_time = campaign_module.free_flow_time
+
+            def timed_free_flow(*a, **k):  # the first call ends the parallel part
+                tail_start.append(tail_start[0] if tail_start else time.perf_counter())
+                return free_flow_time(*a, **k)
+
+            campaign_module.free_flow_time = timed_free_flow
             start = time.perf_counter()
             run_campaign(path, folder / f"workers{workers}", ParallelConfig(workers=workers), show_progress=False)
             walls[workers] = time.perf_counter() - start
+            campaign_module.free_flow_time = free_flow_time
+            parallel_parts[workers] = tail_start[0] - start
             episodes = args.episodes * len(args.methods) * len(args.scenario)
-            print(f"{workers} worker(s): {episodes} episodes (+ free-flow runs and the report) in {walls[workers]:.1f} s")
-        base = walls[args.workers[0]]
-        for workers, wall in walls.items():
-            print(f"speed-up of {workers} worker(s) over {args.workers[0]}: {base / wall:.2f}x")
+            print(f"{workers} worker(s): {episodes} episodes in {parallel_parts[workers]:.1f} s, then free-flow runs "
+                  f"and the report in {walls[workers] - parallel_parts[workers]:.1f} s: {walls[workers]:.1f} s in all")
+        first = args.workers[0]
+        for workers in walls:
+            print(f"speed-up of {workers} worker(s) over {first}: episodes {parallel_parts[first] / parallel_parts[workers]:.2f}x, "
+                  f"whole campaign {walls[first] / walls[workers]:.2f}x")
     print(machine())
 
 

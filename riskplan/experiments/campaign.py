@@ -1,5 +1,6 @@
 """Campaigns: methods x scenarios x seeds from one YAML, every episode of every cell as one job (here or on Ray),
-each cell a resumable run folder, then one report (``riskplan.experiments.report``).
+each cell a resumable run folder, then one report (``riskplan.experiments.report``). Each cell's free-flow run and
+key-frame episode are jobs too, queued after the episodes, so that the serial report is left only the drawing.
 
 Layout of ``OUT``: ``campaign.json`` (the campaign config as last run, version, commit, machine), ``runs/<scenario>/<method>/``
 (run folders of ``riskplan simulate``: ``episodes.jsonl`` appended as episodes end, ``run.json``, ``summary.*``,
@@ -21,8 +22,10 @@ import riskplan
 from riskplan.config import StrictModel, build_config, deep_merge, load_config, read_yaml
 from riskplan.errors import UserError
 from riskplan.experiments.config import SimulationConfig
-from riskplan.experiments.experiment import free_flow_time, run_episode
+from riskplan.experiments.experiment import (FREE_FLOW_FILE, free_flow_time, measure_free_flow, run_episode,
+                                             write_free_flow)
 from riskplan.experiments.metrics import RunSummary, summarize
+from riskplan.experiments.report import key_frame_path, key_frame_png, key_frame_seed, write_report
 from riskplan.experiments.results import RunFolder, git_commit, machine_info, slug
 from riskplan.parallel import ParallelConfig, ray_session, run_jobs
 
@@ -109,9 +112,15 @@ def load_campaign(path: str | Path, episodes: int | None = None, methods: list[s
 
 
 def _job(cells: dict[tuple[str, str], SimulationConfig]):
-    def run(job: tuple[str, str, int]):
-        scenario, label, seed = job
-        return run_episode(cells[(scenario, label)], seed)
+    """A job ``(kind, scenario, label, seed)``: an ``episode``, the cell's ``free_flow`` run or its ``key_frames``."""
+    def run(job: tuple[str, str, str, int]):
+        kind, scenario, label, seed = job
+        config = cells[(scenario, label)]
+        if kind == "episode":
+            return run_episode(config, seed)
+        if kind == "free_flow":
+            return measure_free_flow(config)
+        return key_frame_png(config, seed, label)
 
     return run
 
@@ -137,22 +146,36 @@ def _run(campaign: CampaignConfig, cells: dict[tuple[str, str], SimulationConfig
         folder.start(cells[key])
     done = {key: folder.done_seeds() for key, folder in folders.items()}
     # Seed by seed over every cell, so that a campaign stopped early has every method on the same seeds.
-    jobs = [(s, m, seed) for seed in campaign.seeds for (s, m) in folders if seed not in done[(s, m)]]
-    total = len(cells) * campaign.episodes
+    jobs = [("episode", s, m, seed) for seed in campaign.seeds for (s, m) in folders if seed not in done[(s, m)]]
+    frame_seed = key_frame_seed(campaign)
+    jobs += [("free_flow", s, m, campaign.seed) for (s, m), f in folders.items()
+             if not (f.path / FREE_FLOW_FILE).is_file()]
+    jobs += [("key_frames", s, m, frame_seed) for (s, m) in folders
+             if not key_frame_path(out / "report", s, m, frame_seed).is_file()]
+    total = len(cells) * campaign.episodes + len(jobs) - sum(job[0] == "episode" for job in jobs)
     columns = [TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TextColumn("{task.fields[last]}"),
                TimeElapsedColumn(), TimeRemainingColumn()]  # fmt: skip
     with Progress(*columns, disable=not show_progress) as progress:
         task = progress.add_task(campaign.name, total=total, completed=total - len(jobs), last="")
-        for (scenario, label, seed), episode in run_jobs(_job(cells), jobs, parallel):
-            folders[(scenario, label)].append(episode)
-            progress.update(task, advance=1, last=f"{scenario} / {label} / seed {seed}: {episode.outcome}")
+        for (kind, scenario, label, seed), result in run_jobs(_job(cells), jobs, parallel):
+            folder = folders[(scenario, label)]
+            if kind == "episode":
+                folder.append(result)
+                last = f"seed {seed}: {result.outcome}"
+            elif kind == "free_flow":
+                write_free_flow(folder, result)
+                last = "free flow"
+            else:
+                path = key_frame_path(out / "report", scenario, label, seed)
+                path.parent.mkdir(parents=True, exist_ok=True)
+                path.write_bytes(result)
+                last = f"key frames of seed {seed}"
+            progress.update(task, advance=1, last=f"{scenario} / {label} / {last}")
     summaries = {}
     for key, folder in folders.items():
         episodes = [e for e in folder.episodes() if e.seed in set(campaign.seeds)]
         summaries[key] = summarize(episodes, free_flow_time(cells[key], folder))
         folder.write_summary([summaries[key]])
-    from riskplan.experiments.report import write_report
-
     write_report(out / "report", campaign, cells, folders, summaries)
     return summaries
 

@@ -44,12 +44,20 @@ def free_flow_time(config: SimulationConfig, folder: RunFolder) -> float | None:
     """Seconds to the goal in the same scenario with the same method and no traffic (``free_flow.json`` of the run
     folder; measured once, with the run's seed). None when even that episode fails."""
     path = folder.path / FREE_FLOW_FILE
-    if path.is_file():
-        return json.loads(path.read_text())["time_s"]
+    if not path.is_file():
+        write_free_flow(folder, measure_free_flow(config))
+    return json.loads(path.read_text())["time_s"]
+
+
+def measure_free_flow(config: SimulationConfig) -> dict:
+    """``free_flow.json``'s content for ``config`` (a campaign runs it as a job beside the episodes)."""
     record = free_flow_episode(config)
     time_s = record.t_end if record.outcome == "success" else None
-    path.write_text(json.dumps({"time_s": time_s, "outcome": record.outcome, "seed": config.seed}) + "\n")
-    return time_s
+    return {"time_s": time_s, "outcome": record.outcome, "seed": config.seed}
+
+
+def write_free_flow(folder: RunFolder, result: dict) -> None:
+    (folder.path / FREE_FLOW_FILE).write_text(json.dumps(result) + "\n")
 
 
 def free_flow_episode(config: SimulationConfig) -> EpisodeRecord:

@@ -144,19 +144,35 @@ def _box_plots(out: Path, scenario: str, labels: list[str], episodes) -> Path:
     return path
 
 
-def _key_frames(out: Path, scenario: str, labels: list[str], cells, campaign) -> list[Path]:
-    """One key-frame strip per method of the same seed (re-simulated with details kept)."""
+def key_frame_path(out: Path, scenario: str, label: str, seed: int) -> Path:
+    return out / f"{scenario}_{slug(label)}_seed{seed}.png"
+
+
+def key_frame_png(config, seed: int, label: str) -> bytes:
+    """The key-frame strip of episode ``seed`` of ``config`` (re-simulated with details kept) as PNG bytes, so that
+    a Ray worker on another machine can send it back."""
+    import tempfile
+
     from riskplan.experiments.experiment import closed_loop_for
     from riskplan.viz.frames import key_frame_strip
 
-    seed = campaign.key_frame_seed if campaign.key_frame_seed is not None else campaign.seed
+    record = closed_loop_for(config).run(seed, keep_details=True)
+    with tempfile.TemporaryDirectory() as tmp:
+        return key_frame_strip(record, Path(tmp) / "strip.png", config.render, label).read_bytes()
+
+
+def key_frame_seed(campaign) -> int:
+    return campaign.key_frame_seed if campaign.key_frame_seed is not None else campaign.seed
+
+
+def _key_frames(out: Path, scenario: str, labels: list[str], cells, campaign) -> list[Path]:
+    """One key-frame strip per method of the same seed (drawn here unless the campaign's jobs already did)."""
+    seed = key_frame_seed(campaign)
     paths = []
     for label in labels:
-        config = cells[(scenario, label)]
-        path = out / f"{scenario}_{slug(label)}_seed{seed}.png"
+        path = key_frame_path(out, scenario, label, seed)
         if not path.is_file():
-            record = closed_loop_for(config).run(seed, keep_details=True)
-            key_frame_strip(record, path, config.render, label)
+            path.write_bytes(key_frame_png(cells[(scenario, label)], seed, label))
         paths.append(path)
     return paths
 

@@ -56,6 +56,30 @@ def test_campaign_resumes_after_a_crash_with_identical_tables(tmp_path):
     assert (out / "report" / "left_turn_sumo_driver_seed7.png").is_file()
 
 
+@pytest.mark.slow
+def test_a_campaign_on_ray_gives_the_serial_tables_free_flow_and_key_frames(tmp_path):
+    """Episodes, free-flow runs and key-frame episodes are all jobs: on 2 Ray workers they come back as the serial
+    run writes them."""
+    pytest.importorskip("ray")
+    import imageio.v3 as iio
+
+    from riskplan.parallel import ParallelConfig
+
+    path = tmp_path / "campaign.yaml"
+    path.write_text(CAMPAIGN.replace("episodes: 3", "episodes: 2").split("  - label: CSP + PDM-Closed")[0])
+    runs = {}
+    for workers in (1, 2):
+        out = tmp_path / f"workers{workers}"
+        run_campaign(path, out, ParallelConfig(workers=workers), show_progress=False)
+        cell = out / "runs" / "left_turn" / "sumo_driver"
+        runs[workers] = (outcome_columns(out / "report" / "left_turn.csv"), (cell / "free_flow.json").read_text(),
+                         iio.imread(out / "report" / "left_turn_sumo_driver_seed7.png"))
+    (table1, free1, frames1), (table2, free2, frames2) = runs[1], runs[2]
+    assert table1 == table2 and free1 == free2
+    assert json.loads(free1)["outcome"] == "success"
+    assert frames1.shape == frames2.shape and (frames1 == frames2).all()
+
+
 def test_comparisons_match_scipy_on_hand_counts():
     crash = CollisionSummary(other_id="x", t=1.0, x=0, y=0, ego_speed=1, other_speed=1, who_moved="both",
                              at_fault=True)
