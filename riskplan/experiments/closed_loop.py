@@ -12,7 +12,6 @@ import time
 from collections.abc import Callable
 
 import numpy as np
-import shapely
 
 from riskplan.experiments.config import SimulationConfig
 from riskplan.experiments.predictors import make_predictor
@@ -21,7 +20,7 @@ from riskplan.planning.base import AgentState, Planner, PlanningContext
 from riskplan.planning.registry import make_planner
 from riskplan.planning.safety import BoxSet, SafetyFilter, boxes_overlap
 from riskplan.prediction.base import AgentPrediction, Predictor
-from riskplan.sim.collision import VehicleBox
+from riskplan.sim.collision import VehicleBox, box_gap
 from riskplan.sim.scenario import ScenarioSpec, load_scenario
 
 
@@ -38,7 +37,10 @@ def aged(prediction: AgentPrediction, age: float) -> AgentPrediction:
 def time_to_collision(ego: VehicleBox, others: list[VehicleBox], horizon_s: float = 3.0, step_s: float = 0.1) -> float:
     """nuPlan's TTC: the ego and every vehicle projected at constant velocity along their headings, every ``step_s``
     up to ``horizon_s``; the first time their boxes overlap (inf when none does, or the ego stands)."""
-    if not others or ego.v < 0.05:
+    if ego.v < 0.05:
+        return math.inf
+    others = [b for b in others if _centre_distance(ego, b) <= (ego.v + abs(b.v)) * horizon_s + _reach(ego) + _reach(b)]
+    if not others:  # none can reach the ego's box within the horizon (centres move at most v * horizon_s)
         return math.inf
     taus = step_s * np.arange(1, int(round(horizon_s / step_s)) + 1)
 
@@ -77,13 +79,23 @@ class PredictionSchedule:
         return {aid: aged(p, age) for aid, p in self._last.items()}, None
 
 
+def _centre_distance(a: VehicleBox, b: VehicleBox) -> float:
+    return math.hypot(a.x - b.x, a.y - b.y)
+
+
+def _reach(box: VehicleBox) -> float:
+    """Half the box's diagonal (m): no point of the box is farther from its centre."""
+    return 0.5 * math.hypot(box.length, box.width)
+
+
 def nearest_gap(ego: VehicleBox, others: list[VehicleBox]) -> float:
     """Smallest box-to-box distance from the ego to any other vehicle (0 when overlapping, inf when alone)."""
     if not others:
         return math.inf
-    ego_poly = shapely.Polygon(ego.corners())
-    polys = shapely.polygons([b.corners() for b in others])
-    return float(np.min(shapely.distance(ego_poly, polys)))
+    centre = np.array([_centre_distance(ego, b) for b in others])
+    lower = centre - _reach(ego) - np.array([_reach(b) for b in others])  # no box gap is smaller
+    corners = ego.corners()
+    return float(min(box_gap(corners, b.corners()) for b, low in zip(others, lower) if low <= centre.min()))
 
 
 def scenario_spec(config: SimulationConfig) -> ScenarioSpec:

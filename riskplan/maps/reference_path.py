@@ -104,3 +104,37 @@ def _nearest_point(theta: np.ndarray, xs: np.ndarray, ys: np.ndarray, x: float, 
         if searched[i] and (nearest < 0 or dx * dx + dy * dy < best):
             best, nearest = dx * dx + dy * dy, i
     return nearest
+
+
+@njit(cache=True, error_model="numpy")
+def project_on_polyline(xs: np.ndarray, ys: np.ndarray, x: float, y: float) -> float:
+    """Arc length (m) along the polyline ``(xs, ys) [P]`` of its point nearest ``(x, y)``: shapely's
+    ``LineString.project`` in GEOS's arithmetic (``LengthIndexOfPoint``: the first segment of least distance, its
+    projection factor clamped to [0, 1]), bit for bit, without building geometries (the simulator asks every step)."""
+    best, measure, start = np.inf, 0.0, 0.0
+    for i in range(len(xs) - 1):
+        ax, ay, bx, by = xs[i], ys[i], xs[i + 1], ys[i + 1]
+        dx, dy = bx - ax, by - ay
+        len2 = dx * dx + dy * dy
+        length = np.sqrt((ax - bx) * (ax - bx) + (ay - by) * (ay - by))
+        if ax == bx and ay == by:  # Distance::pointToSegment of a degenerate segment
+            distance = np.sqrt((x - ax) * (x - ax) + (y - ay) * (y - ay))
+        else:
+            r = ((x - ax) * dx + (y - ay) * dy) / len2
+            if r <= 0.0:
+                distance = np.sqrt((x - ax) * (x - ax) + (y - ay) * (y - ay))
+            elif r >= 1.0:
+                distance = np.sqrt((x - bx) * (x - bx) + (y - by) * (y - by))
+            else:
+                distance = abs(((ay - y) * dx - (ax - x) * dy) / len2) * np.sqrt(len2)
+        if x == ax and y == ay:  # LineSegment::projectionFactor
+            factor = 0.0
+        elif x == bx and y == by:
+            factor = 1.0
+        else:
+            factor = ((x - ax) * dx + (y - ay) * dy) / len2
+        at = start if factor <= 0.0 else (start + factor * length if factor <= 1.0 else start + length)
+        if distance < best:
+            best, measure = distance, at
+        start += length
+    return measure

@@ -90,11 +90,12 @@ class AgentPrediction:
 
     def pruned(self, coverage: float = 0.95, max_modes: int | None = None) -> "AgentPrediction":
         """The likeliest modes covering ``coverage`` of the probability (at most ``max_modes``), renormalised."""
-        r = self.ranked()
-        k = int(np.searchsorted(np.cumsum(r.probabilities), coverage - 1e-12) + 1)
-        k = min(k, r.num_modes if max_modes is None else max_modes, r.num_modes)
-        p = r.probabilities[:k]
-        return AgentPrediction(self.agent_id, r.trajectories[:k], p / p.sum(), self.dt, self.meta)
+        order = np.argsort(-self.probabilities, kind="stable")  # ranked(), without building it
+        ranked = self.probabilities[order]
+        k = int(np.searchsorted(np.cumsum(ranked), coverage - 1e-12) + 1)
+        k = min(k, len(order) if max_modes is None else max_modes, len(order))
+        p = ranked[:k]
+        return AgentPrediction(self.agent_id, self.trajectories[order[:k]], p / p.sum(), self.dt, self.meta)
 
     def at_times(self, times: np.ndarray) -> np.ndarray:
         """Poses ``[K, len(times), 3]`` (m, m, rad) at future ``times [S]`` (seconds from now), linearly

@@ -9,9 +9,7 @@ conversions live in this module. libsumo is a process-wide singleton: one ``Sumo
 from __future__ import annotations
 
 import tempfile
-from collections import deque
 from dataclasses import dataclass, replace
-from itertools import takewhile
 from pathlib import Path
 
 import libsumo
@@ -20,7 +18,7 @@ from shapely.geometry import LineString, Point
 
 from riskplan.errors import UserError
 from riskplan.maps.lane_graph import arc_lengths, wrap_angle
-from riskplan.maps.reference_path import ReferencePath
+from riskplan.maps.reference_path import ReferencePath, project_on_polyline
 from riskplan.maps.sumo_adapter import load_sumo_net, route_edges
 from riskplan.planning.bicycle import rk4_step
 from riskplan.prediction.base import AgentTrack, Scene
@@ -35,6 +33,29 @@ RIGHT_OF_WAY_BIT = 8  # yield to foes approaching the junction (vehicles already
 REFERENCE_BACKOFF = 5.0  # the reference path starts this many metres behind the ego's rear axle
 MAX_HISTORY_S = 10.0
 LEADER_LOOKAHEAD = 100.0  # m: how far ahead a vehicle looks for the ego as its leader
+
+
+class TrackHistory:
+    """The last ``capacity`` rows ``[t, ...]`` of one vehicle, in time order, in one array (appended every step and
+    sliced by time for every prediction: no per-row Python)."""
+
+    def __init__(self, capacity: int, columns: int):
+        self.capacity, self._rows, self._n = capacity, np.empty((2 * capacity, columns)), 0
+
+    def append(self, row: list[float]) -> None:
+        if self._n == len(self._rows):  # full: keep the newest rows at the front
+            self._rows[: self.capacity - 1] = self._rows[self._n - self.capacity + 1 : self._n]
+            self._n = self.capacity - 1
+        self._rows[self._n] = row
+        self._n += 1
+
+    def last(self) -> np.ndarray:
+        return self._rows[self._n - 1]
+
+    def since(self, t0: float) -> np.ndarray:
+        """A copy of the kept rows with ``t >= t0``."""
+        kept = self._rows[max(0, self._n - self.capacity) : self._n]
+        return kept[np.searchsorted(kept[:, 0], t0, side="left") :].copy()
 
 
 def sumo_angle(yaw: float) -> float:
@@ -95,7 +116,7 @@ class SumoSimulation:
         self._inserted: dict[str, float] = {}  # vehicle id -> episode time SUMO inserted it
         self._overridden: set[str] = set()  # vehicles currently driven by a commanded speed
         self._configured: set[str] = set()  # vehicles whose base speed mode is set
-        self._history: dict[str, deque] = {}
+        self._history: dict[str, TrackHistory] = {}
         self._sizes: dict[str, tuple[float, float]] = {EGO_ID: (ego.length, ego.width)}
         self._boxes: list[VehicleBox] = []
         self._theta: float | None = None
@@ -129,7 +150,8 @@ class SumoSimulation:
         ref = self.reference
         i = int(np.searchsorted(ref.theta, ref.project(x, y, theta_guess=theta_guess)))
         lo, hi = max(i - 2, 0), min(i + 3, len(ref.theta))
-        return float(ref.theta[lo] + LineString(ref.xy[lo:hi]).project(Point(x, y)))
+        _, xs, ys, _ = ref.columns
+        return float(ref.theta[lo] + project_on_polyline(xs[lo:hi], ys[lo:hi], float(x), float(y)))
 
     def _start_sumo(self, ego_front_s: float) -> None:
         edges = self._ego_edges
@@ -220,7 +242,7 @@ class SumoSimulation:
         """Tracks (last ``history_s`` seconds, box centres) of the ego and every vehicle now in the network."""
         agents, since = {}, self.t - history_s - 1e-9
         for vid in [EGO_ID, *(b.id for b in self._boxes)]:
-            rows = np.array(list(takewhile(lambda r: r[0] >= since, reversed(self._history[vid])))[::-1])  # time order
+            rows = self._history[vid].since(since)
             length, width = self._sizes[vid]
             agents[vid] = AgentTrack(vid, rows[:, 0], rows[:, 1:], length=length, width=width)
         return Scene(t=self.t, agents=agents, lane_graph=self.lane_graph, ego_id=EGO_ID)
@@ -328,15 +350,15 @@ class SumoSimulation:
             speed = libsumo.vehicle.getSpeed(vid)
             cx, cy = fx - length / 2 * np.cos(yaw), fy - length / 2 * np.sin(yaw)
             history = self._history.get(vid)
-            yaw_rate = 0.0 if not history else float(wrap_angle(yaw - history[-1][3])) / self.dt
+            yaw_rate = 0.0 if history is None else float(wrap_angle(yaw - history.last()[3])) / self.dt
             self._push(vid, [self.t, cx, cy, yaw, speed, libsumo.vehicle.getAcceleration(vid), yaw_rate])
             boxes.append(VehicleBox(vid, cx, cy, yaw, speed, length, width))
         self._boxes = boxes
 
     def _push(self, vid: str, row: list[float]) -> None:
         if vid not in self._history:
-            self._history[vid] = deque(maxlen=int(round(MAX_HISTORY_S / self.dt)) + 1)
-        self._history[vid].append(np.array(row, dtype=float))
+            self._history[vid] = TrackHistory(int(round(MAX_HISTORY_S / self.dt)) + 1, len(row))
+        self._history[vid].append(row)
 
     def _speed_mode(self, plan: TrafficVehicle, ignoring_others: bool) -> int:
         mode = SPEED_MODE_DEFAULT & ~RIGHT_OF_WAY_BIT if plan.ignores_right_of_way else SPEED_MODE_DEFAULT

@@ -49,3 +49,38 @@ def test_comfort_bounds_hand_cases():
     turning = straight(np.full(60, 3.0))
     turning[:, 2] = 1.2 * t
     assert comfort_violations(turning, dt) == ["yaw_rate"]
+
+
+def projected_ttc(ego: VehicleBox, others: list[VehicleBox]) -> float:
+    """nuPlan's TTC by hand: every box moved along its heading at 0.1 s steps, shapely's overlap test."""
+    import shapely
+
+    def moved(b: VehicleBox, tau: float) -> shapely.Polygon:
+        return shapely.Polygon(VehicleBox(b.id, b.x + b.v * tau * math.cos(b.yaw), b.y + b.v * tau * math.sin(b.yaw),
+                                          b.yaw, b.v, b.length, b.width).corners())
+
+    for tau in 0.1 * np.arange(1, 31):
+        if any(moved(ego, tau).intersects(moved(o, tau)) for o in others):
+            return float(tau)
+    return math.inf
+
+
+def test_ttc_and_gap_skip_only_vehicles_that_cannot_matter():
+    """The distance pre-filters of ``time_to_collision`` and ``nearest_gap`` change no answer: each against the
+    unfiltered computation (every vehicle swept; shapely's distance to every box) on random traffic."""
+    import shapely
+
+    from riskplan.experiments.closed_loop import nearest_gap
+
+    rng = np.random.default_rng(11)
+    hits = 0
+    for _ in range(300):
+        ego = VehicleBox("ego", 0.0, 0.0, rng.uniform(-3, 3), rng.uniform(0.1, 12), 4.5, 1.8)
+        others = [VehicleBox(f"o{i}", *rng.uniform(-40, 40, size=2), rng.uniform(-3, 3), rng.uniform(0, 14), 4.5, 1.8)
+                  for i in range(int(rng.integers(1, 8)))]
+        unfiltered = projected_ttc(ego, others)
+        assert time_to_collision(ego, others) == unfiltered
+        hits += unfiltered < math.inf
+        distances = shapely.distance(shapely.Polygon(ego.corners()), shapely.polygons([o.corners() for o in others]))
+        assert nearest_gap(ego, others) == pytest.approx(float(np.min(distances)), abs=1e-9)
+    assert hits > 20

@@ -50,3 +50,18 @@ def test_project_is_the_nearest_table_point_within_the_window():
         near = np.abs(ref.theta - guess) <= 20.0
         expected = ref.theta[np.flatnonzero(near)[np.argmin(d2[near])]] if near.any() else ref.theta[np.argmin(d2)]
         assert ref.project(x, y, theta_guess=guess) == expected
+
+
+def test_polyline_projection_is_shapely_s_bit_for_bit():
+    from shapely.geometry import LineString, Point
+
+    from riskplan.maps.reference_path import project_on_polyline
+
+    rng = np.random.default_rng(5)
+    for trial in range(3000):
+        xy = np.cumsum(rng.normal(size=(int(rng.integers(2, 7)), 2)) * rng.choice([0.01, 0.5, 3.0]), axis=0)
+        if trial % 50 == 0:
+            xy[1] = xy[0]  # a degenerate segment
+        x, y = xy[rng.integers(len(xy))] + rng.normal(size=2) * rng.choice([0.0, 0.1, 2.0])
+        expected = LineString(xy).project(Point(x, y))
+        assert project_on_polyline(xy[:, 0].copy(), xy[:, 1].copy(), float(x), float(y)) == expected

@@ -56,3 +56,23 @@ def test_find_collision_picks_the_largest_overlap_and_reports_who_moved():
     assert hit.other_id == "grazing" and hit.other_moving and hit.other_speed == 5.0
     assert find_collision(ego, [far]) is None
     assert find_collision(ego, []) is None
+
+
+def test_box_gap_is_shapely_distance_on_random_boxes_and_a_hand_case():
+    import shapely
+
+    from riskplan.sim.collision import box_gap
+
+    # Hand case: two 4 x 2 boxes side by side along x, centres 7 m apart -> 3 m between the facing edges.
+    assert box_gap(box(0.0, 0.0).corners(), box(7.0, 0.0).corners()) == pytest.approx(3.0, abs=1e-12)
+    # Corner to corner: the second box shifted 3 m up as well -> the gap is the (3, 1) diagonal.
+    assert box_gap(box(0.0, 0.0).corners(), box(7.0, 3.0).corners()) == pytest.approx(np.hypot(3.0, 1.0), abs=1e-12)
+    rng = np.random.default_rng(3)
+    overlapping = 0
+    for _ in range(2000):
+        a, b = (box(*rng.normal(size=2) * 5, rng.uniform(-4, 4), rng.uniform(3, 6), rng.uniform(1.5, 2.2))
+                for _ in range(2))
+        expected = shapely.Polygon(a.corners()).distance(shapely.Polygon(b.corners()))
+        overlapping += expected == 0.0
+        assert box_gap(a.corners(), b.corners()) == pytest.approx(expected, abs=1e-9)
+    assert overlapping > 100  # the overlap branch was exercised
