@@ -144,7 +144,7 @@ class ClosedLoop:
                 ego_box, boxes = sim.ego_box(), list(sim.vehicles())
                 predictions, predict_time = schedule.predictions(t, lambda: sim.scene(config.history_s))
                 start = time.perf_counter()
-                observed = {b.id: AgentState(b.length, b.width, b.v) for b in boxes}
+                observed = {b.id: AgentState(b.length, b.width, b.v, b.x, b.y, b.yaw) for b in boxes}
                 plan = planner.plan(ego, predictions, sim.speed_limit(progress), observed)
                 planner_time = time.perf_counter() - start
                 control = np.array(plan.controls[0, :2], dtype=float)

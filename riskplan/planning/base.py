@@ -49,11 +49,15 @@ class Plan:
 
 @dataclass(frozen=True)
 class AgentState:
-    """Another vehicle as observed now: its box size [m] and speed [m/s] (what predictions do not carry)."""
+    """Another vehicle as observed now: its box size [m], speed [m/s] and box centre / heading (world m, rad; nan when
+    unknown): what predictions do not carry."""
 
     length: float = 4.5
     width: float = 1.8
     speed: float = 0.0
+    x: float = float("nan")
+    y: float = float("nan")
+    yaw: float = float("nan")
 
 
 @dataclass(frozen=True)

@@ -23,6 +23,10 @@ Plans that enter a junction and would stand in it are replaced like conflicting 
 crossing traffic wait for the ego and the ego for it), and an ego and a vehicle that have both stood for
 ``standing_after_s`` check that vehicle as standing until it moves (mutual waiting).
 
+With ``constant_velocity_mode`` each observed vehicle gets one more checked mode, straight on at its speed: a learned
+predictor that forecasts a rule-breaker to yield no longer clears a plan across its path (off by default; tuning-seed
+ablation in the README).
+
 Frames: world metres, yaw rad CCW from +x; ego states ``[x, y, yaw, delta, v, theta]`` of the rear axle.
 """
 
@@ -39,6 +43,7 @@ from riskplan.maps.reference_path import ReferencePath
 from riskplan.planning.base import AgentState, EgoGeometry, Plan, PlanningContext
 from riskplan.planning.tracking import constant_accelerations, follow_reference, refine_theta, stopping_accelerations
 from riskplan.prediction.base import AgentPrediction, path_speeds
+from riskplan.prediction.csp import constant_speed_poses
 
 ALIGNED_YAW = np.pi / 4  # a vehicle behind the ego heading within this of the ego's heading is a follower
 
@@ -67,6 +72,8 @@ class SafetyConfig(StrictModel):
                                              "this many steps (the fallback is rebuilt every step) [steps]")
     junction_speed: float = Field(2.0, ge=0.0, description="a plan entering a junction and slower than this at the "
                                   "horizon's end would stand in it: replaced by one that waits before it [m/s]")
+    constant_velocity_mode: bool = Field(False, description="check plans against one more mode per vehicle: "
+                                         "straight on at its observed speed (the forecast that it does not yield)")
     crawl_speed: float = Field(4.0, ge=0.0, description="a yielding ego slower than this does not commit: where the "
                                "fallback would commit or finds nothing clear and standing touches no bare predicted "
                                "box, it stops (0: off) [m/s]")
@@ -267,6 +274,24 @@ class SafetyFilter:
                                                 np.ones(1), pred.dt, pred.meta)
         return out
 
+    def _checked(self, predictions: dict[str, AgentPrediction], agents: dict[str, AgentState]
+                 ) -> dict[str, AgentPrediction]:
+        """The modes plans are checked against: the predictions, with ``constant_velocity_mode`` one more per observed
+        vehicle (straight on at its observed speed and heading, kept at the probability floor)."""
+        if not self.config.constant_velocity_mode:
+            return predictions
+        out = dict(predictions)
+        for agent_id, pred in predictions.items():
+            seen = agents.get(agent_id)
+            if seen is None or not np.isfinite(seen.x):
+                continue
+            straight = constant_speed_poses(np.array([seen.x, seen.y, seen.yaw, seen.speed]), pred.dt,
+                                            pred.trajectories.shape[1])
+            out[agent_id] = AgentPrediction(agent_id, np.concatenate([pred.trajectories, straight[None]]),
+                                            np.append(pred.probabilities, self.config.probability_floor), pred.dt,
+                                            pred.meta)
+        return out
+
     def adopt(self, plan: Plan) -> None:
         """Passed on to the wrapped planner."""
         self.planner.adopt(plan)
@@ -286,7 +311,7 @@ class SafetyFilter:
         self._held = 0
         plan = self.planner.plan(ego_state, predictions, speed_limit, agents)
         gap = cfg.entry_time_gap_s if self._yielding else cfg.time_gap_s
-        predicted = PredictedPoses.of(predictions, agents, self.times, cfg.probability_floor)
+        predicted = PredictedPoses.of(self._checked(predictions, agents), agents, self.times, cfg.probability_floor)
         soft = predicted.boxes(gap)
         states = plan.states_at(self.times, self.context.Ts)
         first = self._first_conflicts(states[None], soft)[0]
@@ -316,7 +341,7 @@ class SafetyFilter:
         x0 = np.concatenate([ego_state[:5], theta])
         plan = Plan(x0[None], np.zeros((0, 3)), last.meta.get("planner_status", "solved"), float("nan"), 0,
                     float("nan"), last.risk_params, meta={"held": True})
-        predicted = PredictedPoses.of(predictions, agents, self.times, cfg.probability_floor)
+        predicted = PredictedPoses.of(self._checked(predictions, agents), agents, self.times, cfg.probability_floor)
         return self._replace(plan, predicted.boxes(cfg.entry_time_gap_s), predicted.boxes(0.0), speed_limit)
 
     def _stands_in_junction(self, states: np.ndarray) -> float | None:

@@ -211,3 +211,28 @@ def test_a_crawling_yielding_ego_stops_instead_of_committing(crawl_speed, expect
         # from 1.5 m/s takes 1.5^2 / 12 = 0.19 m.
         assert (plan.states[:, 0] + EGO.front_offset).max() == pytest.approx(EGO.front_offset + 1.5**2 / 12, abs=0.02)
         assert (plan.states[:, 0] + EGO.front_offset).max() < 5.2 - 0.9
+
+
+@pytest.mark.parametrize("constant_velocity_mode", [False, True])
+def test_the_constant_velocity_mode_catches_a_car_forecast_to_yield_that_does_not(constant_velocity_mode):
+    """The rule-breaker: a car 22 m south of the ego's road, driving north at 10 m/s, forecast to brake to a stop
+    8 m short of it (the one mode a learned predictor may give it). Against the forecast alone the ego's plan (8 m/s
+    straight on) passes; with the constant-velocity mode the car is also checked driving on, crossing x = 20 m at
+    y = 0 at t = 2.2 s where the plan's ego is (front at 3.6 + 8 t = 21.2 m), so the plan is replaced by one whose
+    boxes stay clear of the car driving on (checked with shapely at every step)."""
+    t = 0.1 * np.arange(1, 61)
+    y = np.minimum(-22.0 + 10.0 * t - 0.5 * (100 / 28) * t**2, -8.0)  # 10 m/s to 0 over 14 m
+    y[t > 2.8] = -8.0
+    yields = AgentPrediction("car", np.stack([np.full_like(t, 20.0), y, np.full_like(t, np.pi / 2)], axis=1)[None],
+                             np.ones(1), 0.1)
+    observed = {"car": AgentState(4.5, 1.8, 10.0, 20.0, -22.0, np.pi / 2)}
+    layer = SafetyFilter(Straight(), SafetyConfig(constant_velocity_mode=constant_velocity_mode), context())
+    plan = layer.plan(np.array([0.0, 0.0, 0.0, 0.0, 8.0]), {"car": yields}, 10.0, observed)
+    assert (plan.meta["safety"] == "pass") == (not constant_velocity_mode)
+    if constant_velocity_mode:
+        times = TS * np.arange(61)  # the checked horizon's first 3 s
+        states = plan.states_at(times, TS)
+        for k, tk in enumerate(times):
+            ego = VehicleBox("e", states[k, 0] + 1.35, states[k, 1], states[k, 2], 0.0, 4.5, 1.8).polygon()
+            car = VehicleBox("c", 20.0, -22.0 + 10.0 * tk, np.pi / 2, 0.0, 4.5, 1.8).polygon()
+            assert not ego.intersects(car), tk
