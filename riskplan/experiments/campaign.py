@@ -70,10 +70,22 @@ class CampaignConfig(StrictModel):
         return [self.seed + i for i in range(self.episodes)]
 
 
+def split_labels(text: str, known: list[str]) -> list[str]:
+    """Comma-separated method labels, where a label may itself hold commas ("TRTP + MPCC, no crawl rule"): at each
+    part the longest run of parts that forms a known label is taken, else the part alone."""
+    parts, labels, i = text.split(","), [], 0
+    while i < len(parts):
+        j = next((j for j in range(len(parts), i, -1) if ",".join(parts[i:j]).strip() in known), i + 1)
+        labels.append(",".join(parts[i:j]).strip())
+        i = j
+    return [label for label in labels if label]
+
+
 def only_methods(campaign: CampaignConfig, labels: list[str]) -> CampaignConfig:
-    """The campaign restricted to the methods ``labels`` (the reference stays when kept, else the first kept one
-    is the reference); an unknown label is a UserError."""
+    """The campaign restricted to the methods ``labels`` (each item comma-separated labels, see ``split_labels``;
+    the reference stays when kept, else the first kept one is the reference); an unknown label is a UserError."""
     known = [m.label for m in campaign.methods]
+    labels = [label for item in labels for label in split_labels(item, known)]
     unknown = [label for label in labels if label not in known]
     if unknown:
         raise UserError(f"--methods: {', '.join(map(repr, unknown))} not in the campaign ({', '.join(known)})")

@@ -187,7 +187,7 @@ def campaign(
     from riskplan.experiments.campaign import load_campaign, run_campaign
     from riskplan.parallel import ParallelConfig
 
-    labels = [label.strip() for label in methods.split(",") if label.strip()] if methods else None
+    labels = [methods] if methods else None  # split against the campaign's own labels (they may hold commas)
     name = load_campaign(config, episodes, labels)[0].name  # every cell validated: bad input fails before anything runs
     out = out or Path("runs") / f"campaign_{name}"
     run_campaign(config, out, ParallelConfig(workers=workers, ray_address=ray_address), show_progress=not quiet,

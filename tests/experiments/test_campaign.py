@@ -106,3 +106,13 @@ def test_methods_subset_keeps_only_those_cells_and_a_kept_reference():
     assert sorted(cells) == sorted((s, m) for s in ("left_turn", "merge") for m in ("CSP + MPCC", "CSP + MPCC (IPOPT)"))
     assert cells[("merge", "CSP + MPCC (IPOPT)")].planner.solver.backend == "ipopt"
     assert cells[("merge", "CSP + MPCC")].planner.solver.backend == "acados"
+
+
+def test_method_labels_with_commas_are_split_against_the_campaign_s_labels():
+    from riskplan.experiments.campaign import split_labels
+
+    known = ["TRTP + MPCC", "TRTP + MPCC, no crawl rule", "CSP + MPCC"]
+    assert split_labels("TRTP + MPCC, no crawl rule", known) == ["TRTP + MPCC, no crawl rule"]
+    assert split_labels("CSP + MPCC,TRTP + MPCC, no crawl rule", known) == ["CSP + MPCC", "TRTP + MPCC, no crawl rule"]
+    assert split_labels("TRTP + MPCC,CSP + MPCC", known) == ["TRTP + MPCC", "CSP + MPCC"]
+    assert split_labels("TRTP + MPCC, nope", known) == ["TRTP + MPCC", "nope"]  # the unknown one is left to report
