@@ -43,7 +43,7 @@ from riskplan.maps.reference_path import ReferencePath
 from riskplan.planning.base import AgentState, EgoGeometry, Plan, PlanningContext
 from riskplan.planning.tracking import constant_accelerations, follow_reference, refine_theta, stopping_accelerations
 from riskplan.prediction.base import AgentPrediction, path_speeds
-from riskplan.prediction.csp import constant_speed_poses
+from riskplan.prediction.csp import constant_speed_poses_at
 
 ALIGNED_YAW = np.pi / 4  # a vehicle behind the ego heading within this of the ego's heading is a follower
 
@@ -72,8 +72,9 @@ class SafetyConfig(StrictModel):
                                              "this many steps (the fallback is rebuilt every step) [steps]")
     junction_speed: float = Field(2.0, ge=0.0, description="a plan entering a junction and slower than this at the "
                                   "horizon's end would stand in it: replaced by one that waits before it [m/s]")
-    constant_velocity_mode: bool = Field(False, description="check plans against one more mode per vehicle: "
-                                         "straight on at its observed speed (the forecast that it does not yield)")
+    constant_velocity_mode: bool = Field(False, description="check plans against one more mode per vehicle, "
+                                         "straight on at its observed speed, beside its kept modes (the forecast "
+                                         "that it does not yield)")
     crawl_speed: float = Field(4.0, ge=0.0, description="a yielding ego slower than this does not commit: where the "
                                "fallback would commit or finds nothing clear and standing touches no bare predicted "
                                "box, it stops (0: off) [m/s]")
@@ -107,14 +108,20 @@ class PredictedPoses:
 
     @classmethod
     def of(cls, predictions: dict[str, AgentPrediction], agents: dict[str, AgentState], times: np.ndarray,
-           probability_floor: float) -> "PredictedPoses":
+           probability_floor: float, straight_on: bool = False) -> "PredictedPoses":
         """Each agent's modes with probability >= ``probability_floor`` (and its likeliest) at ``times [S]``
-        (seconds from now); sizes from ``agents`` (4.5 x 1.8 m when unknown)."""
+        (seconds from now), with ``straight_on`` one more for each agent whose pose ``agents`` holds (straight on at
+        its observed speed); sizes from ``agents`` (4.5 x 1.8 m when unknown)."""
         poses, lengths, widths, ids = [], [], [], []
         for agent_id, pred in predictions.items():
             keep = (pred.probabilities >= probability_floor) | (np.arange(pred.num_modes) == np.argmax(pred.probabilities))
-            poses.append(pred.at_times(times)[keep])  # [K, S, 3]
-            observed, kept = agents.get(agent_id, AgentState()), int(keep.sum())
+            modes = pred.at_times(times)[keep]  # [K, S, 3]
+            observed = agents.get(agent_id, AgentState())
+            if straight_on and np.isfinite(observed.x):
+                state = np.array([observed.x, observed.y, observed.yaw, observed.speed])
+                modes = np.concatenate([modes, constant_speed_poses_at(state, times)[None]])
+            poses.append(modes)
+            kept = len(modes)
             lengths += [observed.length] * kept
             widths += [observed.width] * kept
             ids += [agent_id] * kept
@@ -274,24 +281,6 @@ class SafetyFilter:
                                                 np.ones(1), pred.dt, pred.meta)
         return out
 
-    def _checked(self, predictions: dict[str, AgentPrediction], agents: dict[str, AgentState]
-                 ) -> dict[str, AgentPrediction]:
-        """The modes plans are checked against: the predictions, with ``constant_velocity_mode`` one more per observed
-        vehicle (straight on at its observed speed and heading, kept at the probability floor)."""
-        if not self.config.constant_velocity_mode:
-            return predictions
-        out = dict(predictions)
-        for agent_id, pred in predictions.items():
-            seen = agents.get(agent_id)
-            if seen is None or not np.isfinite(seen.x):
-                continue
-            straight = constant_speed_poses(np.array([seen.x, seen.y, seen.yaw, seen.speed]), pred.dt,
-                                            pred.trajectories.shape[1])
-            out[agent_id] = AgentPrediction(agent_id, np.concatenate([pred.trajectories, straight[None]]),
-                                            np.append(pred.probabilities, self.config.probability_floor), pred.dt,
-                                            pred.meta)
-        return out
-
     def adopt(self, plan: Plan) -> None:
         """Passed on to the wrapped planner."""
         self.planner.adopt(plan)
@@ -311,7 +300,7 @@ class SafetyFilter:
         self._held = 0
         plan = self.planner.plan(ego_state, predictions, speed_limit, agents)
         gap = cfg.entry_time_gap_s if self._yielding else cfg.time_gap_s
-        predicted = PredictedPoses.of(self._checked(predictions, agents), agents, self.times, cfg.probability_floor)
+        predicted = PredictedPoses.of(predictions, agents, self.times, cfg.probability_floor, cfg.constant_velocity_mode)
         soft = predicted.boxes(gap)
         states = plan.states_at(self.times, self.context.Ts)
         first = self._first_conflicts(states[None], soft)[0]
@@ -341,7 +330,7 @@ class SafetyFilter:
         x0 = np.concatenate([ego_state[:5], theta])
         plan = Plan(x0[None], np.zeros((0, 3)), last.meta.get("planner_status", "solved"), float("nan"), 0,
                     float("nan"), last.risk_params, meta={"held": True})
-        predicted = PredictedPoses.of(self._checked(predictions, agents), agents, self.times, cfg.probability_floor)
+        predicted = PredictedPoses.of(predictions, agents, self.times, cfg.probability_floor, cfg.constant_velocity_mode)
         return self._replace(plan, predicted.boxes(cfg.entry_time_gap_s), predicted.boxes(0.0), speed_limit)
 
     def _stands_in_junction(self, states: np.ndarray) -> float | None:

@@ -10,8 +10,12 @@ from riskplan.prediction.base import AgentPrediction, Scene
 def constant_speed_poses(state: np.ndarray, dt: float, steps: int) -> np.ndarray:
     """World poses ``[..., steps, 3]`` (m, m, rad) at ``dt, 2 dt, ...`` (s) driving straight on from ``state [..., >=4]``
     (x, y, yaw, v, ...; one state or a stack of them)."""
+    return constant_speed_poses_at(state, dt * np.arange(1, steps + 1))
+
+
+def constant_speed_poses_at(state: np.ndarray, t: np.ndarray) -> np.ndarray:
+    """``constant_speed_poses`` at times ``t [S]`` (s from now): ``[..., S, 3]``."""
     x, y, yaw, v = (np.asarray(state, dtype=float)[..., i, None] for i in range(4))
-    t = dt * np.arange(1, steps + 1)
     along_x, along_y = x + v * np.cos(yaw) * t, y + v * np.sin(yaw) * t
     return np.stack([along_x, along_y, np.broadcast_to(yaw, along_x.shape)], axis=-1)
 
