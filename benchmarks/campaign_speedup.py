@@ -3,7 +3,8 @@ methods, scenarios and tuning seeds, each into a fresh folder, back to back in o
 that compiles the solvers and numba kernels. Run it on an otherwise idle machine: the ratio is only meaningful
 when both runs have the cores to themselves (the load average is printed before and after). Each wall time is split
 into the episodes (Ray's start and the workers' set-up included) and the serial tail in this process (free-flow runs
-and the report), so the speed-up of the parallel part is printed beside the whole's.
+and the report), so the speed-up of the parallel part is printed beside the whole's. First it prints the machine's own
+ceiling: the speed-up of the same numbers of processes running a fixed pure-Python loop (no I/O, no shared state).
 
     OMP_NUM_THREADS=1 .venv/bin/python benchmarks/campaign_speedup.py [--episodes 20] [--workers 1 2]
 """
@@ -11,6 +12,7 @@ and the report), so the speed-up of the parallel part is printed beside the whol
 from __future__ import annotations
 
 import argparse
+import multiprocessing
 import tempfile
 import time
 from pathlib import Path
@@ -37,6 +39,25 @@ def campaign_file(folder: Path, episodes: int, methods: list[str], scenarios: li
     return path
 
 
+def _spin(_: int) -> float:
+    """A fixed CPU-bound loop; returns its own wall time (s)."""
+    start, total = time.perf_counter(), 0
+    for i in range(30_000_000):
+        total += i & 7
+    return time.perf_counter() - start
+
+
+def machine_ceiling(workers: list[int]) -> dict[int, float]:
+    """Speed-up of ``n`` processes each running ``_spin`` over one, per ``n`` in ``workers`` (throughput ratio)."""
+    walls = {}
+    for n in workers:
+        start = time.perf_counter()
+        with multiprocessing.Pool(n) as pool:
+            pool.map(_spin, range(2 * n))
+        walls[n] = (time.perf_counter() - start) / (2 * n)  # seconds per loop
+    return {n: walls[workers[0]] / wall for n, wall in walls.items()}
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--episodes", type=int, default=20, help="episodes per scenario and method")
@@ -45,6 +66,9 @@ def main() -> None:
     parser.add_argument("--scenario", nargs="+", default=["left_turn", "merge"])
     args = parser.parse_args()
     print(machine())
+    for n, ratio in machine_ceiling(args.workers).items():
+        print(f"machine ceiling: {n} processes of a pure-Python loop: {ratio:.2f}x the loops per second of "
+              f"{args.workers[0]}")
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(tmp)
         path = campaign_file(folder, args.episodes, args.methods, args.scenario)
