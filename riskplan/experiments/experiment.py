@@ -57,6 +57,7 @@ def measure_free_flow(config: SimulationConfig) -> dict:
 
 
 def write_free_flow(folder: RunFolder, result: dict) -> None:
+    """Store ``measure_free_flow``'s result as the run folder's ``free_flow.json``."""
     (folder.path / FREE_FLOW_FILE).write_text(json.dumps(result) + "\n")
 
 

@@ -14,6 +14,7 @@ from pathlib import Path
 import numpy as np
 from scipy import stats
 
+from riskplan.experiments.config import SimulationConfig
 from riskplan.experiments.metrics import EpisodeMetrics, RunSummary, valid_episodes
 from riskplan.experiments.results import TABLE_HEADER, RunFolder, markdown_table, slug, table_cells
 
@@ -145,10 +146,11 @@ def _box_plots(out: Path, scenario: str, labels: list[str], episodes) -> Path:
 
 
 def key_frame_path(out: Path, scenario: str, label: str, seed: int) -> Path:
+    """Where the report keeps the key-frame strip of ``label`` on ``scenario``, episode ``seed``."""
     return out / f"{scenario}_{slug(label)}_seed{seed}.png"
 
 
-def key_frame_png(config, seed: int, label: str) -> bytes:
+def key_frame_png(config: SimulationConfig, seed: int, label: str) -> bytes:
     """The key-frame strip of episode ``seed`` of ``config`` (re-simulated with details kept) as PNG bytes, so that
     a Ray worker on another machine can send it back."""
     import tempfile
@@ -162,6 +164,7 @@ def key_frame_png(config, seed: int, label: str) -> bytes:
 
 
 def key_frame_seed(campaign) -> int:
+    """The seed whose key frames the report draws (the campaign's ``key_frame_seed``, else its first seed)."""
     return campaign.key_frame_seed if campaign.key_frame_seed is not None else campaign.seed
 
 
