@@ -1,6 +1,7 @@
 """Run independent jobs in this process or on a Ray cluster, yielding each result as soon as it is done.
 
-Callers write every result as it arrives, so a crashed run keeps what finished and a rerun skips it. One job per
+Callers write every result as it arrives, so a crashed run keeps what finished and a rerun skips it; on Ray a job
+whose worker dies is run again on another (up to ``WORKER_DEATH_RETRIES`` times). One job per
 Ray task: jobs here are coarse (a SUMO run, a scene file, an episode), so task overhead does not matter.
 """
 
@@ -16,6 +17,7 @@ from pydantic import Field
 from riskplan.config import StrictModel
 from riskplan.errors import UserError
 
+WORKER_DEATH_RETRIES = 2
 Item = TypeVar("Item")
 Result = TypeVar("Result")
 
@@ -82,7 +84,9 @@ def run_jobs(
         return
     with ray_session(config):
         ray = _ray()
-        remote = ray.remote(num_cpus=1, max_retries=0)(fn)
+        # A worker that dies (killed, out of memory) has its job run again on another: jobs are seeded, so the rerun
+        # gives the same result. A job that raises is not retried: its error is the caller's to report.
+        remote = ray.remote(num_cpus=1, max_retries=WORKER_DEATH_RETRIES, retry_exceptions=False)(fn)
         pending = {remote.remote(item): item for item in items}
         while pending:
             (done,), _ = ray.wait(list(pending), num_returns=1)

@@ -53,3 +53,23 @@ def test_ray_build_equals_serial_build(tmp_path):
 def test_parallel_config_rejects_zero_workers():
     with pytest.raises(ValueError):
         ParallelConfig(workers=0)
+
+
+
+@pytest.mark.slow
+def test_a_job_whose_worker_dies_runs_again_on_another(tmp_path):
+    pytest.importorskip("ray")
+    from riskplan.parallel import ParallelConfig, run_jobs
+
+    def dies_once(value: int) -> int:  # defined here so that Ray ships it by value
+        """Kills its own worker the first time it sees 3 (a marker file remembers), then squares its input."""
+        import os
+
+        marker = tmp_path / "died"
+        if value == 3 and not marker.exists():
+            marker.touch()
+            os._exit(1)  # the worker dies mid-job, as one killed by the system would
+        return value * value
+
+    assert dict(run_jobs(dies_once, list(range(5)), ParallelConfig(workers=2))) == {i: i * i for i in range(5)}
+    assert (tmp_path / "died").exists()  # it did die once
