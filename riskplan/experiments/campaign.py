@@ -25,7 +25,7 @@ from riskplan.experiments.config import SimulationConfig
 from riskplan.experiments.experiment import (FREE_FLOW_FILE, free_flow_time, measure_free_flow, run_episode,
                                              write_free_flow)
 from riskplan.experiments.metrics import RunSummary, summarize
-from riskplan.experiments.report import key_frame_path, key_frame_png, key_frame_seed, write_report
+from riskplan.experiments.report import key_frame_path, key_frame_png, write_report
 from riskplan.experiments.results import RunFolder, git_commit, machine_info, slug
 from riskplan.parallel import ParallelConfig, ray_session, run_jobs
 
@@ -68,6 +68,11 @@ class CampaignConfig(StrictModel):
     @property
     def seeds(self) -> list[int]:
         return [self.seed + i for i in range(self.episodes)]
+
+    @property
+    def frame_seed(self) -> int:
+        """The seed whose key frames the report draws (``key_frame_seed``, else the first seed)."""
+        return self.key_frame_seed if self.key_frame_seed is not None else self.seed
 
 
 def split_labels(text: str, known: list[str]) -> list[str]:
@@ -159,11 +164,10 @@ def _run(campaign: CampaignConfig, cells: dict[tuple[str, str], SimulationConfig
     done = {key: folder.done_seeds() for key, folder in folders.items()}
     # Seed by seed over every cell, so that a campaign stopped early has every method on the same seeds.
     jobs = [("episode", s, m, seed) for seed in campaign.seeds for (s, m) in folders if seed not in done[(s, m)]]
-    frame_seed = key_frame_seed(campaign)
     jobs += [("free_flow", s, m, campaign.seed) for (s, m), f in folders.items()
              if not (f.path / FREE_FLOW_FILE).is_file()]
-    jobs += [("key_frames", s, m, frame_seed) for (s, m) in folders
-             if not key_frame_path(out / "report", s, m, frame_seed).is_file()]
+    jobs += [("key_frames", s, m, campaign.frame_seed) for (s, m) in folders
+             if not key_frame_path(out / "report", s, m, campaign.frame_seed).is_file()]
     total = len(cells) * campaign.episodes + len(jobs) - sum(job[0] == "episode" for job in jobs)
     columns = [TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TextColumn("{task.fields[last]}"),
                TimeElapsedColumn(), TimeRemainingColumn()]  # fmt: skip
@@ -188,7 +192,7 @@ def _run(campaign: CampaignConfig, cells: dict[tuple[str, str], SimulationConfig
         episodes = [e for e in folder.episodes() if e.seed in set(campaign.seeds)]
         summaries[key] = summarize(episodes, free_flow_time(cells[key], folder))
         folder.write_summary([summaries[key]])
-    write_report(out / "report", campaign, cells, folders, summaries)
+    write_report(out / "report", campaign, folders, summaries)
     return summaries
 
 

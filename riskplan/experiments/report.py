@@ -52,7 +52,7 @@ def _p(value: float) -> str:
     return "n/a" if math.isnan(value) else (f"{value:.3f}" if value >= 0.001 else "< 0.001")
 
 
-def write_report(out: Path, campaign, cells, folders: dict[tuple[str, str], RunFolder],
+def write_report(out: Path, campaign, folders: dict[tuple[str, str], RunFolder],
                  summaries: dict[tuple[str, str], RunSummary]) -> Path:
     """Write ``out/`` (``report.md`` indexes the rest); returns the path of ``report.md``."""
     out.mkdir(parents=True, exist_ok=True)
@@ -78,7 +78,7 @@ def write_report(out: Path, campaign, cells, folders: dict[tuple[str, str], RunF
                 lines.append(f"| {label} | {_p(p['collisions'])} | {_p(p['at_fault'])} | {_p(p['success'])} | "
                              f"{_p(p['time'])} |")
         figures = [_speed_curves(out, scenario, labels, episodes), _box_plots(out, scenario, labels, episodes)]
-        figures += _key_frames(out, scenario, labels, cells, campaign)
+        figures += [key_frame_path(out, scenario, label, campaign.frame_seed) for label in labels]  # campaign's jobs
         lines += [""] + [f"![{f.stem}]({f.name})" for f in figures] + [""]
     lines += ["## Worker memory", "", _memory(episodes), ""]
     report = out / "report.md"
@@ -161,23 +161,6 @@ def key_frame_png(config: SimulationConfig, seed: int, label: str) -> bytes:
     record = closed_loop_for(config).run(seed, keep_details=True)
     with tempfile.TemporaryDirectory() as tmp:
         return key_frame_strip(record, Path(tmp) / "strip.png", config.render, label).read_bytes()
-
-
-def key_frame_seed(campaign) -> int:
-    """The seed whose key frames the report draws (the campaign's ``key_frame_seed``, else its first seed)."""
-    return campaign.key_frame_seed if campaign.key_frame_seed is not None else campaign.seed
-
-
-def _key_frames(out: Path, scenario: str, labels: list[str], cells, campaign) -> list[Path]:
-    """One key-frame strip per method of the same seed (drawn here unless the campaign's jobs already did)."""
-    seed = key_frame_seed(campaign)
-    paths = []
-    for label in labels:
-        path = key_frame_path(out, scenario, label, seed)
-        if not path.is_file():
-            path.write_bytes(key_frame_png(cells[(scenario, label)], seed, label))
-        paths.append(path)
-    return paths
 
 
 def _memory(episodes) -> str:
