@@ -20,7 +20,7 @@ from riskplan.planning.base import AgentState, Planner, PlanningContext
 from riskplan.planning.registry import make_planner
 from riskplan.planning.safety import BoxSet, SafetyFilter, boxes_overlap
 from riskplan.prediction.base import AgentPrediction, Predictor
-from riskplan.sim.collision import VehicleBox, box_gap
+from riskplan.sim.collision import VehicleBox, box_gap, centre_distance
 from riskplan.sim.scenario import ScenarioSpec, load_scenario
 
 
@@ -39,7 +39,7 @@ def time_to_collision(ego: VehicleBox, others: list[VehicleBox], horizon_s: floa
     up to ``horizon_s``; the first time their boxes overlap (inf when none does, or the ego stands)."""
     if ego.v < 0.05:
         return math.inf
-    others = [b for b in others if _centre_distance(ego, b) <= (ego.v + abs(b.v)) * horizon_s + _reach(ego) + _reach(b)]
+    others = [b for b in others if centre_distance(ego, b) <= (ego.v + abs(b.v)) * horizon_s + ego.reach + b.reach]
     if not others:  # none can reach the ego's box within the horizon (centres move at most v * horizon_s)
         return math.inf
     taus = step_s * np.arange(1, int(round(horizon_s / step_s)) + 1)
@@ -79,23 +79,14 @@ class PredictionSchedule:
         return {aid: aged(p, age) for aid, p in self._last.items()}, None
 
 
-def _centre_distance(a: VehicleBox, b: VehicleBox) -> float:
-    return math.hypot(a.x - b.x, a.y - b.y)
-
-
-def _reach(box: VehicleBox) -> float:
-    """Half the box's diagonal (m): no point of the box is farther from its centre."""
-    return 0.5 * math.hypot(box.length, box.width)
-
-
 def nearest_gap(ego: VehicleBox, others: list[VehicleBox]) -> float:
     """Smallest box-to-box distance from the ego to any other vehicle (0 when overlapping, inf when alone)."""
     if not others:
         return math.inf
-    centre = np.array([_centre_distance(ego, b) for b in others])
-    lower = centre - _reach(ego) - np.array([_reach(b) for b in others])  # no box gap is smaller
-    corners = ego.corners()
-    return float(min(box_gap(corners, b.corners()) for b, low in zip(others, lower) if low <= centre.min()))
+    centre = np.array([centre_distance(ego, b) for b in others])
+    lower = centre - ego.reach - np.array([b.reach for b in others])  # no box gap is smaller
+    corners, upper = ego.corners(), centre.min()  # nor any larger than its centres' distance
+    return float(min(box_gap(corners, b.corners()) for b, low in zip(others, lower) if low <= upper))
 
 
 def scenario_spec(config: SimulationConfig) -> ScenarioSpec:

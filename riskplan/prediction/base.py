@@ -85,12 +85,16 @@ class AgentPrediction:
 
     def ranked(self) -> "AgentPrediction":
         """The same prediction with modes sorted by decreasing probability."""
-        order = np.argsort(-self.probabilities, kind="stable")
+        order = self._rank_order()
         return AgentPrediction(self.agent_id, self.trajectories[order], self.probabilities[order], self.dt, self.meta)
+
+    def _rank_order(self) -> np.ndarray:
+        """Mode indices by decreasing probability (ties in mode order)."""
+        return np.argsort(-self.probabilities, kind="stable")
 
     def pruned(self, coverage: float = 0.95, max_modes: int | None = None) -> "AgentPrediction":
         """The likeliest modes covering ``coverage`` of the probability (at most ``max_modes``), renormalised."""
-        order = np.argsort(-self.probabilities, kind="stable")  # ranked(), without building it
+        order = self._rank_order()
         ranked = self.probabilities[order]
         k = int(np.searchsorted(np.cumsum(ranked), coverage - 1e-12) + 1)
         k = min(k, len(order) if max_modes is None else max_modes, len(order))

@@ -39,6 +39,16 @@ class VehicleBox:
     def polygon(self) -> Polygon:
         return Polygon(self.corners())
 
+    @property
+    def reach(self) -> float:
+        """Half the box's diagonal (m): no point of the box is farther from its centre."""
+        return 0.5 * math.hypot(self.length, self.width)
+
+
+def centre_distance(a: VehicleBox, b: VehicleBox) -> float:
+    """Distance between the box centres (m)."""
+    return math.hypot(a.x - b.x, a.y - b.y)
+
 
 @dataclass(frozen=True)
 class Collision:
@@ -64,7 +74,7 @@ class Collision:
 
 def boxes_collide(a: VehicleBox, b: VehicleBox) -> bool:
     """Whether two oriented boxes overlap or touch."""
-    if np.hypot(a.x - b.x, a.y - b.y) > 0.5 * (np.hypot(a.length, a.width) + np.hypot(b.length, b.width)):
+    if centre_distance(a, b) > a.reach + b.reach:
         return False  # bounding circles apart: skip the polygon test
     return a.polygon().intersects(b.polygon())
 
