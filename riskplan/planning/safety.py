@@ -13,7 +13,9 @@ part. Per step:
    constant accelerations. Of those clear of every box and still able to stop before
    the stop point at the horizon's end (or past the conflict), the one with the most progress is taken ("yield":
    slow down or stop before the conflict); else the clear one with the most progress ("commit": clear it); the
-   same against the bare boxes; else the candidate whose first contact comes latest ("unsafe").
+   same against the bare boxes; else the candidate whose first contact comes latest ("unsafe"). The stop plan
+   rolls up to its point (``approach_accel`` up, ``approach_decel`` down, as a driver approaches a stop line)
+   rather than braking once, gently, from wherever the ego is: that had it creep towards the line for seconds.
 A yielding ego slower than ``crawl_speed`` does not commit: when standing touches no bare box it stops instead (the
 creeping failure: an ego that had waited crept into the junction at 0.3-2.6 m/s and was hit front-first by the car
 it waited for; Town04 tuning seed 1040). After a yield the planner's own plan must pass with ``entry_time_gap_s``
@@ -75,6 +77,10 @@ class SafetyConfig(StrictModel):
     constant_velocity_mode: bool = Field(False, description="check plans against one more mode per vehicle, "
                                          "straight on at its observed speed, beside its kept modes (the forecast "
                                          "that it does not yield)")
+    approach_accel: float = Field(1.0, ge=0.0, description="the yield plan rolls up to its stop point: accelerates "
+                                  "at this, then brakes with approach_decel (0: one constant deceleration from "
+                                  "where the ego is, the old creeping approach) [m/s^2]")
+    approach_decel: float = Field(2.0, gt=0.0, description="braking of the yield plan's approach [m/s^2]")
     crawl_speed: float = Field(4.0, ge=0.0, description="a yielding ego slower than this does not commit: where the "
                                "fallback would commit or finds nothing clear and standing touches no bare predicted "
                                "box, it stops (0: off) [m/s]")
@@ -382,7 +388,8 @@ class SafetyFilter:
         point = conflict_point(ctx.reference, theta0, theta_conflict, soft, ctx.ego, cfg)
         stop_at = self._stop_point(theta0, v0, point if point is not None else theta_conflict)
         lim = ctx.limits
-        stop_profile, feasible = stopping_accelerations(v0, stop_at - theta0, self.N, ctx.Ts, lim.a_min)
+        stop_profile, feasible = stopping_accelerations(v0, stop_at - theta0, self.N, ctx.Ts, lim.a_min,
+                                                        cfg.approach_accel, cfg.approach_decel, speed_limit)
         profiles = np.vstack([stop_profile[None], constant_accelerations(cfg.accelerations, self.N)])
         states, controls = follow_reference(x0, profiles, ctx.reference, ctx.Ts, ctx.wheelbase, speed_limit,
                                             lim.delta_max, lim.delta_dot_max, lim.a_min)

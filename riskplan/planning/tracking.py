@@ -157,10 +157,43 @@ def constant_accelerations(values: tuple[float, ...] | np.ndarray, N: int) -> np
     return np.repeat(np.asarray(values, dtype=float)[:, None], N, axis=1)
 
 
-def stopping_accelerations(v0: float, distance: float, N: int, Ts: float, a_min: float) -> tuple[np.ndarray, bool]:
-    """The constant deceleration that stops from ``v0`` within ``distance`` metres (``v0^2 / (2 d)``), held for the
-    whole horizon (the rollout stops at zero speed), and whether it is within ``a_min``. Profile ``[N]``."""
+def stopping_accelerations(v0: float, distance: float, N: int, Ts: float, a_min: float, approach_accel: float = 0.0,
+                           approach_decel: float = 2.0, speed_cap: float = np.inf) -> tuple[np.ndarray, bool]:
+    """A profile ``[N]`` (m/s^2) that stops from ``v0`` (m/s) within ``distance`` (m), and whether its first
+    deceleration (``v0^2 / (2 d)``) is within ``a_min``. With ``approach_accel`` = 0, that constant deceleration held
+    for the whole horizon (the rollout stops at zero speed). With ``approach_accel`` > 0 the time-optimal approach
+    instead (a driver rolling up to a stop line): accelerate at ``approach_accel`` (up to ``speed_cap``), hold, and
+    brake so as to stop at the point with ``approach_decel`` (or the constant deceleration when that is already
+    more); then hold ``a_min`` (standing)."""
     need = v0**2 / (2.0 * distance) if distance > 1e-3 else np.inf
-    feasible = need <= -a_min
-    a = -min(need, -a_min) if v0 > 0 else 0.0
-    return np.full(N, a if v0 > 0 else a_min), bool(feasible)
+    feasible = bool(need <= -a_min)
+    if approach_accel <= 0.0 or need > approach_decel:
+        a = -min(need, -a_min) if v0 > 0 else 0.0
+        return np.full(N, a if v0 > 0 else a_min), feasible
+    return _approach(v0, distance, N, Ts, a_min, approach_accel, approach_decel, speed_cap), feasible
+
+
+@njit(cache=True, error_model="numpy")
+def _approach(v0: float, distance: float, N: int, Ts: float, a_min: float, accel: float, decel: float,
+              speed_cap: float) -> np.ndarray:
+    """``stopping_accelerations``'s approach profile ``[N]``, by stepping a point mass along the distance: each step
+    the largest of ``accel`` and 0 after which braking at ``decel`` still stops in time, else the braking that
+    stops exactly at the point; ``a_min`` once stopped there."""
+    out = np.empty(N)
+    s, v = 0.0, v0
+    for k in range(N):
+        room = distance - s
+        if room <= 1e-3 or (v <= 1e-6 and room <= 0.5):
+            out[k] = a_min if v <= 1e-6 else -min(v / Ts, -a_min)
+        else:
+            a = -min(v * v / (2.0 * room), -a_min)
+            for trial in (min(accel, (speed_cap - v) / Ts), 0.0):
+                nv = v + trial * Ts
+                if trial >= 0.0 and nv * nv <= 2.0 * decel * (room - (v + nv) / 2.0 * Ts):
+                    a = trial
+                    break
+            out[k] = a
+        nv = max(v + out[k] * Ts, 0.0)
+        s += (v + nv) / 2.0 * Ts
+        v = nv
+    return out

@@ -126,6 +126,28 @@ def test_yield_plan_stays_before_the_conflict_point_and_can_stop_there():
     assert (plan.states[:, 0] + EGO.front_offset).max() < 29.1
 
 
+@pytest.mark.parametrize("approach_accel", [0.0, 1.0])
+def test_a_slow_yielding_ego_rolls_up_to_the_stop_point_instead_of_creeping(approach_accel):
+    """A car stands across the road at x = 30 m; the ego rolls at 1.6 m/s 8.5 m before the stop point. Without the
+    approach the best fallback holds its speed (6.4 m in the 4 s horizon; the constant deceleration that stops at the
+    point, 0.15 m/s^2, would take 2 d / v0 = 10.6 s; any acceleration could not stop in time): it creeps. The approach (1 m/s^2 up, 2 m/s^2 down) reaches the point and stands after
+    (3.49 - 1.6) / 1 + 3.49 / 2 = 3.6 s (peak speed sqrt((2 a b d + b v0^2) / (a + b)) = 3.49 m/s)."""
+    config = SafetyConfig(approach_accel=approach_accel, approach_decel=2.0)
+    layer = SafetyFilter(Straight(acceleration=1.0), config, context())  # its plan reaches the car
+    stop_at = 30.0 - 0.9 - 1.0 - EGO.front_offset - config.stop_margin_m  # as in the test above
+    start = round(stop_at) - 8.5
+    plan = layer.plan(np.array([start, 0.0, 0.0, 0.0, 1.6]), {"car": crossing(30.0, 0.0, 0.0)}, 10.0)
+    assert plan.status == "yield"
+    room = plan.meta["stop_at"] - start
+    travelled, end_speed = plan.states[-1, 5] - start, plan.states[-1, 4]
+    assert plan.states[:, 5].max() <= plan.meta["stop_at"] + 0.05
+    if approach_accel:
+        assert travelled == pytest.approx(room, abs=0.05) and end_speed == pytest.approx(0.0, abs=1e-6)
+        assert plan.states[:, 4].max() == pytest.approx(np.sqrt((4 * room + 2 * 1.6**2) / 3), abs=0.06)
+    else:
+        assert travelled <= 1.6 * 4.0 + 1e-6 and end_speed <= 1.6 + 1e-6
+
+
 def test_stop_goes_to_the_junction_entry_when_the_conflict_is_inside_it():
     ctx = context(junctions=[(28.0, 40.0)])
     layer = SafetyFilter(Straight(), SafetyConfig(), ctx)

@@ -3,10 +3,12 @@ straight road, and against the plain numpy formulation (kept here as the indepen
 with sideways offsets, for acceleration tables and for a policy."""
 
 import numpy as np
+import pytest
 
 from riskplan.maps.reference_path import ReferencePath
 from riskplan.planning.bicycle import rk4_step, rk4_step_scalar
-from riskplan.planning.tracking import LOOKAHEAD_TIME_S, MIN_LOOKAHEAD_M, follow_reference, refine_theta
+from riskplan.planning.tracking import (LOOKAHEAD_TIME_S, MIN_LOOKAHEAD_M, follow_reference, refine_theta,
+                                        stopping_accelerations)
 
 TS, WHEELBASE, DELTA_MAX, DELTA_DOT_MAX, A_MIN = 0.05, 2.7, 0.6, 1.0, -6.0
 
@@ -95,3 +97,30 @@ def test_compiled_bicycle_step_is_rk4_step():
         state, control = rng.normal(0, [20, 20, 3, 0.4, 5]), rng.normal(0, [1, 3])
         np.testing.assert_allclose(rk4_step_scalar(*state, *control, TS, WHEELBASE),
                                    rk4_step(state, control, TS, WHEELBASE), rtol=0, atol=1e-12)
+
+
+@pytest.mark.parametrize("v0, distance, cap", [(1.6, 8.5, 10.0), (0.0, 12.0, 10.0), (4.0, 40.0, 6.0)])
+def test_the_approach_profile_is_the_time_optimal_stop_at_the_point(v0, distance, cap):
+    """Accelerate at a, (cruise at the cap,) brake at b: the closed-form peak speed and arrival time of the
+    time-optimal stop, v_p^2 = (2 a b d + b v0^2) / (a + b) capped, on a straight road with the compiled rollout."""
+    a, b, N = 1.0, 2.0, 400
+    profile, feasible = stopping_accelerations(v0, distance, N, TS, A_MIN, a, b, cap)
+    road = ReferencePath.from_polyline(np.array([[0.0, 0.0], [300.0, 0.0]]))
+    states, _ = follow_reference(np.array([0.0, 0.0, 0.0, 0.0, v0, 0.0]), profile[None], road, TS, WHEELBASE, cap,
+                                 DELTA_MAX, DELTA_DOT_MAX, A_MIN)
+    v_peak = min(np.sqrt((2 * a * b * distance + b * v0**2) / (a + b)), cap)
+    cruise = distance - (v_peak**2 - v0**2) / (2 * a) - v_peak**2 / (2 * b)  # metres at the peak speed (0 uncapped)
+    arrival = (v_peak - v0) / a + cruise / v_peak + v_peak / b
+    speeds, position = states[0, :, 4], states[0, :, 0]
+    assert feasible
+    assert speeds.max() == pytest.approx(v_peak, abs=a * TS + 1e-9)
+    assert position[-1] == pytest.approx(distance, abs=0.05) and position.max() <= distance + 0.05
+    stopped = TS * np.flatnonzero(speeds < 1e-6)
+    assert stopped[stopped > 0].min() == pytest.approx(arrival, abs=3 * TS)
+    assert (np.diff(speeds) <= a * TS + 1e-9).all() and (np.diff(speeds) >= -b * TS - 1e-6).all()
+
+
+def test_without_an_approach_the_stop_is_one_constant_deceleration():
+    profile, feasible = stopping_accelerations(8.0, 16.0, 80, TS, A_MIN)
+    assert feasible and np.allclose(profile, -2.0)  # v0^2 / (2 d)
+    assert not stopping_accelerations(8.0, 4.0, 80, TS, A_MIN)[1]  # 8 m/s^2 needed, beyond a_min
