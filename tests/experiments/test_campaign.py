@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import csv
 import json
+from pathlib import Path
 
 import pytest
 from scipy import stats
@@ -13,6 +14,8 @@ from riskplan.experiments.campaign import run_campaign
 from riskplan.experiments.metrics import CollisionSummary
 from riskplan.experiments.report import comparisons
 from tests.experiments.records_fixture import episode_line
+
+CONFIGS = Path(__file__).resolve().parents[2] / "configs"
 
 CAMPAIGN = """name: resume
 scenarios: [left_turn]
@@ -99,11 +102,9 @@ def test_comparisons_match_scipy_on_hand_counts():
 
 
 def test_methods_subset_keeps_only_those_cells_and_a_kept_reference():
-    from pathlib import Path
-
     from riskplan.experiments.campaign import load_campaign
 
-    paper = Path(__file__).resolve().parents[2] / "configs" / "campaign_paper.yaml"
+    paper = CONFIGS / "campaign_paper.yaml"
     campaign, cells = load_campaign(paper, episodes=1, methods=["CSP + MPCC (IPOPT)", "CSP + MPCC"])
     assert [m.label for m in campaign.methods] == ["CSP + MPCC", "CSP + MPCC (IPOPT)"]  # the file's order
     assert campaign.reference_label == "CSP + MPCC"  # TRTP + MPCC, the file's reference, is not run
@@ -120,3 +121,16 @@ def test_method_labels_with_commas_are_split_against_the_campaign_s_labels():
     assert split_labels("CSP + MPCC,TRTP + MPCC, no crawl rule", known) == ["CSP + MPCC", "TRTP + MPCC, no crawl rule"]
     assert split_labels("TRTP + MPCC,CSP + MPCC", known) == ["TRTP + MPCC", "CSP + MPCC"]
     assert split_labels("TRTP + MPCC, nope", known) == ["TRTP + MPCC", "nope"]  # the unknown one is left to report
+
+
+@pytest.mark.parametrize("name", sorted(p.name for p in CONFIGS.glob("campaign_*.yaml")))
+def test_every_shipped_campaign_file_loads_with_valid_methods(name):
+    from riskplan.experiments.campaign import load_campaign
+
+    campaign, cells = load_campaign(CONFIGS / name, episodes=1)
+    assert len(cells) == len(campaign.scenarios) * len(campaign.methods)
+    if name == "campaign_approach.yaml":  # the ablation's two arms differ in the approach alone
+        arms = {m.label: cells[("merge", m.label)] for m in campaign.methods}
+        shipped, creeping = arms["TRTP + MPCC"], arms["TRTP + MPCC, creeping stop"]
+        assert shipped.safety.approach_accel > 0 and creeping.safety.approach_accel == 0
+        assert shipped.model_copy(update={"safety": creeping.safety, "method": creeping.method}) == creeping
