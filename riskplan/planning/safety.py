@@ -77,6 +77,9 @@ class SafetyConfig(StrictModel):
     constant_velocity_mode: bool = Field(False, description="check plans against one more mode per vehicle, "
                                          "straight on at its observed speed, beside its kept modes (the forecast "
                                          "that it does not yield)")
+    standing_conflicts_pass: bool = Field(False, description="a mode that meets the ego standing still where it is "
+                                          "no later than it meets the planner's plan does not reject that plan "
+                                          "(braking would not avoid it; like a follower)")
     approach_accel: float = Field(1.0, ge=0.0, description="the yield plan rolls up to its stop point: accelerates "
                                   "at this, then brakes with approach_decel (0: one constant deceleration from "
                                   "where the ego is, the old creeping approach) [m/s^2]")
@@ -309,7 +312,7 @@ class SafetyFilter:
         predicted = PredictedPoses.of(predictions, agents, self.times, cfg.probability_floor, cfg.constant_velocity_mode)
         soft = predicted.boxes(gap)
         states = plan.states_at(self.times, self.context.Ts)
-        first = self._first_conflicts(states[None], soft)[0]
+        first = self._plan_conflict(states, soft)
         entry = self._stands_in_junction(states)
         if first >= self.steps and entry is None:
             self._yielding = False
@@ -357,6 +360,21 @@ class SafetyFilter:
             hit = (front0 < entry) & (entry < front_end) & (rear_end < exit_) & (states[:, -1, 4] < cfg.junction_speed)
             out = np.where(np.isnan(out) & hit, entry - ego.front_offset, out)
         return out
+
+    def _plan_conflict(self, states: np.ndarray, others: BoxSet) -> int:
+        """First conflicting stage of the planner's plan ``states [S, 6]`` (``S``: none). With
+        ``standing_conflicts_pass`` the modes that meet the ego standing still at ``states[0]`` no later than they
+        meet the plan are left out: standing would not avoid them (a car cutting the corner across a waiting ego)."""
+        cfg = self.config
+        plan = states[None, : self.steps]
+        hits = conflicts(plan, others, self.context.ego, cfg.ego_margin_front_m, cfg.ego_margin_side_m)  # [1, M, S]
+        if cfg.standing_conflicts_pass and hits.any():
+            standing = np.repeat(np.concatenate([states[:1, :4], [[0.0]], states[:1, 5:]], axis=1)[None], self.steps,
+                                 axis=1)
+            still = conflicts(standing, others, self.context.ego, cfg.ego_margin_front_m, cfg.ego_margin_side_m)
+            first_plan, first_still = first_conflict_step(hits[0][:, None]), first_conflict_step(still[0][:, None])
+            hits[0, (first_still < self.steps) & (first_still <= first_plan)] = False
+        return int(first_conflict_step(hits)[0])
 
     def _first_conflicts(self, states: np.ndarray, others: BoxSet, margins: bool = True) -> np.ndarray:
         """First conflicting stage ``[C]`` of plans ``states [C, >=S, 6]`` within the checked horizon."""

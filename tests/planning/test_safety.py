@@ -258,3 +258,21 @@ def test_the_constant_velocity_mode_catches_a_car_forecast_to_yield_that_does_no
             ego = VehicleBox("e", states[k, 0] + 1.35, states[k, 1], states[k, 2], 0.0, 4.5, 1.8).polygon()
             car = VehicleBox("c", 20.0, -22.0 + 10.0 * tk, np.pi / 2, 0.0, 4.5, 1.8).polygon()
             assert not ego.intersects(car), tk
+
+
+@pytest.mark.parametrize("standing_conflicts_pass", [False, True])
+def test_a_forecast_that_meets_the_ego_standing_still_does_not_veto_moving_when_asked(standing_conflicts_pass):
+    """A car beside the ego's lane forecast 0.2 m into it (a corner-cutting mode: centre at y = 1.9 m, the ego box
+    reaches 0.9 + 0.3 m, the car's 0.9 m) driving on at the ego's speed: it meets the ego whether the ego stands or
+    drives, from the first stage. By default it rejects the plan; with ``standing_conflicts_pass`` the plan passes.
+    A car crossing 30 m ahead, which the standing ego never meets, still rejects the plan either way."""
+    t = 0.1 * np.arange(1, 61)
+    beside = AgentPrediction("beside", np.stack([2.0 + 8.0 * t, np.full_like(t, 1.9), np.zeros_like(t)], axis=1)[None],
+                             np.ones(1), 0.1)
+    config = SafetyConfig(standing_conflicts_pass=standing_conflicts_pass)
+    ego = np.array([0.0, 0.0, 0.0, 0.0, 8.0])
+    plan = SafetyFilter(Straight(), config, context()).plan(ego, {"beside": beside}, 10.0)
+    assert (plan.meta["safety"] == "pass") == standing_conflicts_pass
+    crossing_car = {"beside": beside, "car": crossing(30.0, 0.0, 0.0)}
+    plan = SafetyFilter(Straight(), config, context()).plan(ego, crossing_car, 10.0)
+    assert plan.meta["safety"] != "pass" and plan.states[:, 0].max() + EGO.front_offset < 29.1
