@@ -27,7 +27,8 @@ crossing traffic wait for the ego and the ego for it), and an ego and a vehicle 
 
 With ``constant_velocity_mode`` each observed vehicle gets one more checked mode, straight on at its speed: a learned
 predictor that forecasts a rule-breaker to yield no longer clears a plan across its path (off by default; tuning-seed
-ablation in the README).
+ablation in the README). With ``standing_conflicts_pass`` a mode that meets the ego standing still no later than it
+meets the plan does not reject the plan (off by default; README).
 
 Frames: world metres, yaw rad CCW from +x; ego states ``[x, y, yaw, delta, v, theta]`` of the rear axle.
 """
