@@ -366,22 +366,24 @@ class SafetyFilter:
         """First conflicting stage of the planner's plan ``states [S, 6]`` (``S``: none). With
         ``standing_conflicts_pass`` the modes that meet the ego standing still at ``states[0]`` no later than they
         meet the plan are left out: standing would not avoid them (a car cutting the corner across a waiting ego)."""
-        cfg = self.config
-        plan = states[None, : self.steps]
-        hits = conflicts(plan, others, self.context.ego, cfg.ego_margin_front_m, cfg.ego_margin_side_m)  # [1, M, S]
-        if cfg.standing_conflicts_pass and hits.any():
-            standing = np.repeat(np.concatenate([states[:1, :4], [[0.0]], states[:1, 5:]], axis=1)[None], self.steps,
-                                 axis=1)
-            still = conflicts(standing, others, self.context.ego, cfg.ego_margin_front_m, cfg.ego_margin_side_m)
+        hits = self._hits(states[None], others)  # [1, M, S]
+        if self.config.standing_conflicts_pass and hits.any():
+            standing = np.concatenate([states[:1, :4], [[0.0]], states[:1, 5:]], axis=1)  # [1, 6]: v = 0
+            still = self._hits(np.repeat(standing[None], self.steps, axis=1), others)
             first_plan, first_still = first_conflict_step(hits[0][:, None]), first_conflict_step(still[0][:, None])
             hits[0, (first_still < self.steps) & (first_still <= first_plan)] = False
         return int(first_conflict_step(hits)[0])
 
-    def _first_conflicts(self, states: np.ndarray, others: BoxSet, margins: bool = True) -> np.ndarray:
-        """First conflicting stage ``[C]`` of plans ``states [C, >=S, 6]`` within the checked horizon."""
+    def _hits(self, states: np.ndarray, others: BoxSet, margins: bool = True) -> np.ndarray:
+        """``[C, M, S]`` overlaps of plans ``states [C, >=S, 6]`` with ``others`` within the checked horizon, the ego
+        grown by its margins unless ``margins`` is False."""
         cfg = self.config
         front, side = (cfg.ego_margin_front_m, cfg.ego_margin_side_m) if margins else (0.0, 0.0)
-        return first_conflict_step(conflicts(states[:, : self.steps], others, self.context.ego, front, side))
+        return conflicts(states[:, : self.steps], others, self.context.ego, front, side)
+
+    def _first_conflicts(self, states: np.ndarray, others: BoxSet, margins: bool = True) -> np.ndarray:
+        """First conflicting stage ``[C]`` of plans ``states [C, >=S, 6]`` within the checked horizon."""
+        return first_conflict_step(self._hits(states, others, margins))
 
     def _stop_point(self, theta0: float, v0: float, conflict: float) -> float:
         """Where the yield plan stops the rear axle: ``stop_margin_m`` before the conflict, or before the junction

@@ -168,8 +168,7 @@ def stopping_accelerations(v0: float, distance: float, N: int, Ts: float, a_min:
     need = v0**2 / (2.0 * distance) if distance > 1e-3 else np.inf
     feasible = bool(need <= -a_min)
     if approach_accel <= 0.0 or need > approach_decel:
-        a = -min(need, -a_min) if v0 > 0 else 0.0
-        return np.full(N, a if v0 > 0 else a_min), feasible
+        return np.full(N, -min(need, -a_min) if v0 > 0 else a_min), feasible
     return _approach(v0, distance, N, Ts, a_min, approach_accel, approach_decel, speed_cap), feasible
 
 

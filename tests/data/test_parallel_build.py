@@ -55,7 +55,6 @@ def test_parallel_config_rejects_zero_workers():
         ParallelConfig(workers=0)
 
 
-
 @pytest.mark.slow
 def test_a_job_whose_worker_dies_runs_again_on_another(tmp_path):
     pytest.importorskip("ray")

@@ -129,6 +129,8 @@ def test_every_shipped_campaign_file_loads_with_valid_methods(name):
 
     campaign, cells = load_campaign(CONFIGS / name, episodes=1)
     assert len(cells) == len(campaign.scenarios) * len(campaign.methods)
+    if name == "campaign_paper.yaml":  # TRTP + PDM-Closed names simulate_trtp.yaml's predictor itself: kept equal
+        assert cells[("merge", "TRTP + PDM-Closed")].predictor == cells[("merge", "TRTP + MPCC")].predictor
     if name == "campaign_approach.yaml":  # the ablation's two arms differ in the approach alone
         arms = {m.label: cells[("merge", m.label)] for m in campaign.methods}
         shipped, creeping = arms["TRTP + MPCC"], arms["TRTP + MPCC, creeping stop"]
