@@ -6,8 +6,10 @@ model:
   heads: 4
   decoder_hidden: 128
   trajectory_frame: path   # progress along + offset from each candidate path ("target": raw x/y steps)
+  start_offset: retained   # a learned share of the target's start offset from each path is kept (may fall to 0)
 train:
-  epochs: 10   # about 2 min each on one thread of the 2-core dev machine (22 min in all); val still improving
+  epochs: 24     # about 3 min each on one thread of the 2-core dev machine; cosine decay over all of them
+  patience: 5    # stop after 5 epochs without a better validation MR_2_10
   batch_size: 64
   lr: 0.001
   weight_decay: 0.0001
@@ -16,3 +18,7 @@ train:
   loss:
     alpha: 0.5
     beta: 1.0
+  start_offset:  # half the training targets start up to 2.5 m beside their lane and return to it in 3-8 s
+    probability: 0.5
+    max_offset_m: 2.5
+    closing_s: [3.0, 8.0]

@@ -43,6 +43,7 @@ def train(
     summary = {
         "best_checkpoint": str(result.best_path),
         "best_epoch": result.best_epoch,
+        "epochs_run": result.epochs_run,
         "val_metrics": result.best_metrics,
         "train_seconds": round(result.seconds, 1),
         "train_cpu_seconds": round(result.cpu_seconds, 1),

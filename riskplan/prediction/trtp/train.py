@@ -23,6 +23,7 @@ from tqdm import tqdm
 from riskplan.config import StrictModel
 from riskplan.data.sample import Sample
 from riskplan.errors import UserError
+from riskplan.prediction.trtp.augment import StartOffsetConfig, augment_epoch
 from riskplan.prediction.trtp.batching import collate
 from riskplan.prediction.trtp.checkpoint import load_checkpoint, save_checkpoint
 from riskplan.prediction.trtp.loss import LossConfig, trtp_loss
@@ -45,7 +46,9 @@ class TrainConfig(StrictModel):
     threads: int = Field(1, ge=1)  # torch.set_num_threads
     device: str = Field("cpu", description="torch device: cpu, cuda, cuda:N, or auto (cuda when available)")
     validation_metric: ValidationMetric = "MR_2_10"
+    patience: int | None = Field(None, ge=1)  # stop after this many epochs without a better validation metric
     loss: LossConfig = LossConfig()
+    start_offset: StartOffsetConfig = StartOffsetConfig()  # targets that start beside their lane (augment.py)
 
 
 class TRTPTrainFile(StrictModel):
@@ -63,6 +66,7 @@ class TrainResult:
     last_path: Path
     best_epoch: int
     best_metrics: dict[str, float]
+    epochs_run: int  # fewer than train.epochs when early stopping ended the run
     seconds: float  # wall clock over all epochs (resumed runs included)
     cpu_seconds: float  # process CPU time over all epochs: the fair measure on a shared machine
 
@@ -185,15 +189,19 @@ def train_trtp(
 
     log = _Log(out_dir, start_epoch)
     record = {"sample_config": sample_config, "train_config": cfg.model_dump(), "seed": seed, "data": data}
+    epochs_run = start_epoch
     for epoch in range(start_epoch, tc.epochs):
+        if tc.patience is not None and best_epoch >= 0 and epoch - best_epoch > tc.patience:
+            break  # early stop (checked first, so a resumed run stops where the uninterrupted one did)
         started, cpu_started = time.perf_counter(), time.process_time()
         model.train()
         order = np.random.default_rng([seed, epoch]).permutation(len(train_samples))
+        epoch_samples = augment_epoch(train_samples, tc.start_offset, cfg.model.dt, np.random.default_rng([seed, epoch, 1]))
         totals = np.zeros(3)
         used = 0
         batches = range(0, len(order), tc.batch_size)
         for start in tqdm(batches, desc=f"epoch {epoch + 1}/{tc.epochs}", leave=False, unit="batch"):
-            batch = collate([train_samples[i] for i in order[start : start + tc.batch_size]]).to(device)
+            batch = collate([epoch_samples[i] for i in order[start : start + tc.batch_size]]).to(device)
             terms = trtp_loss(model(batch), batch, tc.loss)
             optimiser.zero_grad(set_to_none=True)
             terms.total.backward()
@@ -227,4 +235,5 @@ def train_trtp(
         row |= {"train_nll": train_means[2]} | {f"val_{k}": v for k, v in metrics.items()}
         log.write(row | {"seconds": round(seconds, 1), "cpu_seconds": round(cpu_seconds, 1)})
         tqdm.write(f"epoch {epoch + 1}: train loss {train_means[0]:.3f}, val {tc.validation_metric} {value:.4f}")
-    return TrainResult(best_path, last_path, best_epoch, best_metrics, seconds, cpu_seconds)
+        epochs_run = epoch + 1
+    return TrainResult(best_path, last_path, best_epoch, best_metrics, epochs_run, seconds, cpu_seconds)

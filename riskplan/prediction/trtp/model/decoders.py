@@ -18,16 +18,23 @@ class TrajectoryDecoder(nn.Module):
     ``frame="path"``: the MLP outputs progress increments (softplus, so never backwards) along the path and lateral
     offsets from it, starting where the target projects onto the path; ``frame="target"``: it outputs x/y
     displacements per step directly. Yaw is the path heading plus the heading of the motion relative to the path
-    (``path``) or the heading of the motion (``target``)."""
+    (``path``) or the heading of the motion (``target``).
 
-    def __init__(self, hidden: int, mlp_hidden: int, steps: int, frame: str, step_scale: float):
+    The lateral offset at step t is ``d0 + e_t`` (``start_offset="added"``) or ``d0 * r_t + e_t`` with a learned
+    share ``r_t = sigmoid(.)`` of the start offset kept (``"retained"``): returning to the lane from any start
+    offset is then one behaviour to learn (how fast ``r`` falls), not a product of ``d0`` with time that the MLP
+    would have to build from a small input feature."""
+
+    def __init__(self, hidden: int, mlp_hidden: int, steps: int, frame: str, step_scale: float, start_offset: str):
         super().__init__()
         self.steps = steps
         self.frame = frame
         self.step_scale = step_scale
+        self.retained = frame == "path" and start_offset == "retained"
+        self.channels = 3 if self.retained else 2
         self.mlp = nn.Sequential(
             nn.Linear(2 * hidden, mlp_hidden), nn.ReLU(), nn.Linear(mlp_hidden, mlp_hidden), nn.ReLU(),
-            nn.Linear(mlp_hidden, 2 * steps),
+            nn.Linear(mlp_hidden, self.channels * steps),
         )  # fmt: skip
 
     def forward(
@@ -40,13 +47,14 @@ class TrajectoryDecoder(nn.Module):
         # half: the same sum without building the [M, 2D] input.
         first, D = self.mlp[0], target.shape[-1]
         hidden = F.linear(target, first.weight[:, :D], first.bias)[owner] + F.linear(paths, first.weight[:, D:])
-        # [M, 2 * steps] interleaved per step -> two contiguous [M, steps] components (fast elementwise ops).
-        raw = self.mlp[1:](hidden).unflatten(-1, (self.steps, 2))
-        first_c, second_c = raw.movedim(-1, 0).contiguous()
+        # [M, channels * steps] interleaved per step -> contiguous [M, steps] components (fast elementwise ops).
+        raw = self.mlp[1:](hidden).unflatten(-1, (self.steps, self.channels))
+        first_c, second_c = raw[..., 0].contiguous(), raw[..., 1].contiguous()
         if self.frame == "path":
             ds = F.softplus(first_c) * self.step_scale
             s = s0.unsqueeze(-1) + ds.cumsum(-1)
-            d = d0.unsqueeze(-1) + second_c
+            kept = torch.sigmoid(raw[..., 2]) if self.retained else torch.ones_like(second_c)
+            d = d0.unsqueeze(-1) * kept + second_c
             xy, tx, ty = frame.to_xy(s, d)
             dd = torch.diff(d, dim=-1, prepend=d0.unsqueeze(-1))
             # Yaw = path heading + heading of (ds, dd) relative to it: the angle of (ds, dd) turned by the path

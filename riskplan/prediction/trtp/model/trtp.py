@@ -36,6 +36,9 @@ class TRTPConfig(StrictModel):
     future_steps: int = 12
     dt: float = 0.5  # s between future poses (must match the samples' grid)
     trajectory_frame: Literal["path", "target"] = "path"
+    # "path" frame: the start offset from each path is added to every lateral output, or kept by a learned share
+    # that may fall to 0 (decoders.TrajectoryDecoder); "added" is how checkpoints before it were trained
+    start_offset: Literal["added", "retained"] = "added"
     step_scale: float = 3.0  # metres per output unit of a progress/displacement step
     scaling: InputScaling = InputScaling()
 
@@ -64,7 +67,7 @@ class TRTP(nn.Module):
         self.interaction = InteractionAttention(cfg.hidden, cfg.heads)
         self.path_encoder = PathEncoder(cfg.path_embed, cfg.path_hidden, cfg.hidden, PATH_SCALARS)
         self.trajectory_decoder = TrajectoryDecoder(
-            cfg.hidden, cfg.decoder_hidden, cfg.future_steps, cfg.trajectory_frame, cfg.step_scale
+            cfg.hidden, cfg.decoder_hidden, cfg.future_steps, cfg.trajectory_frame, cfg.step_scale, cfg.start_offset
         )
         self.probability_decoder = ProbabilityDecoder(cfg.hidden)
 
