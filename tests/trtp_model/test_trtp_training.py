@@ -12,6 +12,7 @@ from trtp_synthetic import synthetic_samples
 
 from riskplan.data.windows import SampleConfig
 from riskplan.errors import UserError
+from riskplan.prediction.trtp.augment import StartOffsetConfig
 from riskplan.prediction.trtp.batching import collate
 from riskplan.prediction.trtp.checkpoint import load_checkpoint, save_checkpoint
 from riskplan.prediction.trtp.loss import trtp_loss
@@ -24,7 +25,9 @@ SMALL = TRTPConfig(embed=16, hidden=32, heads=2, decoder_hidden=64, path_embed=8
 
 
 def _cfg(epochs: int) -> TRTPTrainFile:
-    return TRTPTrainFile(model=SMALL, train=TrainConfig(epochs=epochs, batch_size=32, lr=3e-3))
+    """Small and fast; with start offsets on, so determinism and resume cover the augmented epochs too."""
+    offsets = StartOffsetConfig(probability=0.5)
+    return TRTPTrainFile(model=SMALL, train=TrainConfig(epochs=epochs, batch_size=32, lr=3e-3, start_offset=offsets))
 
 
 def _loss(model: TRTP, samples, cfg: TRTPTrainFile) -> float:
@@ -78,6 +81,18 @@ def test_same_seed_same_weights_and_resume_matches_an_uninterrupted_run(tmp_path
         assert all(torch.equal(ref[k], state[k]) for k in ref)
     with (tmp_path / "split" / "log.csv").open() as f:
         assert [int(r["epoch"]) for r in csv.DictReader(f)] == [0, 1]
+
+
+def test_training_stops_after_patience_epochs_without_a_better_validation_metric(tmp_path, data):
+    train, val = data
+    # A learning rate this small leaves every validation metric where epoch 0 put it: no later epoch is better.
+    cfg = TRTPTrainFile(model=SMALL, train=TrainConfig(epochs=6, batch_size=32, lr=1e-12, patience=2))
+    result = train_trtp(train, val, cfg, tmp_path, 0, SAMPLE_CONFIG, {})
+    assert (result.best_epoch, result.epochs_run) == (0, 3)  # epochs 1 and 2 were not better: stop before epoch 3
+    with (tmp_path / "log.csv").open() as f:
+        assert [int(r["epoch"]) for r in csv.DictReader(f)] == [0, 1, 2]
+    resumed = train_trtp(train, val, cfg, tmp_path, 0, SAMPLE_CONFIG, {}, resume=True)
+    assert resumed.epochs_run == 3  # a resumed run that had stopped early stays stopped
 
 
 def test_mismatched_future_grid_is_a_user_error(tmp_path, data):
