@@ -7,6 +7,7 @@ model:
   decoder_hidden: 128
   trajectory_frame: path   # progress along + offset from each candidate path ("target": raw x/y steps)
   start_offset: retained   # a learned share of the target's start offset from each path is kept (may fall to 0)
+  path_leader: true        # per path: the nearest neighbour ahead on it (gap, speed along the path)
 train:
   epochs: 24     # about 3 min each on one thread of the 2-core dev machine; cosine decay over all of them
   patience: 5    # stop after 5 epochs without a better validation MR_2_10

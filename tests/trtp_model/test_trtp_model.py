@@ -11,6 +11,7 @@ from trtp_synthetic import make_sample
 from riskplan.prediction.trtp.batching import collate
 from riskplan.prediction.trtp.model import TRTP, TRTPConfig
 from riskplan.prediction.trtp.model.path_frame import PathFrame
+from riskplan.prediction.trtp.model.trtp import path_leaders
 
 
 def _model(**kw) -> TRTP:
@@ -87,6 +88,30 @@ def test_path_frame_on_an_l_shaped_path():
     assert torch.allclose(xy, expected, atol=1e-9)
     heading = torch.tensor([0.0, math.pi / 2, math.pi / 2, 0.0], dtype=torch.float64)
     assert torch.allclose(tx, torch.cos(heading)) and torch.allclose(ty, torch.sin(heading))
+
+
+def test_the_leader_on_an_l_shaped_path_is_the_nearest_car_ahead_on_it_going_its_way():
+    # The L-shaped path of the test above (origin's foot at s = 3); neighbours as (x, y, yaw, v):
+    pts = [(x - 3.0, 1.0, 0.0) for x in range(0, 11)] + [(7.0, 1.0 + y, math.pi / 2) for y in range(1, 11)]
+    frame = PathFrame.from_poses(torch.tensor([pts], dtype=torch.float64))
+    s0, _ = frame.project_origin()
+    cars = {
+        "up the second leg, 0.5 m beside it, at 4 m/s": (7.5, 5.0, math.pi / 2, 4.0),  # s = 10 + 4 = 14: gap 11
+        "nearer but 3 m beside the first leg": (2.0, 4.0, 0.0, 8.0),
+        "behind the target": (-2.0, 1.0, 0.0, 8.0),
+        "nearer, on the first leg, coming the other way": (4.0, 1.2, math.pi, 6.0),
+        "past the path's end": (7.0, 14.0, math.pi / 2, 3.0),
+    }
+    states = torch.zeros(1, len(cars), 6, dtype=torch.float64)
+    states[0, :, :4] = torch.tensor(list(cars.values()), dtype=torch.float64)
+    lengths = torch.tensor([20.0], dtype=torch.float64)
+    every = path_leaders(frame, s0, lengths, states, torch.ones(1, len(cars), dtype=torch.bool))
+    assert torch.allclose(every, torch.tensor([[1.0, 11.0, 4.0]], dtype=torch.float64), atol=1e-9)
+    # Unobserved now: not a leader; a car standing across the first leg at s = 6 is one (gap 3, speed 0).
+    assert path_leaders(frame, s0, lengths, states, torch.zeros(1, len(cars), dtype=torch.bool)).abs().sum() == 0
+    states[0, 1, :4] = torch.tensor([3.0, 1.0, math.pi / 2, 0.0])
+    assert torch.allclose(path_leaders(frame, s0, lengths, states, torch.ones(1, len(cars), dtype=torch.bool)),
+                          torch.tensor([[1.0, 3.0, 0.0]], dtype=torch.float64), atol=1e-9)  # fmt: skip
 
 
 def test_path_decoder_moves_forward_along_the_path():

@@ -53,18 +53,32 @@ class PathFrame:
 
     def project_origin(self) -> tuple[torch.Tensor, torch.Tensor]:
         """Arc length and signed lateral offset (left positive) of the point (0, 0) on each path: ``[...]`` each."""
-        ax, ay = self.x[..., :-1], self.y[..., :-1]
-        seg = self.s[..., 1:] - self.s[..., :-1]
-        along = (-(ax * self.tx + ay * self.ty)).clamp(min=torch.zeros_like(seg), max=seg)
-        fx, fy = ax + along * self.tx, ay + along * self.ty
-        best = torch.hypot(fx, fy).argmin(dim=-1, keepdim=True)
+        zero = torch.zeros_like(self.x[..., :1])
+        s0, d0, _, _, _ = self.project(zero, zero)
+        return s0.squeeze(-1), d0.squeeze(-1)
+
+    def project(
+        self, px: torch.Tensor, py: torch.Tensor
+    ) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor, torch.Tensor, torch.Tensor]:
+        """Points ``(px, py) [..., K]`` on each path (the path's leading dims ``[...]``): arc length of the nearest
+        foot point, signed lateral offset (left positive), distance to that foot (beyond an end it includes the
+        distance along), and the unit tangent there (x, y); ``[..., K]`` each."""
+        ax, ay = self.x[..., None, :-1], self.y[..., None, :-1]
+        tx, ty = self.tx[..., None, :], self.ty[..., None, :]
+        seg = (self.s[..., 1:] - self.s[..., :-1])[..., None, :]
+        rx, ry = px[..., None] - ax, py[..., None] - ay
+        along = (rx * tx + ry * ty).clamp(min=torch.zeros_like(seg), max=seg)
+        fx, fy = ax + along * tx, ay + along * ty
+        gap = torch.hypot(fx - px[..., None], fy - py[..., None])
+        distance, best = gap.min(dim=-1, keepdim=True)
 
         def at_best(v: torch.Tensor) -> torch.Tensor:
-            return v.gather(-1, best).squeeze(-1)
+            return v.expand_as(gap).gather(-1, best).squeeze(-1)
 
-        s0 = at_best(self.s[..., :-1] + along)
-        d0 = at_best(self.ty) * at_best(fx) - at_best(self.tx) * at_best(fy)  # cross(t, origin - foot)
-        return s0, d0
+        s = at_best(self.s[..., None, :-1] + along)
+        tbx, tby = at_best(tx), at_best(ty)
+        d = tbx * (py - at_best(fy)) - tby * (px - at_best(fx))  # cross(t, point - foot)
+        return s, d, distance.squeeze(-1), tbx, tby
 
     def to_xy(self, s: torch.Tensor, d: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
         """Points ``[..., T, 2]`` at arc lengths ``s [..., T]`` and lateral offsets ``d [..., T]``, and the path's

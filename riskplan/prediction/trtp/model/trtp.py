@@ -21,6 +21,10 @@ from riskplan.prediction.trtp.model.path_frame import PathFrame
 # Per path: length, length left after the target's foot point, the target's progress and lateral offset on it, and
 # the length left beyond where constant speed would take the target within the horizon (the region it heads for).
 PATH_SCALARS = 5
+# With ``path_leader``, per path also: whether a neighbour drives ahead on it, the gap to the nearest one and its
+# speed along the path (what sets the target's timing in car-following and queues).
+LEADER_SCALARS = 3
+LEADER_LATERAL_M = 2.0  # a neighbour within this distance of the path's centreline is on it
 
 
 class TRTPConfig(StrictModel):
@@ -39,6 +43,7 @@ class TRTPConfig(StrictModel):
     # "path" frame: the start offset from each path is added to every lateral output, or kept by a learned share
     # that may fall to 0 (decoders.TrajectoryDecoder); "added" is how checkpoints before it were trained
     start_offset: Literal["added", "retained"] = "added"
+    path_leader: bool = False  # leader features per path (LEADER_SCALARS); off in checkpoints before it
     step_scale: float = 3.0  # metres per output unit of a progress/displacement step
     scaling: InputScaling = InputScaling()
 
@@ -65,7 +70,8 @@ class TRTP(nn.Module):
         self.target_encoder = HistoryEncoder(cfg.embed, cfg.hidden)
         self.neighbour_encoder = HistoryEncoder(cfg.embed, cfg.hidden)
         self.interaction = InteractionAttention(cfg.hidden, cfg.heads)
-        self.path_encoder = PathEncoder(cfg.path_embed, cfg.path_hidden, cfg.hidden, PATH_SCALARS)
+        scalars = PATH_SCALARS + (LEADER_SCALARS if cfg.path_leader else 0)
+        self.path_encoder = PathEncoder(cfg.path_embed, cfg.path_hidden, cfg.hidden, scalars)
         self.trajectory_decoder = TrajectoryDecoder(
             cfg.hidden, cfg.decoder_hidden, cfg.future_steps, cfg.trajectory_frame, cfg.step_scale, cfg.start_offset
         )
@@ -99,6 +105,9 @@ class TRTP(nn.Module):
         s0, d0 = frame.project_origin()
         reach = history[owner, -1, 3] * self.cfg.dt * self.cfg.future_steps
         scalars = torch.stack([lengths, lengths - s0, s0, d0, lengths - s0 - reach], dim=-1) / sc.path_length
+        if self.cfg.path_leader:
+            leader = path_leaders(frame, s0, lengths, neighbours[:, :, -1][owner], neighbour_valid[:, :, -1][owner])
+            scalars = torch.cat([scalars, leader / leader.new_tensor([1.0, sc.path_length, sc.speed])], dim=-1)
         e_path = self.path_encoder(pose_features(real_paths[:, self.read_poses(paths.shape[2])], sc), scalars)
         traj = self.trajectory_decoder(e_t, owner, e_path, frame, s0, d0)
 
@@ -109,3 +118,29 @@ class TRTP(nn.Module):
     def read_poses(self, num_points: int) -> list[int]:
         """Which of a path's ``num_points`` poses the path encoder reads: every ``path_stride``-th and the last."""
         return sorted(set(range(0, num_points, self.cfg.path_stride)) | {num_points - 1})
+
+
+def path_leaders(
+    frame: PathFrame, s0: torch.Tensor, lengths: torch.Tensor, states: torch.Tensor, valid: torch.Tensor
+) -> torch.Tensor:
+    """The nearest neighbour ahead on each of ``M`` paths: ``[M, 3]`` = (1 if there is one, gap along the path from
+    the target's foot point in m, its speed along the path in m/s), zeros without one.
+
+    ``states [M, Nn, 6]`` are the neighbours' current (x, y, yaw, v, a, yaw rate) in the target's frame (each path's
+    sample's neighbours), ``valid [M, Nn]`` whether each is observed now. On the path = within ``LEADER_LATERAL_M``
+    of it (beyond its ends the distance counts along, so nothing past the end is on it), ahead of the target's foot
+    point and heading the path's way."""
+    x, y, yaw, v = states[..., 0], states[..., 1], states[..., 2], states[..., 3]
+    s, _, distance, tx, ty = frame.project(x, y)
+    along_speed = v * (torch.cos(yaw) * tx + torch.sin(yaw) * ty)
+    gap = s - s0.unsqueeze(-1)
+    on_path = valid & (distance < LEADER_LATERAL_M) & (gap > 0) & (s < lengths.unsqueeze(-1)) & (along_speed > -0.5)
+    gap = torch.where(on_path, gap, torch.full_like(gap, float("inf")))
+    nearest_gap, nearest = gap.min(dim=-1, keepdim=True)
+    found = torch.isfinite(nearest_gap).squeeze(-1)
+    zero = torch.zeros_like(found, dtype=states.dtype)
+    return torch.stack([
+        found.to(states.dtype),
+        torch.where(found, nearest_gap.squeeze(-1), zero),
+        torch.where(found, along_speed.gather(-1, nearest).squeeze(-1), zero),
+    ], dim=-1)  # fmt: skip
