@@ -7,6 +7,8 @@ predictor:
   checkpoint: riskplan/checkpoints/trtp_sumo.pt   # the shipped checkpoint (riskplan train writes best.pt)
   period_s: 0.1
   radius_m: 60.0             # predict only vehicles within 60 m of the ego
+safety:
+  probability_floor: 0.08    # TRTP spreads a manoeuvre over several path modes (CSP: 0.05; tuning seeds, README)
 planner:
   solver:
     backend: acados          # SQP-RTI + HPIPM (ipopt: the reference backend, about 10x slower)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import re
 from pathlib import Path
 
 import numpy as np
@@ -114,6 +115,9 @@ def test_shipped_checkpoint_is_small_sumo_only_and_documented():
     assert ckpt.data["source"] == "sumo" and card["data"]["source"] == "sumo"
     assert card["command"].startswith("riskplan train ") and "--seed" in card["command"]
     assert {"minADE_5", "minADE_10", "MR_2_5", "MR_2_10"} <= set(card["val_metrics"])
+    # The card names the clean commit it was trained at, so its command can be rerun on that code.
+    assert re.fullmatch(r"[0-9a-f]{40}", card["commit"]) and card["riskplan_version"]
+    assert card["epochs_run"] >= card["best_epoch"] + 1
 
 
 def test_shipped_checkpoint_follows_a_car_cruising_on_a_straight_road():
