@@ -78,14 +78,15 @@ def test_training_with_start_offsets_teaches_the_network_to_return_to_its_lane(t
     offset_val = [offset_start(s, 2.0, 4.0, DT) for s in val]  # 2 m left of the lane, back on it after 4 s
     sample_config = SampleConfig().model_dump(mode="json")
     distances = {}
-    for start_offset, probability in (("added", 0.0), ("retained", 0.0), ("retained", 0.5)):
+    for start_offset, probability in (("added", 0.0), ("added", 0.5), ("retained", 0.0), ("retained", 0.5)):
         model = SMALL.model_copy(update={"start_offset": start_offset})
         train_cfg = TrainConfig(epochs=8, batch_size=32, lr=3e-3, start_offset=StartOffsetConfig(probability=probability))
         run = tmp_path / f"{start_offset}{probability}"
         result = train_trtp(train, val, TRTPTrainFile(model=model, train=train_cfg), run, 0, sample_config, {})
         distances[start_offset, probability] = _final_distance_from_the_lane(load_checkpoint(result.last_path), offset_val)
-    # The truth ends on the centreline. Adding the start offset to every lateral output keeps the 2 m to the end;
-    # a learned retained share closes part of it untrained and more once the training targets start beside the lane.
-    assert distances["added", 0.0] > 1.5
+    # The truth ends on the centreline. Adding the start offset to every lateral output keeps the 2 m to the end,
+    # even trained on offset targets; a learned retained share closes part of it untrained and more once the
+    # training targets start beside the lane.
+    assert distances["added", 0.0] > 1.5 and distances["added", 0.5] > 1.5
     assert distances["retained", 0.5] < distances["retained", 0.0] < 0.5 * distances["added", 0.0]
     assert distances["retained", 0.5] < 0.25 * distances["added", 0.0]

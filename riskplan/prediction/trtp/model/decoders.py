@@ -53,8 +53,10 @@ class TrajectoryDecoder(nn.Module):
         if self.frame == "path":
             ds = F.softplus(first_c) * self.step_scale
             s = s0.unsqueeze(-1) + ds.cumsum(-1)
-            kept = torch.sigmoid(raw[..., 2]) if self.retained else torch.ones_like(second_c)
-            d = d0.unsqueeze(-1) * kept + second_c
+            offset = d0.unsqueeze(-1)
+            if self.retained:
+                offset = offset * torch.sigmoid(raw[..., 2])
+            d = offset + second_c
             xy, tx, ty = frame.to_xy(s, d)
             dd = torch.diff(d, dim=-1, prepend=d0.unsqueeze(-1))
             # Yaw = path heading + heading of (ds, dd) relative to it: the angle of (ds, dd) turned by the path
