@@ -20,10 +20,9 @@ methods:
     overrides: {planner: {solver: {backend: ipopt}}}
   - label: CSP + PDM-Closed      # PDM-Closed with constant-velocity forecasts, as in its source
     overrides: {predictor: {name: csp}, planner: {name: pdm_closed}}
-  - label: TRTP + PDM-Closed     # the same planner on TRTP's modes (simulate_trtp.yaml's predictor; its planner
-    overrides:                   # block holds MPCC solver options, which PDM-Closed rejects)
-      predictor: {name: trtp, checkpoint: riskplan/checkpoints/trtp_sumo.pt, period_s: 0.1, radius_m: 60.0}
-      planner: {name: pdm_closed}
+  - label: TRTP + PDM-Closed     # the same planner on TRTP's modes (simulate_trtp.yaml's predictor; naming another
+    config: simulate_trtp.yaml   # planner replaces that file's MPCC planner block)
+    overrides: {planner: {name: pdm_closed}}
   - label: CSP + GPIR s-t        # GPIR's s-t search + speed QP on the reference path, constant-velocity forecasts
     overrides: {predictor: {name: csp}, planner: {name: gpir_st}}
   - label: SUMO driver           # SUMO's own driver model on the ego's route (obeys right of way)

@@ -21,7 +21,7 @@ from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, T
 import riskplan
 from riskplan.config import StrictModel, build_config, deep_merge, load_config, read_yaml
 from riskplan.errors import UserError
-from riskplan.experiments.config import SimulationConfig
+from riskplan.experiments.config import SimulationConfig, merge_overrides
 from riskplan.experiments.experiment import (FREE_FLOW_FILE, free_flow_time, measure_free_flow, run_episode,
                                              write_free_flow)
 from riskplan.experiments.metrics import RunSummary, summarize
@@ -37,7 +37,8 @@ class MethodSpec(StrictModel):
 
     label: str = Field(min_length=1)
     config: str | None = Field(None, description="SimulationConfig YAML (relative to the campaign file's folder)")
-    overrides: dict[str, Any] = Field({}, description="SimulationConfig keys merged over the file")
+    overrides: dict[str, Any] = Field({}, description="SimulationConfig keys merged over the file (a planner block "
+                                      "naming another planner replaces the file's)")
 
 
 class CampaignConfig(StrictModel):
@@ -121,7 +122,7 @@ def load_campaign(path: str | Path, episodes: int | None = None, methods: list[s
             file = file if file.is_absolute() or file.is_file() else path.parent / file
             base = read_yaml(file)
         for scenario in campaign.scenarios:
-            data = deep_merge(deep_merge(base, method.overrides), {
+            data = deep_merge(merge_overrides(base, method.overrides), {
                 "scenario": scenario, "seed": campaign.seed, "episodes": campaign.episodes, "method": method.label})
             cells[(scenario, method.label)] = build_config(SimulationConfig, data, f"{path}: method {method.label!r}")
         make_predictor(cells[(campaign.scenarios[0], method.label)].predictor)  # missing checkpoints fail here

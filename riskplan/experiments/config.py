@@ -10,7 +10,7 @@ from typing import Annotated, Any, Literal
 
 from pydantic import Field, field_validator, model_validator
 
-from riskplan.config import StrictModel
+from riskplan.config import StrictModel, deep_merge
 from riskplan.planning.gpir_st import GPIRConfig
 from riskplan.planning.mpcc import MPCCConfig
 from riskplan.planning.pdm_closed import PDMClosedConfig
@@ -115,4 +115,15 @@ class SimulationConfig(StrictModel):
         if not value.strip():
             raise ValueError("scenario must name a scenario or a scenario YAML file")
         return value
+
+
+def merge_overrides(base: dict[str, Any], overrides: dict[str, Any]) -> dict[str, Any]:
+    """``overrides`` merged into the simulation config data ``base``; a ``planner`` block that names another planner
+    than the base's replaces the base's block instead of merging into it (its options belong to the planner it
+    names: MPCC's solver settings are no options of PDM-Closed)."""
+    planner = overrides.get("planner")
+    base_planner = base.get("planner") if isinstance(base.get("planner"), dict) else {}
+    if isinstance(planner, dict) and "name" in planner and planner["name"] != base_planner.get("name", "mpcc"):
+        base = {key: value for key, value in base.items() if key != "planner"}
+    return deep_merge(base, overrides)
 

@@ -123,14 +123,28 @@ def test_method_labels_with_commas_are_split_against_the_campaign_s_labels():
     assert split_labels("TRTP + MPCC, nope", known) == ["TRTP + MPCC", "nope"]  # the unknown one is left to report
 
 
+def test_a_method_that_names_another_planner_replaces_the_planner_block_and_merges_the_rest():
+    from riskplan.experiments.config import merge_overrides
+
+    base = {"predictor": {"name": "trtp", "period_s": 0.1}, "planner": {"solver": {"backend": "acados"}}}
+    other = merge_overrides(base, {"predictor": {"radius_m": 50.0}, "planner": {"name": "pdm_closed"}})
+    assert other == {"predictor": {"name": "trtp", "period_s": 0.1, "radius_m": 50.0}, "planner": {"name": "pdm_closed"}}
+    same = merge_overrides(base, {"planner": {"name": "mpcc", "max_modes": 4}})  # mpcc is the default name: merges
+    assert same["planner"] == {"solver": {"backend": "acados"}, "name": "mpcc", "max_modes": 4}
+    unnamed = merge_overrides({"planner": {"name": "gpir_st", "horizon_s": 6.0}}, {"planner": {"horizon_s": 8.0}})
+    assert unnamed["planner"] == {"name": "gpir_st", "horizon_s": 8.0}
+    assert base == {"predictor": {"name": "trtp", "period_s": 0.1}, "planner": {"solver": {"backend": "acados"}}}
+
+
 @pytest.mark.parametrize("name", sorted(p.name for p in CONFIGS.glob("campaign_*.yaml")))
 def test_every_shipped_campaign_file_loads_with_valid_methods(name):
     from riskplan.experiments.campaign import load_campaign
 
     campaign, cells = load_campaign(CONFIGS / name, episodes=1)
     assert len(cells) == len(campaign.scenarios) * len(campaign.methods)
-    if name == "campaign_paper.yaml":  # TRTP + PDM-Closed names simulate_trtp.yaml's predictor itself: kept equal
-        assert cells[("merge", "TRTP + PDM-Closed")].predictor == cells[("merge", "TRTP + MPCC")].predictor
+    if name == "campaign_paper.yaml":  # TRTP + PDM-Closed: simulate_trtp.yaml with its planner block replaced
+        pdm, mpcc = cells[("merge", "TRTP + PDM-Closed")], cells[("merge", "TRTP + MPCC")]
+        assert pdm.predictor == mpcc.predictor and pdm.planner.name == "pdm_closed"
     if name == "campaign_approach.yaml":  # the ablation's two arms differ in the approach alone
         arms = {m.label: cells[("merge", m.label)] for m in campaign.methods}
         shipped, creeping = arms["TRTP + MPCC"], arms["TRTP + MPCC, creeping stop"]
