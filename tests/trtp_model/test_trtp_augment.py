@@ -10,7 +10,7 @@ from shapely.geometry import LineString, Point
 from trtp_synthetic import DT, synthetic_samples
 
 from riskplan.data.windows import SampleConfig
-from riskplan.prediction.trtp.augment import StartOffsetConfig, augment_epoch, offset_start, remaining_offset
+from riskplan.prediction.trtp.augment import AugmentedEpoch, StartOffsetConfig, offset_start, remaining_offset
 from riskplan.prediction.trtp.batching import collate
 from riskplan.prediction.trtp.checkpoint import load_checkpoint
 from riskplan.prediction.trtp.model import TRTPConfig
@@ -47,16 +47,22 @@ def test_an_offset_target_keeps_its_history_and_returns_to_its_original_future()
     assert shifted.gt_path == sample.gt_path
 
 
-def test_an_epoch_is_augmented_as_configured_and_reproducibly():
+def test_an_epoch_is_augmented_as_configured_reproducibly_and_only_when_read():
     samples = synthetic_samples(40, seed=4)
-    off = StartOffsetConfig()
-    assert augment_epoch(samples, off, DT, np.random.default_rng(0)) is samples
+    off = AugmentedEpoch(samples, StartOffsetConfig(), DT, np.random.default_rng(0))
+    assert len(off) == 40 and all(off[i] is s for i, s in enumerate(samples))
     cfg = StartOffsetConfig(probability=0.5)
-    a = augment_epoch(samples, cfg, DT, np.random.default_rng([1, 2]))
-    b = augment_epoch(samples, cfg, DT, np.random.default_rng([1, 2]))
-    changed = [not np.array_equal(x.paths, s.paths) for x, s in zip(a, samples)]
+    a = AugmentedEpoch(samples, cfg, DT, np.random.default_rng([1, 2]))
+    b = AugmentedEpoch(samples, cfg, DT, np.random.default_rng([1, 2]))
+    changed = [not np.array_equal(a[i].paths, s.paths) for i, s in enumerate(samples)]
     assert 10 <= sum(changed) <= 30
-    assert all(np.array_equal(x.future, y.future) for x, y in zip(a, b))
+    assert all(np.array_equal(a[i].future, b[i].future) for i in range(40))
+    # The draws, in sample order: chosen, then offsets, then closing times, as the epoch applies them.
+    rng = np.random.default_rng([1, 2])
+    chosen, delta, closing = rng.random(40) < 0.5, rng.uniform(-2.5, 2.5, 40), rng.uniform(3.0, 8.0, 40)
+    assert changed == list(chosen)
+    i = int(np.argmax(chosen))
+    assert np.array_equal(a[i].future, offset_start(samples[i], delta[i], closing[i], DT).future)
     with pytest.raises(ValueError, match="closing_s"):
         StartOffsetConfig(closing_s=(5.0, 2.0))
 

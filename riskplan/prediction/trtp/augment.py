@@ -15,6 +15,7 @@ closing time the future is the original truth again, in the world.
 from __future__ import annotations
 
 import dataclasses
+from collections.abc import Sequence
 
 import numpy as np
 from pydantic import Field, model_validator
@@ -72,13 +73,21 @@ def _heading_change(before: np.ndarray, after: np.ndarray, min_step_m: float = 0
     return np.where(moving, (turn + np.pi) % (2 * np.pi) - np.pi, 0.0)
 
 
-def augment_epoch(samples: list[Sample], cfg: StartOffsetConfig, dt: float, rng: np.random.Generator) -> list[Sample]:
-    """One epoch's training samples: each with probability ``cfg.probability`` offset at random (draws from
-    ``rng`` in sample order, so an epoch is reproducible from its generator)."""
-    if cfg.probability <= 0:
-        return samples
-    n = len(samples)
-    chosen = rng.random(n) < cfg.probability
-    delta = rng.uniform(-cfg.max_offset_m, cfg.max_offset_m, n)
-    closing = rng.uniform(*cfg.closing_s, n)
-    return [offset_start(s, delta[i], closing[i], dt) if chosen[i] else s for i, s in enumerate(samples)]
+class AugmentedEpoch(Sequence[Sample]):
+    """One epoch's training samples, each with probability ``cfg.probability`` offset at random. The draws come
+    from ``rng`` up front, in sample order (so an epoch is reproducible from its generator); a sample is offset only
+    when it is read, so an epoch holds no more than one batch of offset copies at a time."""
+
+    def __init__(self, samples: list[Sample], cfg: StartOffsetConfig, dt: float, rng: np.random.Generator):
+        n = len(samples)
+        self.samples, self.dt = samples, dt
+        self.chosen = rng.random(n) < cfg.probability  # probability 0: none (the generator is the epoch's own)
+        self.delta = rng.uniform(-cfg.max_offset_m, cfg.max_offset_m, n)
+        self.closing = rng.uniform(*cfg.closing_s, n)
+
+    def __len__(self) -> int:
+        return len(self.samples)
+
+    def __getitem__(self, i: int) -> Sample:
+        sample = self.samples[i]
+        return offset_start(sample, self.delta[i], self.closing[i], self.dt) if self.chosen[i] else sample

@@ -23,7 +23,7 @@ from tqdm import tqdm
 from riskplan.config import StrictModel
 from riskplan.data.sample import Sample
 from riskplan.errors import UserError
-from riskplan.prediction.trtp.augment import StartOffsetConfig, augment_epoch
+from riskplan.prediction.trtp.augment import AugmentedEpoch, StartOffsetConfig
 from riskplan.prediction.trtp.batching import collate
 from riskplan.prediction.trtp.checkpoint import load_checkpoint, save_checkpoint
 from riskplan.prediction.trtp.loss import LossConfig, trtp_loss
@@ -196,7 +196,7 @@ def train_trtp(
         started, cpu_started = time.perf_counter(), time.process_time()
         model.train()
         order = np.random.default_rng([seed, epoch]).permutation(len(train_samples))
-        epoch_samples = augment_epoch(train_samples, tc.start_offset, cfg.model.dt, np.random.default_rng([seed, epoch, 1]))
+        epoch_samples = AugmentedEpoch(train_samples, tc.start_offset, cfg.model.dt, np.random.default_rng([seed, epoch, 1]))
         totals = np.zeros(3)
         used = 0
         batches = range(0, len(order), tc.batch_size)
