@@ -17,6 +17,7 @@ from scipy import stats
 from riskplan.experiments.config import SimulationConfig
 from riskplan.experiments.metrics import EpisodeMetrics, RunSummary, valid_episodes
 from riskplan.experiments.results import TABLE_HEADER, RunFolder, markdown_table, slug, table_cells
+from riskplan.viz.style import in_default_style
 
 EXTRA_HEADER = ["method", "progress", "min TTC (s)", "TTC < 0.95 s", "comfortable", "planner ms (median / p95 / p99)"]
 
@@ -95,6 +96,7 @@ def _csv(rows: list[RunSummary]) -> str:
     return buf.getvalue()
 
 
+@in_default_style
 def _speed_curves(out: Path, scenario: str, labels: list[str], episodes) -> Path:
     """Mean ego speed over time per method with its 25-75 % band (episodes that ended hold no value)."""
     import matplotlib.pyplot as plt
@@ -125,6 +127,7 @@ def _speed_curves(out: Path, scenario: str, labels: list[str], episodes) -> Path
     return path
 
 
+@in_default_style
 def _box_plots(out: Path, scenario: str, labels: list[str], episodes) -> Path:
     """Time of the successful episodes and closest gap of all episodes, per method."""
     import matplotlib.pyplot as plt

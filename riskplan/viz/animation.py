@@ -15,6 +15,7 @@ from riskplan.errors import UserError
 from riskplan.experiments.config import RenderConfig
 from riskplan.experiments.records import EpisodeRecord
 from riskplan.viz.frames import episode_title, draw_map, draw_step, episode_view, panel_size
+from riskplan.viz.style import in_default_style
 
 
 def mp4_available() -> bool:
@@ -26,6 +27,7 @@ def mp4_available() -> bool:
     return True
 
 
+@in_default_style
 def render_frames(record: EpisodeRecord, render: RenderConfig, method: str) -> list[np.ndarray]:
     """RGB frames ``[H, W, 3]`` of every ``render.frame_stride``-th step (the last step always included)."""
     if record.lane_graph is None:

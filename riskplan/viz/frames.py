@@ -28,6 +28,7 @@ from riskplan.experiments.records import EpisodeRecord, StepRecord  # noqa: E402
 from riskplan.maps.lane_graph import LaneGraph  # noqa: E402
 from riskplan.risk.field import RiskParameters, evaluate_field_grid  # noqa: E402
 from riskplan.sim.collision import VehicleBox  # noqa: E402
+from riskplan.viz.style import in_default_style  # noqa: E402
 
 BACKGROUND = "#e9ecef"
 ROAD = "#c3c7cc"
@@ -234,6 +235,7 @@ def episode_title(record: EpisodeRecord, method: str) -> str:
     return f"{record.scenario}  |  {method}  |  seed {record.seed}  |  {ending} at {record.t_end:.1f} s"
 
 
+@in_default_style
 def key_frame_strip(record: EpisodeRecord, path: str | Path, render: RenderConfig, method: str) -> Path:
     """A row of ``render.key_frames`` instants of the episode (like the paper's (a)-(d) panels) as a PNG."""
     if record.lane_graph is None:

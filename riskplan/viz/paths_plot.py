@@ -15,8 +15,10 @@ from riskplan.data.sample import frame_to_world
 from riskplan.maps.lane_graph import LaneGraph
 from riskplan.prediction.trtp.paths import PathConfig, PathSet, generate_paths
 from riskplan.prediction.trtp.pieces import lane_pieces
+from riskplan.viz.style import in_default_style
 
 
+@in_default_style
 def plot_paths(
     lane_graph: LaneGraph, pose: np.ndarray, speed: float, out: str | Path, cfg: PathConfig | None = None,
     future_world: np.ndarray | None = None, margin: float = 20.0,

@@ -19,6 +19,7 @@ from matplotlib.path import Path as MplPath
 from riskplan.data.sample import Sample, world_to_frame
 from riskplan.experiments.prediction_eval.metrics import ModeSet
 from riskplan.maps.lane_graph import LaneGraph
+from riskplan.viz.style import in_default_style
 
 PROBABILITY_NORM = PowerNorm(gamma=0.5, vmin=0.0, vmax=1.0)
 MODE_CMAP = plt.get_cmap("plasma_r")
@@ -58,6 +59,7 @@ def view_extent(sample: Sample, modes: np.ndarray, min_size: float = 30.0, margi
     return centre[0] - size / 2, centre[0] + size / 2, centre[1] - size / 2, centre[1] + size / 2
 
 
+@in_default_style
 def plot_prediction(
     ax: plt.Axes, sample: Sample, prediction: ModeSet, lane_graph: LaneGraph | None, top_k: int = 10
 ) -> None:
@@ -95,6 +97,7 @@ def plot_prediction(
     ax.tick_params(labelsize=6)
 
 
+@in_default_style
 def plot_prediction_grid(
     samples: Sequence[Sample],
     predictions: Sequence[ModeSet],

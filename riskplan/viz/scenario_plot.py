@@ -20,11 +20,13 @@ from riskplan.maps.sumo_adapter import load_sumo_net  # noqa: E402
 from riskplan.sim.builder import lane_route_for_edges, meeting_point  # noqa: E402
 from riskplan.sim.scenario import ScenarioSpec  # noqa: E402
 from riskplan.viz.frames import EGO, View, draw_map, panel_size  # noqa: E402
+from riskplan.viz.style import in_default_style  # noqa: E402
 
 GROUP_COLOURS = plt.get_cmap("tab10").colors[1:]
 MARGIN_M = 12.0
 
 
+@in_default_style
 def plot_scenario(spec: ScenarioSpec, path: str | Path) -> Path:
     """Draw ``spec`` to the PNG ``path`` (written atomically; parent folders created)."""
     graph = load_sumo_net(spec.net_path)

@@ -7,6 +7,7 @@ import csv
 import json
 from pathlib import Path
 
+import numpy as np
 import pytest
 from scipy import stats
 
@@ -80,11 +81,10 @@ def test_a_campaign_on_ray_gives_the_serial_tables_free_flow_and_key_frames(tmp_
     (table1, free1, frames1), (table2, free2, frames2) = runs[1], runs[2]
     assert table1 == table2 and free1 == free2
     assert json.loads(free1)["outcome"] == "success"
-    # Both strips are drawings of the same size. Their pixels are not compared: pixel-identical when this test runs
-    # alone, they differed by 2.6 % of the pixels inside the full suite on a fresh clone (cause not found yet).
-    assert frames1.shape == frames2.shape
-    for frames in (frames1, frames2):
-        assert (frames[..., :3] != 255).any(axis=-1).mean() > 0.2  # a drawing, not a blank strip
+    # The same drawing to the pixel, also inside the full suite, where nuscenes-devkit (imported by other tests)
+    # restyles matplotlib for the serial process but not for the Ray workers (riskplan/viz/style.py).
+    assert np.array_equal(frames1, frames2)
+    assert (frames1[..., :3] != 255).any(axis=-1).mean() > 0.2  # a drawing, not a blank strip
 
 
 def test_comparisons_match_scipy_on_hand_counts():
