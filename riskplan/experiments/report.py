@@ -81,7 +81,7 @@ def write_report(out: Path, campaign, folders: dict[tuple[str, str], RunFolder],
         figures = [_speed_curves(out, scenario, labels, episodes), _box_plots(out, scenario, labels, episodes)]
         figures += [key_frame_path(out, scenario, label, campaign.frame_seed) for label in labels]  # campaign's jobs
         lines += [""] + [f"![{f.stem}]({f.name})" for f in figures] + [""]
-    lines += ["## Worker memory", "", _memory(episodes), ""]
+    lines += ["## Worker memory", "", worker_memory_table(episodes), ""]
     report = out / "report.md"
     report.write_text("\n".join(lines))
     return report
@@ -166,10 +166,10 @@ def key_frame_png(config: SimulationConfig, seed: int, label: str) -> bytes:
         return key_frame_strip(record, Path(tmp) / "strip.png", config.render, label).read_bytes()
 
 
-def _memory(episodes) -> str:
-    """Per worker process: episodes run, resident memory after its first episode, after the warm-up (its first
-    episode of every cell, where each cell's planner and predictor are built once) and after its last, and the
-    growth over the campaign after the warm-up."""
+def worker_memory_table(episodes: dict[tuple[str, str], list[EpisodeMetrics]]) -> str:
+    """Per worker process: episodes run, resident memory after its first episode, after its warm-up (its first
+    episode of the last cell it met: every cell's planner and predictor are built once per process) and after its
+    last, and the growth after the warm-up (what a longer campaign would keep adding)."""
     by_worker: dict[int, list[EpisodeMetrics]] = defaultdict(list)
     for runs in episodes.values():
         for e in runs:
@@ -177,13 +177,16 @@ def _memory(episodes) -> str:
                 by_worker[e.worker_pid].append(e)
     if not by_worker:
         return "no memory records"
-    warm_up = len(episodes)
     rows = ["| worker pid | episodes | RSS first (MB) | RSS after warm-up (MB) | RSS last (MB) | growth after warm-up |",
             "| --- | --- | --- | --- | --- | --- |"]
     for pid, runs in sorted(by_worker.items()):
-        rss = [e.worker_rss_mb for e in sorted(runs, key=lambda e: e.worker_episodes or 0)]
-        warm = rss[min(warm_up, len(rss) - 1)]
+        runs = sorted(runs, key=lambda e: e.worker_episodes or 0)
+        firsts: dict[tuple[str, str], int] = {}
+        for i, e in enumerate(runs):
+            firsts.setdefault((e.scenario, e.method), i)
+        warm_up = max(firsts.values())
+        rss = [e.worker_rss_mb for e in runs]
+        warm = rss[warm_up]
         rows.append(f"| {pid} | {len(runs)} | {rss[0]:.0f} | {warm:.0f} | {rss[-1]:.0f} | "
-                    f"{100 * (rss[-1] - warm) / warm:+.1f} % over {len(rss) - 1 - min(warm_up, len(rss) - 1)} "
-                    "episodes |")
+                    f"{100 * (rss[-1] - warm) / warm:+.1f} % over {len(rss) - 1 - warm_up} episodes |")
     return "\n".join(rows)

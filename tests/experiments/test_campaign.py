@@ -150,3 +150,21 @@ def test_every_shipped_campaign_file_loads_with_valid_methods(name):
         shipped, creeping = arms["TRTP + MPCC"], arms["TRTP + MPCC, creeping stop"]
         assert shipped.safety.approach_accel > 0 and creeping.safety.approach_accel == 0
         assert shipped.model_copy(update={"safety": creeping.safety, "method": creeping.method}) == creeping
+
+
+def test_worker_memory_growth_is_measured_from_the_first_episode_of_the_last_cell_a_worker_met():
+    from riskplan.experiments.report import worker_memory_table
+
+    def line(i, scenario, method, rss):
+        return episode_line(i, "success", 6.0, 5.0, scenario).model_copy(
+            update={"method": method, "worker_pid": 7, "worker_rss_mb": rss, "worker_episodes": i + 1})
+
+    # The worker meets its third cell only at its fifth episode (each new cell builds a planner: memory jumps).
+    runs = [line(0, "merge", "A", 750.0), line(1, "merge", "A", 760.0), line(2, "merge", "A", 770.0),
+            line(3, "merge", "B", 900.0), line(4, "left_turn", "A", 1000.0)]
+    runs += [line(i, "left_turn", "A", 1000.0 + 2 * (i - 4)) for i in range(5, 10)]  # then +10 MB in 5 episodes
+    cells: dict = {}
+    for e in runs:
+        cells.setdefault((e.scenario, e.method), []).append(e)
+    row = worker_memory_table(cells).splitlines()[-1]
+    assert row == "| 7 | 10 | 750 | 1000 | 1010 | +1.0 % over 5 episodes |"
