@@ -13,7 +13,8 @@ part. Per step:
    constant accelerations. Of those clear of every box and still able to stop before
    the stop point at the horizon's end (or past the conflict), the one with the most progress is taken ("yield":
    slow down or stop before the conflict); else the clear one with the most progress ("commit": clear it); the
-   same against the bare boxes; else the candidate whose first contact comes latest ("unsafe"). The stop plan
+   same against the bare boxes; else the candidate whose first contact comes latest, or for an ego slower than
+   ``crawl_speed`` the one that brakes to a stand ("unsafe": hit rather than hitting, and least hard). The stop plan
    rolls up to its point (``approach_accel`` up, ``approach_decel`` down, as a driver approaches a stop line)
    rather than braking once, gently, from wherever the ego is: that had it creep towards the line for seconds.
 A yielding ego slower than ``crawl_speed`` does not commit: when standing touches no bare box it stops instead (the
@@ -87,7 +88,8 @@ class SafetyConfig(StrictModel):
     approach_decel: float = Field(2.0, gt=0.0, description="braking of the yield plan's approach [m/s^2]")
     crawl_speed: float = Field(4.0, ge=0.0, description="a yielding ego slower than this does not commit: where the "
                                "fallback would commit or finds nothing clear and standing touches no bare predicted "
-                               "box, it stops (0: off) [m/s]")
+                               "box, it stops; an ego slower than this that nothing keeps clear brakes to a "
+                               "stand (0: off) [m/s]")
 
 
 @dataclass
@@ -402,7 +404,8 @@ class SafetyFilter:
         then the bare ones (no time gap, no margins): the clear and admissible candidate (stopped or still able to
         stop before the stop point at the horizon's end, or past the conflict) with the most progress ("yield" when
         it stays before the conflict, "commit" when past); else the clear one with the most progress ("commit");
-        else the latest first contact with a bare box, then most progress ("unsafe")."""
+        else the latest first contact with a bare box, then most progress, or below ``crawl_speed`` the least
+        progress ("unsafe")."""
         cfg, ctx = self.config, self.context
         x0 = plan.states[0]
         theta0, v0 = float(x0[5]), float(x0[4])
@@ -442,5 +445,8 @@ class SafetyFilter:
         if (status != "yield" and self._yielding and v0 < cfg.crawl_speed
                 and self._first_conflicts(states[:1], hard, False)[0] >= self.steps):
             index, status = 0, "yield"  # a yielding ego creeping into the conflict it waited for is how it gets hit
+        elif status == "unsafe" and v0 < cfg.crawl_speed:
+            index = int(np.argmin(progress))  # nothing avoids contact: a slow ego brakes to a stand instead of
+            # creeping towards the latest contact (standing is never the ego's fault, and hits it least hard)
         return replace(plan, states=states[index], controls=controls[index], status=status, cost=float("nan"), dt=None,
                        meta={**plan.meta, "safety": status, "planner_status": plan.status, "stop_at": stop_at})

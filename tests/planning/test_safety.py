@@ -276,3 +276,25 @@ def test_a_forecast_that_meets_the_ego_standing_still_does_not_veto_moving_when_
     crossing_car = {"beside": beside, "car": crossing(30.0, 0.0, 0.0)}
     plan = SafetyFilter(Straight(), config, context()).plan(ego, crossing_car, 10.0)
     assert plan.meta["safety"] != "pass" and plan.states[:, 0].max() + EGO.front_offset < 29.1
+
+
+def test_a_slow_ego_that_cannot_avoid_contact_brakes_to_a_stand():
+    """Nothing avoids contact within the horizon: a car converges on the ego's side from its rear left (heading
+    -60 deg, 5 m/s, through the ego's box centre at 1.5 s) and a car stands 8 m ahead of its front bumper. Creeping
+    forward meets the standing car later than standing meets the converging one, so "latest first contact" drove
+    the slow ego into the standing car (at fault: the left-turn creep of tuning seed 1881). A slow ego brakes to a
+    stand instead: it is hit, not hitting, and its front never nears the standing car."""
+    t = 0.1 * np.arange(1, 61)
+    heading = -np.pi / 3
+    x0, y0 = 1.35 - 5.0 * 1.5 * np.cos(heading), -5.0 * 1.5 * np.sin(heading)
+    converging = np.stack([x0 + 5.0 * t * np.cos(heading), y0 + 5.0 * t * np.sin(heading),
+                           np.full_like(t, heading)], axis=1)
+    standing = np.stack([np.full_like(t, 3.6 + 8.0 + 2.25), np.zeros_like(t), np.zeros_like(t)], axis=1)
+    pred = {"converging": AgentPrediction("converging", converging[None], np.ones(1), 0.1),
+            "standing": AgentPrediction("standing", standing[None], np.ones(1), 0.1)}
+    layer = SafetyFilter(Straight(acceleration=2.0), SafetyConfig(), context())
+    layer._yielding, layer._held = True, SafetyConfig().replan_while_yielding_steps
+    plan = layer.plan(np.array([0.0, 0.0, 0.0, 0.0, 0.5]), pred, 10.0)
+    assert plan.status == "unsafe"
+    assert plan.states[-1, 4] == pytest.approx(0.0, abs=1e-6)
+    assert plan.states[:, 0].max() == pytest.approx(0.5**2 / 12, abs=0.02)  # braking at 6 m/s^2 from 0.5 m/s
