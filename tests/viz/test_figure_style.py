@@ -29,8 +29,10 @@ def _plain_png(path):
 
 
 def test_a_figure_is_drawn_the_same_under_another_librarys_global_style(tmp_path):
-    clean, plain = _paths_png(tmp_path / "clean.png"), _plain_png(tmp_path / "plain.png")
-    with plt.style.context(NUSCENES_MAP_API_STYLE):  # as if nuscenes' map API had been imported (undone after)
+    """Both styles set explicitly (undone after), so the test does not depend on what the suite imported before."""
+    with plt.style.context("default"):  # a fresh process
+        clean, plain = _paths_png(tmp_path / "clean.png"), _plain_png(tmp_path / "plain.png")
+    with plt.style.context(NUSCENES_MAP_API_STYLE):  # as if nuscenes' map API had been imported
         restyled, plain_restyled = _paths_png(tmp_path / "restyled.png"), _plain_png(tmp_path / "plain2.png")
     assert not np.array_equal(plain, plain_restyled)  # the style does change a figure that does not guard itself
     assert np.array_equal(clean, restyled)
