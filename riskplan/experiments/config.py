@@ -126,4 +126,3 @@ def merge_overrides(base: dict[str, Any], overrides: dict[str, Any]) -> dict[str
     if isinstance(planner, dict) and "name" in planner and planner["name"] != base_planner.get("name", "mpcc"):
         base = {key: value for key, value in base.items() if key != "planner"}
     return deep_merge(base, overrides)
-

@@ -438,15 +438,14 @@ class SafetyFilter:
                 options = np.flatnonzero(firsts[1:] >= self.steps) + 1
                 choice = (int(options[np.argmax(progress[options])]), "commit")
                 break
-        if choice is None:  # firsts: against the bare boxes, from the last pass
+        if choice is None and v0 < cfg.crawl_speed:  # nothing avoids contact: a slow ego brakes to a stand instead
+            choice = (int(np.argmin(progress)), "unsafe")  # of creeping to the latest contact (hit, not hitting)
+        elif choice is None:  # firsts: against the bare boxes, from the last pass
             latest = np.flatnonzero(firsts == firsts.max())
             choice = (int(latest[np.argmax(progress[latest])]), "unsafe")
         index, status = choice
         if (status != "yield" and self._yielding and v0 < cfg.crawl_speed
                 and self._first_conflicts(states[:1], hard, False)[0] >= self.steps):
             index, status = 0, "yield"  # a yielding ego creeping into the conflict it waited for is how it gets hit
-        elif status == "unsafe" and v0 < cfg.crawl_speed:
-            index = int(np.argmin(progress))  # nothing avoids contact: a slow ego brakes to a stand instead of
-            # creeping towards the latest contact (standing is never the ego's fault, and hits it least hard)
         return replace(plan, states=states[index], controls=controls[index], status=status, cost=float("nan"), dt=None,
                        meta={**plan.meta, "safety": status, "planner_status": plan.status, "stop_at": stop_at})
