@@ -2,11 +2,13 @@
 methods, scenarios and tuning seeds, each into a fresh folder, back to back in one command, after a warm-up run
 that compiles the solvers and numba kernels. Run it on an otherwise idle machine: the ratio is only meaningful
 when both runs have the cores to themselves (the load average is printed before and after). Each wall time is split
-into the episodes (Ray's start and the workers' set-up included) and the serial tail in this process (free-flow runs
+into the episodes (the workers' start and set-up included) and the serial tail in this process (free-flow runs
 and the report), so the speed-up of the parallel part is printed beside the whole's. First it prints the machine's own
 ceiling: the speed-up of the same numbers of processes running a fixed pure-Python loop (no I/O, no shared state).
+With ``--ray`` every run with more than one worker is repeated on a local Ray instance (``ray_address="local"``)
+beside the default local worker processes.
 
-    OMP_NUM_THREADS=1 .venv/bin/python benchmarks/campaign_speedup.py [--episodes 20] [--workers 1 2]
+    OMP_NUM_THREADS=1 .venv/bin/python benchmarks/campaign_speedup.py [--episodes 20] [--workers 1 2] [--ray]
 """
 
 from __future__ import annotations
@@ -64,7 +66,12 @@ def main() -> None:
     parser.add_argument("--workers", type=int, nargs="+", default=[1, 2])
     parser.add_argument("--methods", nargs="+", choices=("trtp", "csp"), default=["trtp", "csp"])
     parser.add_argument("--scenario", nargs="+", default=["left_turn", "merge"])
+    parser.add_argument("--ray", action="store_true", help="also run each multi-worker campaign on a local Ray")
     args = parser.parse_args()
+    settings = {f"{n} worker(s)": ParallelConfig(workers=n) for n in args.workers}
+    if args.ray:
+        settings |= {f"{n} Ray worker(s)": ParallelConfig(workers=n, ray_address="local")
+                     for n in args.workers if n > 1}
     print(machine())
     for n, ratio in machine_ceiling(args.workers).items():
         print(f"machine ceiling: {n} processes of a pure-Python loop: {ratio:.2f}x the loops per second of "
@@ -74,7 +81,7 @@ def main() -> None:
         path = campaign_file(folder, args.episodes, args.methods, args.scenario)
         run_campaign(path, folder / "warmup", show_progress=False, episodes=1)  # solver builds, kernels, maps
         walls, parallel_parts = {}, {}
-        for workers in args.workers:
+        for name, parallel in settings.items():
             tail_start = []
             free_flow_time = campaign_module.free_flow_time
 
@@ -84,17 +91,17 @@ def main() -> None:
 
             campaign_module.free_flow_time = timed_free_flow
             start = time.perf_counter()
-            run_campaign(path, folder / f"workers{workers}", ParallelConfig(workers=workers), show_progress=False)
-            walls[workers] = time.perf_counter() - start
+            run_campaign(path, folder / name.replace(" ", "_"), parallel, show_progress=False)
+            walls[name] = time.perf_counter() - start
             campaign_module.free_flow_time = free_flow_time
-            parallel_parts[workers] = tail_start[0] - start
+            parallel_parts[name] = tail_start[0] - start
             episodes = args.episodes * len(args.methods) * len(args.scenario)
-            print(f"{workers} worker(s): {episodes} episodes in {parallel_parts[workers]:.1f} s, then free-flow runs "
-                  f"and the report in {walls[workers] - parallel_parts[workers]:.1f} s: {walls[workers]:.1f} s in all")
-        first = args.workers[0]
-        for workers in walls:
-            print(f"speed-up of {workers} worker(s) over {first}: episodes {parallel_parts[first] / parallel_parts[workers]:.2f}x, "
-                  f"whole campaign {walls[first] / walls[workers]:.2f}x")
+            print(f"{name}: {episodes} episodes in {parallel_parts[name]:.1f} s, then free-flow runs "
+                  f"and the report in {walls[name] - parallel_parts[name]:.1f} s: {walls[name]:.1f} s in all")
+        first = next(iter(settings))
+        for name in walls:
+            print(f"speed-up of {name} over {first}: episodes {parallel_parts[first] / parallel_parts[name]:.2f}x, "
+                  f"whole campaign {walls[first] / walls[name]:.2f}x")
     print(machine())
 
 

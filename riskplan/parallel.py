@@ -1,36 +1,53 @@
-"""Run independent jobs in this process or on a Ray cluster, yielding each result as soon as it is done.
+"""Run independent jobs in this process, in local worker processes or on a Ray cluster, yielding each result as
+soon as it is done.
 
-Callers write every result as it arrives, so a crashed run keeps what finished and a rerun skips it; on Ray a job
-whose worker dies is run again on another (up to ``WORKER_DEATH_RETRIES`` times). One job per
-Ray task: jobs here are coarse (a SUMO run, a scene file, an episode), so task overhead does not matter.
+Callers write every result as it arrives, so a crashed run keeps what finished and a rerun skips it; a job whose
+worker dies is run again on another (Ray: up to ``WORKER_DEATH_RETRIES`` times per job; local processes: the pool is
+restarted with the unfinished jobs, up to ``WORKER_DEATH_RETRIES`` times without a job finishing in between). Jobs
+here are coarse (a SUMO run, a scene file, an episode), so one job per task and no batching.
+
+Local workers are plain processes (``concurrent.futures``, spawned): on a 2-core machine Ray's own processes and
+per-task machinery cost a measurable share of the CPU (see ``benchmarks/campaign_speedup.py``), so Ray is used only
+for a cluster (``ray_address``), or ``ray_address="local"`` to try a Ray run on one machine.
 """
 
 from __future__ import annotations
 
+import ctypes
+import multiprocessing
+import os
+import signal
 import socket
+import sys
 from collections.abc import Callable, Iterator, Sequence
 from contextlib import contextmanager
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from concurrent.futures.process import BrokenProcessPool
 from typing import TypeVar
 
+import cloudpickle
 from pydantic import Field
 
 from riskplan.config import StrictModel
 from riskplan.errors import UserError
 
 WORKER_DEATH_RETRIES = 2
+PR_SET_PDEATHSIG = 1  # prctl(2): the signal a process gets when its parent dies
 Item = TypeVar("Item")
 Result = TypeVar("Result")
 
 
 class ParallelConfig(StrictModel):
-    """Where jobs run: ``workers == 1`` and no address is this process; otherwise Ray."""
+    """Where jobs run: with no address, this process (``workers == 1``) or ``workers`` local processes; with an
+    address, Ray."""
 
-    workers: int = Field(1, ge=1, description="parallel jobs on a local Ray instance (1: run here, no Ray)")
-    ray_address: str | None = Field(None, description="join this Ray cluster ('auto' or host:port) instead")
+    workers: int = Field(1, ge=1, description="parallel jobs in local worker processes (1: run here)")
+    ray_address: str | None = Field(None, description="run on this Ray cluster ('auto' or host:port) instead, or "
+                                    "'local' to start a Ray instance here with `workers` CPUs")
 
     @property
     def uses_ray(self) -> bool:
-        return self.workers > 1 or self.ray_address is not None
+        return self.ray_address is not None
 
 
 def check_reachable(address: str, timeout_s: float = 3.0) -> None:
@@ -60,7 +77,7 @@ def ray_session(config: ParallelConfig) -> Iterator[None]:
         if config.ray_address is not None:
             check_reachable(config.ray_address)
         try:
-            if config.ray_address is None:
+            if config.ray_address == "local":
                 ray.init(num_cpus=config.workers, include_dashboard=False, log_to_driver=False)
             else:
                 ray.init(address=config.ray_address, log_to_driver=False)
@@ -77,11 +94,24 @@ def ray_session(config: ParallelConfig) -> Iterator[None]:
 def run_jobs(
     fn: Callable[[Item], Result], items: Sequence[Item], config: ParallelConfig = ParallelConfig()
 ) -> Iterator[tuple[Item, Result]]:
-    """``(item, fn(item))`` for every item: in order here, in completion order on Ray."""
-    if not config.uses_ray or not items:
+    """``(item, fn(item))`` for every item: in order here, in completion order in worker processes or on Ray.
+
+    ``fn`` may be a closure or a lambda: it is sent to the workers by value (cloudpickle), once per worker. Worker
+    processes are spawned, so a script that calls this with ``workers > 1`` needs the ``if __name__ == "__main__":``
+    guard."""
+    if not items:
+        return
+    if config.uses_ray:
+        yield from _run_on_ray(fn, items, config)
+    elif config.workers > 1:
+        yield from _run_in_processes(fn, items, config.workers)
+    else:
         for item in items:
             yield item, fn(item)
-        return
+
+
+def _run_on_ray(fn: Callable[[Item], Result], items: Sequence[Item], config: ParallelConfig
+                ) -> Iterator[tuple[Item, Result]]:
     with ray_session(config):
         ray = _ray()
         # A worker that dies (killed, out of memory) has its job run again on another: jobs are seeded, so the rerun
@@ -91,6 +121,48 @@ def run_jobs(
         while pending:
             (done,), _ = ray.wait(list(pending), num_returns=1)
             yield pending.pop(done), ray.get(done)
+
+
+def _run_in_processes(fn: Callable[[Item], Result], items: Sequence[Item], workers: int
+                      ) -> Iterator[tuple[Item, Result]]:
+    """Jobs on ``workers`` spawned processes that keep their state (loaded models, compiled solvers) between jobs.
+    A dead worker breaks the whole pool: a new one takes the unfinished jobs (seeded, so the reruns give the same
+    results); a job that raises is not retried, its error is the caller's."""
+    payload = cloudpickle.dumps(fn)
+    todo = dict(enumerate(items))
+    deaths = 0  # pool breaks since a job last finished
+    while todo:
+        pool = ProcessPoolExecutor(min(workers, len(todo)), mp_context=multiprocessing.get_context("spawn"),
+                                   initializer=_set_up_worker, initargs=(payload,))
+        try:
+            futures = {pool.submit(_call_worker_fn, cloudpickle.dumps(todo[index])): index for index in todo}
+            for future in as_completed(futures):
+                result = cloudpickle.loads(future.result())
+                deaths = 0
+                yield todo.pop(futures[future]), result
+        except BrokenProcessPool:
+            deaths += 1
+            if deaths > WORKER_DEATH_RETRIES:
+                raise RuntimeError(f"a worker process died {deaths} times in a row without finishing a job "
+                                   "(out of memory? see the system log)") from None
+        finally:  # also when the caller stops early: queued jobs are dropped, running ones finish
+            pool.shutdown(wait=True, cancel_futures=True)
+
+
+_worker_fn: Callable | None = None  # the job function inside a worker process, set once by ``_set_up_worker``
+
+
+def _set_up_worker(payload: bytes) -> None:
+    global _worker_fn
+    if sys.platform == "linux":  # a worker dies with the parent (kill -9 included) instead of idling on as an orphan
+        ctypes.CDLL(None).prctl(PR_SET_PDEATHSIG, signal.SIGKILL)
+    os.environ.setdefault("OMP_NUM_THREADS", "1")  # one core per worker (torch reads it when first imported), as Ray
+    _worker_fn = cloudpickle.loads(payload)
+
+
+def _call_worker_fn(item: bytes) -> bytes:
+    """Items and results travel cloudpickled both ways, as on Ray (a job may hold a closure)."""
+    return cloudpickle.dumps(_worker_fn(cloudpickle.loads(item)))
 
 
 def _ray():

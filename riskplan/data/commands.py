@@ -7,6 +7,8 @@ from typing import Optional
 
 import typer
 
+from riskplan.cli_options import RAY_ADDRESS, WORKERS
+
 data_app = typer.Typer(help="Build and inspect TRTP dataset caches.", no_args_is_help=True, add_completion=False)
 
 
@@ -20,10 +22,8 @@ def build(
     ),
     seed: int = typer.Option(0, "--seed", help="Dataset seed (same seed and config give the same dataset)."),
     quiet: bool = typer.Option(False, "--quiet", help="No progress bar."),
-    workers: int = typer.Option(1, "--workers", min=1, help="Parallel jobs on a local Ray instance (1: no Ray)."),
-    ray_address: Optional[str] = typer.Option(
-        None, "--ray-address", help="Run the jobs on this Ray cluster ('auto' or host:port); needs riskplan[cluster]."
-    ),
+    workers: int = WORKERS,
+    ray_address: Optional[str] = RAY_ADDRESS,
     version: Optional[str] = typer.Option(None, "--version", help="nuscenes: v1.0-trainval (default) or v1.0-mini."),
     splits: Optional[list[str]] = typer.Option(
         None, "--split", help="nuscenes: challenge split to build (repeatable; default: all of the version)."

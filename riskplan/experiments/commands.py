@@ -9,6 +9,8 @@ from typing import Any, Optional
 
 import typer
 
+from riskplan.cli_options import RAY_ADDRESS, WORKERS
+
 
 def _simulation_config(config: Optional[Path], **flags: Any):
     """Defaults, then the YAML file, then the flags that were given."""
@@ -64,10 +66,8 @@ def simulate(
         None, "--config", "-c", help="SimulationConfig YAML (planner weights, prediction rate, ...); flags override it."
     ),
     quiet: bool = typer.Option(False, "--quiet", "-q", help="No progress bar and no table."),
-    workers: int = typer.Option(1, "--workers", min=1, help="Episodes in parallel on a local Ray instance (1: no Ray)."),
-    ray_address: Optional[str] = typer.Option(
-        None, "--ray-address", help="Run the episodes on this Ray cluster ('auto' or host:port); riskplan[cluster]."
-    ),
+    workers: int = WORKERS,
+    ray_address: Optional[str] = RAY_ADDRESS,
 ) -> None:
     """Run closed-loop episodes (SUMO traffic + predictor + MPCC) and write the results table.
 
@@ -169,10 +169,8 @@ def campaign(
     out: Optional[Path] = typer.Option(None, "--out", "-o", help="Campaign folder. (default: runs/campaign_<name>)"),
     episodes: Optional[int] = typer.Option(None, "--episodes", "-n", min=1, help="Episodes per cell, replacing the "
                                            "file's (a larger number extends a finished campaign)."),
-    workers: int = typer.Option(1, "--workers", min=1, help="Episodes in parallel on a local Ray instance (1: no Ray)."),
-    ray_address: Optional[str] = typer.Option(
-        None, "--ray-address", help="Run the episodes on this Ray cluster ('auto' or host:port); riskplan[cluster]."
-    ),
+    workers: int = WORKERS,
+    ray_address: Optional[str] = RAY_ADDRESS,
     methods: Optional[str] = typer.Option(None, "--methods", help="Only these methods: labels, comma-separated "
                                           "(e.g. 'TRTP + MPCC,CSP + MPCC'); the report covers them."),
     quiet: bool = typer.Option(False, "--quiet", "-q", help="No progress bar."),

@@ -1,4 +1,5 @@
-"""A SUMO dataset built on a local Ray instance (2 workers) equals the serial build of the same seed."""
+"""A SUMO dataset built on 2 local worker processes equals the serial build of the same seed; a worker that dies has
+its job run again, in worker processes and on Ray."""
 
 from __future__ import annotations
 
@@ -56,11 +57,12 @@ def test_parallel_config_rejects_zero_workers():
 
 
 @pytest.mark.slow
-def test_a_job_whose_worker_dies_runs_again_on_another(tmp_path):
-    pytest.importorskip("ray")
-    from riskplan.parallel import ParallelConfig, run_jobs
+@pytest.mark.parametrize("ray_address", [None, "local"], ids=["processes", "ray"])
+def test_a_job_whose_worker_dies_runs_again_on_another(tmp_path, ray_address):
+    if ray_address:
+        pytest.importorskip("ray")
 
-    def dies_once(value: int) -> int:  # defined here so that Ray ships it by value
+    def dies_once(value: int) -> int:  # defined here so that it is shipped to the workers by value
         """Kills its own worker the first time it sees 3 (a marker file remembers), then squares its input."""
         import os
 
@@ -70,5 +72,31 @@ def test_a_job_whose_worker_dies_runs_again_on_another(tmp_path):
             os._exit(1)  # the worker dies mid-job, as one killed by the system would
         return value * value
 
-    assert dict(run_jobs(dies_once, list(range(5)), ParallelConfig(workers=2))) == {i: i * i for i in range(5)}
+    parallel = ParallelConfig(workers=2, ray_address=ray_address)
+    assert dict(run_jobs(dies_once, list(range(5)), parallel)) == {i: i * i for i in range(5)}
     assert (tmp_path / "died").exists()  # it did die once
+
+
+def test_a_job_that_kills_every_worker_stops_the_run_with_an_error():
+    def always_dies(value: int) -> int:
+        import os
+
+        os._exit(1)
+
+    with pytest.raises(RuntimeError, match="died 3 times in a row"):
+        list(run_jobs(always_dies, [1, 2], ParallelConfig(workers=2)))
+
+
+def test_a_job_that_raises_in_a_worker_raises_in_the_caller_unretried(tmp_path):
+    log = tmp_path / "calls"
+
+    def fails_on_two(value: int) -> int:
+        with log.open("a") as f:
+            f.write(f"{value}\n")
+        if value == 2:
+            raise ValueError(f"bad value {value}")
+        return value
+
+    with pytest.raises(ValueError, match="bad value 2"):
+        list(run_jobs(fails_on_two, [2], ParallelConfig(workers=2)))
+    assert log.read_text().split() == ["2"]  # run once: an error is the job's, not the worker's

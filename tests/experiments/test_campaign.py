@@ -61,10 +61,9 @@ def test_campaign_resumes_after_a_crash_with_identical_tables(tmp_path):
 
 
 @pytest.mark.slow
-def test_a_campaign_on_ray_gives_the_serial_tables_free_flow_and_key_frames(tmp_path):
-    """Episodes, free-flow runs and key-frame episodes are all jobs: on 2 Ray workers they come back as the serial
-    run writes them (the same table and free-flow time exactly, a key-frame strip each)."""
-    pytest.importorskip("ray")
+def test_a_campaign_on_two_workers_gives_the_serial_tables_free_flow_and_key_frames(tmp_path):
+    """Episodes, free-flow runs and key-frame episodes are all jobs: on 2 worker processes they come back as the
+    serial run writes them (the same table and free-flow time exactly, a key-frame strip each)."""
     import imageio.v3 as iio
 
     from riskplan.parallel import ParallelConfig
@@ -82,7 +81,7 @@ def test_a_campaign_on_ray_gives_the_serial_tables_free_flow_and_key_frames(tmp_
     assert table1 == table2 and free1 == free2
     assert json.loads(free1)["outcome"] == "success"
     # The same drawing to the pixel, also inside the full suite, where nuscenes-devkit (imported by other tests)
-    # restyles matplotlib for the serial process but not for the Ray workers (riskplan/viz/style.py).
+    # restyles matplotlib for the serial process but not for the fresh workers (riskplan/viz/style.py).
     assert np.array_equal(frames1, frames2)
     assert (frames1[..., :3] != 255).any(axis=-1).mean() > 0.2  # a drawing, not a blank strip
 

@@ -1,4 +1,5 @@
-"""Episodes run on a local Ray instance (2 workers) give exactly the serial run's results, seed by seed."""
+"""Episodes run on 2 local worker processes or a local Ray instance give exactly the serial run's results, seed by
+seed."""
 
 from __future__ import annotations
 
@@ -20,13 +21,16 @@ def _episodes(out) -> dict[int, dict]:
 
 
 @pytest.mark.slow
-def test_ray_episodes_equal_serial_episodes(tmp_path):
-    pytest.importorskip("ray")
+@pytest.mark.parametrize("ray_address", [None, "local"], ids=["processes", "ray"])
+def test_parallel_episodes_equal_serial_episodes(tmp_path, ray_address):
+    if ray_address:
+        pytest.importorskip("ray")
     config = SimulationConfig(scenario="left_turn", episodes=3, seed=4, time_limit_s=1.5)
     serial = run_experiment(config, tmp_path / "serial", show_progress=False)
-    ray_run = run_experiment(config, tmp_path / "ray", show_progress=False, parallel=ParallelConfig(workers=2))
-    a, b = _episodes(tmp_path / "serial"), _episodes(tmp_path / "ray")
+    parallel = ParallelConfig(workers=2, ray_address=ray_address)
+    run = run_experiment(config, tmp_path / "parallel", show_progress=False, parallel=parallel)
+    a, b = _episodes(tmp_path / "serial"), _episodes(tmp_path / "parallel")
     assert sorted(a) == sorted(b) == [4, 5, 6]
     assert "time_s" in a[4] and "solve_times_s" not in a[4]
     assert a == b
-    assert (serial.episodes, serial.successes, serial.collisions) == (ray_run.episodes, ray_run.successes, ray_run.collisions)
+    assert (serial.episodes, serial.successes, serial.collisions) == (run.episodes, run.successes, run.collisions)
