@@ -6,9 +6,9 @@ worker dies is run again on another (Ray: up to ``WORKER_DEATH_RETRIES`` times p
 restarted with the unfinished jobs, up to ``WORKER_DEATH_RETRIES`` times without a job finishing in between). Jobs
 here are coarse (a SUMO run, a scene file, an episode), so one job per task and no batching.
 
-Local workers are plain processes (``concurrent.futures``, spawned): on a 2-core machine Ray's own processes and
-per-task machinery cost a measurable share of the CPU (see ``benchmarks/campaign_speedup.py``), so Ray is used only
-for a cluster (``ray_address``), or ``ray_address="local"`` to try a Ray run on one machine.
+Local workers are plain processes (``concurrent.futures``, spawned), so parallel runs on one machine need nothing
+beyond the base install and start in a fraction of a second; Ray is used for a cluster (``ray_address``), or with
+``ray_address="local"`` to try a Ray run on one machine (``benchmarks/campaign_speedup.py --ray`` times both).
 """
 
 from __future__ import annotations
