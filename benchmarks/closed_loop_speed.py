@@ -3,7 +3,8 @@ shipped CSP + MPCC config with each solver backend, in one process on the same t
 goes (planner = MPCC + safety layer, as the loop waits for it; solver = the MPCC's solver calls within it, Python
 wrapper included), with the median / p95 over the steps of the planner's and of the solver's time (ms; steps
 without a solve, while the safety layer holds, are left out of the solver's). The warm-up episode also loads (or,
-the first time, compiles) the numba kernels.
+the first time, compiles) the numba kernels. Each line ends with the hypervisor's steal share over its episodes:
+on a virtual machine the same code scatters by up to 1.5x between runs minutes apart, with the host's other load.
 
     OMP_NUM_THREADS=1 .venv/bin/python benchmarks/closed_loop_speed.py [--episodes 5] [--backend ipopt acados]
 """
@@ -16,7 +17,7 @@ from pathlib import Path
 
 import numpy as np
 
-from mpcc_solve_time import machine
+from mpcc_solve_time import cpu_ticks, machine, steal_share
 
 from riskplan.config import load_config
 from riskplan.experiments.closed_loop import ClosedLoop
@@ -40,6 +41,7 @@ def main() -> None:
             loop.run(1999)  # warm-up: solver build or compile, map pieces
             simulated = wall = cpu = 0.0
             planner_ms, solver_ms = [], []
+            ticks = cpu_ticks()
             for seed in range(1000, 1000 + args.episodes):
                 start, start_cpu = time.perf_counter(), time.process_time()
                 record = loop.run(seed)
@@ -55,7 +57,8 @@ def main() -> None:
                   f"{simulated / wall:5.1f}x real time (wall), {simulated / cpu:5.1f}x (CPU); planner "
                   f"{planner_ms.sum() / 1e3 / wall:.0%} of the wall time, its solver "
                   f"{solver_ms.sum() / 1e3 / wall:.0%}; "
-                  f"per step p50/p95: planner {q(planner_ms)}, solver {q(solver_ms)} ({len(solver_ms)} solves)")
+                  f"per step p50/p95: planner {q(planner_ms)}, solver {q(solver_ms)} ({len(solver_ms)} solves); "
+                  f"{steal_share(ticks, cpu_ticks())}")
 
 
 if __name__ == "__main__":

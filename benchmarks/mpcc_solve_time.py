@@ -166,6 +166,22 @@ def machine() -> str:
             f"OMP_NUM_THREADS={os.environ.get('OMP_NUM_THREADS', 'unset')}")
 
 
+def cpu_ticks() -> tuple[int, int]:
+    """(steal, total) CPU ticks of the whole machine so far (``/proc/stat``; zeros where it does not exist)."""
+    stat = Path("/proc/stat")
+    if not stat.is_file():
+        return 0, 0
+    ticks = [int(x) for x in stat.read_text().splitlines()[0].split()[1:9]]  # user .. steal
+    return ticks[7], sum(ticks)
+
+
+def steal_share(before: tuple[int, int], after: tuple[int, int]) -> str:
+    """The share of CPU time the hypervisor gave to other guests between two ``cpu_ticks()``: a virtual machine's
+    timings scatter with it (its host's other load), which the load average does not show."""
+    total = after[1] - before[1]
+    return f"host steal {(after[0] - before[0]) / total:.1%}" if total > 0 else "host steal unknown"
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--steps", type=int, default=100, help="consecutive planner steps (first one excluded)")
