@@ -134,18 +134,24 @@ def _run_in_processes(fn: Callable[[Item], Result], items: Sequence[Item], worke
     while todo:
         pool = ProcessPoolExecutor(min(workers, len(todo)), mp_context=multiprocessing.get_context("spawn"),
                                    initializer=_set_up_worker, initargs=(payload,))
+        finished = False
         try:
             futures = {pool.submit(_call_worker_fn, cloudpickle.dumps(todo[index])): index for index in todo}
             for future in as_completed(futures):
                 result = cloudpickle.loads(future.result())
                 deaths = 0
                 yield todo.pop(futures[future]), result
+            finished = True
         except BrokenProcessPool:
             deaths += 1
             if deaths > WORKER_DEATH_RETRIES:
                 raise RuntimeError(f"a worker process died {deaths} times in a row without finishing a job "
                                    "(out of memory? see the system log)") from None
-        finally:  # also when the caller stops early: queued jobs are dropped, running ones finish
+            finished = True  # the pool is gone; the next one takes the unfinished jobs
+        finally:
+            if not finished:  # Ctrl-C, a job's error or a caller that stopped early: running jobs are abandoned
+                for process in list(pool._processes.values()):  # no public way before Python 3.14's kill_workers
+                    process.terminate()
             pool.shutdown(wait=True, cancel_futures=True)
 
 
@@ -156,6 +162,7 @@ def _set_up_worker(payload: bytes) -> None:
     global _worker_fn
     if sys.platform == "linux":  # a worker dies with the parent (kill -9 included) instead of idling on as an orphan
         ctypes.CDLL(None).prctl(PR_SET_PDEATHSIG, signal.SIGKILL)
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C reaches the whole group: the parent stops the workers
     os.environ.setdefault("OMP_NUM_THREADS", "1")  # one core per worker (torch reads it when first imported), as Ray
     _worker_fn = cloudpickle.loads(payload)
 

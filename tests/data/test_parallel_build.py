@@ -100,3 +100,20 @@ def test_a_job_that_raises_in_a_worker_raises_in_the_caller_unretried(tmp_path):
     with pytest.raises(ValueError, match="bad value 2"):
         list(run_jobs(fails_on_two, [2], ParallelConfig(workers=2)))
     assert log.read_text().split() == ["2"]  # run once: an error is the job's, not the worker's
+
+
+def test_a_caller_that_stops_early_leaves_no_worker_running():
+    """Ctrl-C or an error in the caller closes the generator: the workers are stopped, not left to run the queue."""
+    import multiprocessing
+    import time
+
+    def slow(value: int) -> int:
+        time.sleep(0.5 if value == 0 else 30)
+        return value
+
+    jobs = run_jobs(slow, list(range(6)), ParallelConfig(workers=2))
+    start = time.perf_counter()
+    assert next(jobs) == (0, 0)
+    jobs.close()
+    assert time.perf_counter() - start < 20  # not waiting for the 30 s jobs
+    assert multiprocessing.active_children() == []
