@@ -4,8 +4,9 @@ test at each horizon step; a plan that meets a predicted vehicle is replaced by 
 The soft risk cost of the MPCC cannot tell "yield now, go later" from "never go" (issue 9); this layer adds the hard
 part. Per step:
 
-1. ``BoxSet`` of the predictions: each agent's modes with probability >= ``probability_floor`` (and its likeliest),
-   at the planner's stage times, each box stretched forward by ``speed * time_gap_s`` (a time gap, not a fixed length).
+1. ``BoxSet`` of the predictions: each agent's modes with probability >= ``probability_floor`` (and its likeliest;
+   with ``manoeuvre_radius_m`` the probability of the modes that stay that close to it), at the planner's stage
+   times, each box stretched forward by ``speed * time_gap_s`` (a time gap, not a fixed length).
 2. The planner's plan is swept as ego boxes (grown by ``ego_margin_*``); no overlap at any stage -> it is kept.
 3. Otherwise candidates along the reference (pure pursuit, ``riskplan.planning.tracking``): a plan that stops
    ``stop_margin_m`` before the first conflict point (the first reference position a kept box covers), at the
@@ -58,6 +59,10 @@ class SafetyConfig(StrictModel):
     enabled: bool = Field(True, description="check every plan against the predictions and replace unsafe ones")
     probability_floor: float = Field(0.05, ge=0.0, le=1.0, description="modes at least this likely are checked "
                                      "(each agent's likeliest mode always)")
+    manoeuvre_radius_m: float = Field(0.0, ge=0.0, description="the floor applies to a mode's manoeuvre: the summed "
+                                      "probability of the agent's modes that stay within this of it at every "
+                                      "checked time (a manoeuvre spread over several path modes; 0: each mode "
+                                      "alone) [m]")
     horizon_s: float = Field(4.0, gt=0.0, description="how far ahead plans are checked [s]")
     time_gap_s: float = Field(0.5, ge=0.0, description="predicted boxes stretched forward by speed * this [s]")
     entry_time_gap_s: float = Field(0.5, ge=0.0, description="time gap a plan needs to drive on after a yield [s]")
@@ -120,14 +125,18 @@ class PredictedPoses:
 
     @classmethod
     def of(cls, predictions: dict[str, AgentPrediction], agents: dict[str, AgentState], times: np.ndarray,
-           probability_floor: float, straight_on: bool = False) -> "PredictedPoses":
+           probability_floor: float, straight_on: bool = False, manoeuvre_radius_m: float = 0.0
+           ) -> "PredictedPoses":
         """Each agent's modes with probability >= ``probability_floor`` (and its likeliest) at ``times [S]``
         (seconds from now), with ``straight_on`` one more for each agent whose pose ``agents`` holds (straight on at
-        its observed speed); sizes from ``agents`` (4.5 x 1.8 m when unknown)."""
+        its observed speed); sizes from ``agents`` (4.5 x 1.8 m when unknown). With ``manoeuvre_radius_m`` a mode's
+        probability is that of its manoeuvre (``manoeuvre_probabilities``)."""
         poses, lengths, widths, ids = [], [], [], []
         for agent_id, pred in predictions.items():
-            keep = (pred.probabilities >= probability_floor) | (np.arange(pred.num_modes) == np.argmax(pred.probabilities))
-            modes = pred.at_times(times)[keep]  # [K, S, 3]
+            modes = pred.at_times(times)  # [K, S, 3]
+            mass = manoeuvre_probabilities(modes, pred.probabilities, manoeuvre_radius_m)
+            keep = (mass >= probability_floor) | (np.arange(pred.num_modes) == np.argmax(pred.probabilities))
+            modes = modes[keep]
             observed = agents.get(agent_id, AgentState())
             if straight_on and np.isfinite(observed.x):
                 state = np.array([observed.x, observed.y, observed.yaw, observed.speed])
@@ -148,6 +157,34 @@ class PredictedPoses:
         half_width = np.repeat(self.widths[:, None] / 2, yaw.shape[1], axis=1)
         return BoxSet(self.poses[..., :2] + heading * stretch[..., None] / 2, yaw,
                       self.lengths[:, None] / 2 + stretch / 2, half_width, list(self.agents))
+
+
+def manoeuvre_probabilities(modes: np.ndarray, probabilities: np.ndarray, radius_m: float) -> np.ndarray:
+    """``[K]``: for each of one agent's modes ``[K, S, 3]`` the summed probability of the modes (itself included)
+    whose positions stay within ``radius_m`` of it at every one of the S times; ``probabilities`` when the radius
+    is 0. Path-based predictors give one mode per reachable region, so a turn with many exits has many modes that
+    coincide over the checked horizon, each unlikely, together likely."""
+    if radius_m <= 0.0 or len(modes) < 2:
+        return probabilities
+    return _stay_within(np.ascontiguousarray(modes[..., :2]), radius_m) @ probabilities
+
+
+@njit(cache=True)
+def _stay_within(xy: np.ndarray, radius: float) -> np.ndarray:
+    """``[K, K]`` bool: modes ``xy [K, S, 2]`` i and j are within ``radius`` of each other at all S times."""
+    count, steps = xy.shape[0], xy.shape[1]
+    close = np.eye(count, dtype=np.bool_)
+    r2 = radius * radius
+    for i in range(count):
+        for j in range(i + 1, count):
+            within = True
+            for s in range(steps):
+                dx, dy = xy[i, s, 0] - xy[j, s, 0], xy[i, s, 1] - xy[j, s, 1]
+                if dx * dx + dy * dy > r2:
+                    within = False
+                    break
+            close[i, j] = close[j, i] = within
+    return close
 
 
 def predicted_boxes(predictions: dict[str, AgentPrediction], agents: dict[str, AgentState],
@@ -312,7 +349,8 @@ class SafetyFilter:
         self._held = 0
         plan = self.planner.plan(ego_state, predictions, speed_limit, agents)
         gap = cfg.entry_time_gap_s if self._yielding else cfg.time_gap_s
-        predicted = PredictedPoses.of(predictions, agents, self.times, cfg.probability_floor, cfg.constant_velocity_mode)
+        predicted = PredictedPoses.of(predictions, agents, self.times, cfg.probability_floor,
+                                      cfg.constant_velocity_mode, cfg.manoeuvre_radius_m)
         soft = predicted.boxes(gap)
         states = plan.states_at(self.times, self.context.Ts)
         first = self._plan_conflict(states, soft)
@@ -342,7 +380,8 @@ class SafetyFilter:
         x0 = np.concatenate([ego_state[:5], theta])
         plan = Plan(x0[None], np.zeros((0, 3)), last.meta.get("planner_status", "solved"), float("nan"), 0,
                     float("nan"), last.risk_params, meta={"held": True})
-        predicted = PredictedPoses.of(predictions, agents, self.times, cfg.probability_floor, cfg.constant_velocity_mode)
+        predicted = PredictedPoses.of(predictions, agents, self.times, cfg.probability_floor,
+                                      cfg.constant_velocity_mode, cfg.manoeuvre_radius_m)
         return self._replace(plan, predicted.boxes(cfg.entry_time_gap_s), predicted.boxes(0.0), speed_limit)
 
     def _stands_in_junction(self, states: np.ndarray) -> float | None:

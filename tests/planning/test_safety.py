@@ -16,7 +16,9 @@ from riskplan.planning.safety import (
     SafetyFilter,
     boxes_overlap,
     conflicts,
+    PredictedPoses,
     first_conflict_step,
+    manoeuvre_probabilities,
     predicted_boxes,
 )
 from riskplan.planning.tracking import follow_reference
@@ -68,6 +70,26 @@ def test_predicted_boxes_stretch_forward_by_speed_times_gap():
     # 10 m/s x 0.5 s = 5 m longer, centred 2.5 m ahead of the car's centre (heading +y).
     assert boxes.half_length[0] == pytest.approx([4.5, 4.5, 4.5])
     assert boxes.centres[0, :, 1] == pytest.approx(-20.0 + 10.0 * times + 2.5)
+
+
+def test_a_manoeuvre_spread_over_modes_is_kept_by_its_summed_probability():
+    """Hand-worked: a car going straight (0.91) or turning left into two exits whose paths coincide for the first
+    second (0.05 + 0.04, 1.5 m apart at most); with a floor of 0.08 neither turn mode is kept on its own, the turn is
+    (0.09) when modes within 2 m are one manoeuvre."""
+    t = np.arange(1, 11)[:, None] * 0.1
+    straight = np.hstack([10 * t, 0 * t, 0 * t])
+    turn_a = np.hstack([8 * t, 6 * t, 0.6 + 0 * t])
+    turn_b = turn_a + np.hstack([0 * t, 1.5 * t, 0 * t])  # 0.15 m apart after 0.1 s, 1.5 m after 1 s
+    pred = AgentPrediction("car", np.stack([straight, turn_a, turn_b]), np.array([0.91, 0.05, 0.04]), 0.1)
+    times = np.array([0.5, 1.0])
+    modes = pred.at_times(times)
+    assert manoeuvre_probabilities(modes, pred.probabilities, 2.0) == pytest.approx([0.91, 0.09, 0.09])
+    assert manoeuvre_probabilities(modes, pred.probabilities, 1.0) == pytest.approx([0.91, 0.05, 0.04])
+    assert manoeuvre_probabilities(modes, pred.probabilities, 0.0) is pred.probabilities
+    alone = PredictedPoses.of({"car": pred}, {}, times, 0.08)
+    grouped = PredictedPoses.of({"car": pred}, {}, times, 0.08, manoeuvre_radius_m=2.0)
+    assert len(alone.agents) == 1 and len(grouped.agents) == 3
+    np.testing.assert_allclose(grouped.poses[1:, -1, :2], [[8.0, 6.0], [8.0, 7.5]])
 
 
 def test_plan_check_rejects_a_plan_through_a_predicted_box_and_keeps_one_that_waits():
