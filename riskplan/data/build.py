@@ -118,8 +118,8 @@ def write_cache(
     progress: bool = True,
     parallel: ParallelConfig = ParallelConfig(),
 ) -> dict[str, Any]:
-    """Run every job not yet in ``out_dir`` (here or on Ray, see ``riskplan.parallel``) and write its shard, lane
-    graphs and job record as it finishes; then the manifest.
+    """Run every job not yet in ``out_dir`` (here, in worker processes or on Ray, see ``riskplan.parallel``) and
+    write its shard, lane graphs and job record as it finishes; then the manifest.
 
     A cache built with another source, config or seed is refused (pass a fresh ``out_dir``)."""
     from tqdm import tqdm

@@ -1,6 +1,7 @@
-"""Campaigns: methods x scenarios x seeds from one YAML, every episode of every cell as one job (here or on Ray),
-each cell a resumable run folder, then one report (``riskplan.experiments.report``). Each cell's free-flow run and
-key-frame episode are jobs too, queued after the episodes, so that the serial report is left only the drawing.
+"""Campaigns: methods x scenarios x seeds from one YAML, every episode of every cell as one job (here, in worker
+processes or on Ray), each cell a resumable run folder, then one report (``riskplan.experiments.report``). Each
+cell's free-flow run and key-frame episode are jobs too, queued after the episodes, so that the serial report is
+left only the drawing.
 
 Layout of ``OUT``: ``campaign.json`` (the campaign config as last run, version, commit, machine), ``runs/<scenario>/<method>/``
 (run folders of ``riskplan simulate``: ``episodes.jsonl`` appended as episodes end, ``run.json``, ``summary.*``,

@@ -1,6 +1,7 @@
 """Many seeded episodes into a run folder: episode i uses seed ``seed + i``; each finished episode is appended
 at once, and seeds already in the folder are skipped, so an interrupted run continues where it stopped.
-Episodes run in this process or on Ray workers (``riskplan.parallel``); a seed gives the same episode either way."""
+Episodes run in this process, in worker processes or on Ray (``riskplan.parallel``); a seed gives the same episode
+either way."""
 
 from __future__ import annotations
 
@@ -20,7 +21,7 @@ from riskplan.parallel import ParallelConfig, ray_session, run_jobs
 
 FREE_FLOW_FILE = "free_flow.json"
 _LOOPS: dict[str, ClosedLoop] = {}
-_COUNT = [0]  # episodes run by this process (memory records are ordered by it)  # per process: the planner's NLP is built once per config, also on Ray workers
+_COUNT = [0]  # episodes run by this process (memory records are ordered by it; each worker builds a config's NLP once)
 
 
 def closed_loop_for(config: SimulationConfig) -> ClosedLoop:
@@ -32,7 +33,7 @@ def closed_loop_for(config: SimulationConfig) -> ClosedLoop:
 
 
 def run_episode(config: SimulationConfig, seed: int) -> EpisodeMetrics:
-    """The metrics of episode ``seed`` of ``config`` (what a Ray worker sends back: small, no per-step data)."""
+    """The metrics of episode ``seed`` of ``config`` (what a worker sends back: small, no per-step data)."""
     loop = closed_loop_for(config)
     episode = episode_metrics(loop.run(seed), method_label(config))
     _COUNT[0] += 1
@@ -82,7 +83,7 @@ def run_experiment(
 ) -> RunSummary:
     """Run the episodes of ``config`` not yet in ``out``, then write and return the summary of all of them.
     Episodes whose seed is in ``detail_seeds`` run here, keep per-step details and are handed to ``on_record``
-    (pictures); the others run here or on Ray as ``parallel`` says."""
+    (pictures); the others run here, in worker processes or on Ray as ``parallel`` says."""
     loop = closed_loop_for(config)  # unknown scenario, broken yaml or missing checkpoint fail before anything is written
     with ray_session(parallel):  # an unreachable Ray cluster fails before anything is written too
         return _run(config, out, loop, show_progress, detail_seeds, on_record, parallel)

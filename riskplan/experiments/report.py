@@ -155,7 +155,7 @@ def key_frame_path(out: Path, scenario: str, label: str, seed: int) -> Path:
 
 def key_frame_png(config: SimulationConfig, seed: int, label: str) -> bytes:
     """The key-frame strip of episode ``seed`` of ``config`` (re-simulated with details kept) as PNG bytes, so that
-    a Ray worker on another machine can send it back."""
+    a worker process or a Ray worker on another machine can send it back."""
     import tempfile
 
     from riskplan.experiments.experiment import closed_loop_for

@@ -2,7 +2,7 @@
 
 Some libraries restyle matplotlib for the whole process when imported (nuscenes-devkit's map API switches to
 seaborn's white grid), so a figure drawn after them would differ from the same figure drawn in a fresh process
-(a Ray worker). Every drawing entry point runs under matplotlib's default style instead.
+(a worker process). Every drawing entry point runs under matplotlib's default style instead.
 """
 
 from __future__ import annotations
