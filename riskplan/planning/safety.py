@@ -5,7 +5,7 @@ The soft risk cost of the MPCC cannot tell "yield now, go later" from "never go"
 part. Per step:
 
 1. ``BoxSet`` of the predictions: each agent's modes with probability >= ``probability_floor`` (and its likeliest;
-   with ``manoeuvre_radius_m`` the probability of the modes that stay that close to it), at the planner's stage
+   with ``manoeuvre_radius_m`` one mode of each manoeuvre that is that likely), at the planner's stage
    times, each box stretched forward by ``speed * time_gap_s`` (a time gap, not a fixed length).
 2. The planner's plan is swept as ego boxes (grown by ``ego_margin_*``); no overlap at any stage -> it is kept.
 3. Otherwise candidates along the reference (pure pursuit, ``riskplan.planning.tracking``): a plan that stops
@@ -59,10 +59,9 @@ class SafetyConfig(StrictModel):
     enabled: bool = Field(True, description="check every plan against the predictions and replace unsafe ones")
     probability_floor: float = Field(0.05, ge=0.0, le=1.0, description="modes at least this likely are checked "
                                      "(each agent's likeliest mode always)")
-    manoeuvre_radius_m: float = Field(0.0, ge=0.0, description="the floor applies to a mode's manoeuvre: the summed "
-                                      "probability of the agent's modes that stay within this of it at every "
-                                      "checked time (a manoeuvre spread over several path modes; 0: each mode "
-                                      "alone) [m]")
+    manoeuvre_radius_m: float = Field(0.0, ge=0.0, description="the floor also applies to manoeuvres: the agent's "
+                                      "modes that stay within this of each other at every checked time, by their "
+                                      "summed probability; one mode checked per manoeuvre (0: each mode alone) [m]")
     horizon_s: float = Field(4.0, gt=0.0, description="how far ahead plans are checked [s]")
     time_gap_s: float = Field(0.5, ge=0.0, description="predicted boxes stretched forward by speed * this [s]")
     entry_time_gap_s: float = Field(0.5, ge=0.0, description="time gap a plan needs to drive on after a yield [s]")
@@ -129,14 +128,12 @@ class PredictedPoses:
            ) -> "PredictedPoses":
         """Each agent's modes with probability >= ``probability_floor`` (and its likeliest) at ``times [S]``
         (seconds from now), with ``straight_on`` one more for each agent whose pose ``agents`` holds (straight on at
-        its observed speed); sizes from ``agents`` (4.5 x 1.8 m when unknown). With ``manoeuvre_radius_m`` a mode's
-        probability is that of its manoeuvre (``manoeuvre_probabilities``)."""
+        its observed speed); sizes from ``agents`` (4.5 x 1.8 m when unknown). With ``manoeuvre_radius_m`` also one
+        mode of each manoeuvre that is that likely (``kept_modes``)."""
         poses, lengths, widths, ids = [], [], [], []
         for agent_id, pred in predictions.items():
             modes = pred.at_times(times)  # [K, S, 3]
-            mass = manoeuvre_probabilities(modes, pred.probabilities, manoeuvre_radius_m)
-            keep = (mass >= probability_floor) | (np.arange(pred.num_modes) == np.argmax(pred.probabilities))
-            modes = modes[keep]
+            modes = modes[kept_modes(modes, pred.probabilities, probability_floor, manoeuvre_radius_m)]
             observed = agents.get(agent_id, AgentState())
             if straight_on and np.isfinite(observed.x):
                 state = np.array([observed.x, observed.y, observed.yaw, observed.speed])
@@ -159,14 +156,22 @@ class PredictedPoses:
                       self.lengths[:, None] / 2 + stretch / 2, half_width, list(self.agents))
 
 
-def manoeuvre_probabilities(modes: np.ndarray, probabilities: np.ndarray, radius_m: float) -> np.ndarray:
-    """``[K]``: for each of one agent's modes ``[K, S, 3]`` the summed probability of the modes (itself included)
-    whose positions stay within ``radius_m`` of it at every one of the S times; ``probabilities`` when the radius
-    is 0. Path-based predictors give one mode per reachable region, so a turn with many exits has many modes that
-    coincide over the checked horizon, each unlikely, together likely."""
+def kept_modes(modes: np.ndarray, probabilities: np.ndarray, floor: float, radius_m: float = 0.0) -> np.ndarray:
+    """``[K]`` bool: which of one agent's modes ``[K, S, 3]`` the layer checks: those at least ``floor`` likely and
+    the likeliest; with ``radius_m`` also, for each manoeuvre (modes within ``radius_m`` of each other throughout)
+    that none of those represents and whose summed probability reaches the floor, its likeliest mode. One mode per
+    manoeuvre, not all its members: on a ring every car's many low modes run together and would all be kept."""
+    keep = (probabilities >= floor) | (np.arange(len(probabilities)) == np.argmax(probabilities))
     if radius_m <= 0.0 or len(modes) < 2:
-        return probabilities
-    return _stay_within(np.ascontiguousarray(modes[..., :2]), radius_m) @ probabilities
+        return keep
+    close = _stay_within(np.ascontiguousarray(modes[..., :2]), radius_m)
+    mass = close @ probabilities
+    covered = close[keep].any(axis=0)
+    for i in np.argsort(-probabilities, kind="stable"):
+        if not covered[i] and mass[i] >= floor:
+            keep[i] = True
+            covered |= close[i]
+    return keep
 
 
 @njit(cache=True)

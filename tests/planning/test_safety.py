@@ -18,7 +18,7 @@ from riskplan.planning.safety import (
     conflicts,
     PredictedPoses,
     first_conflict_step,
-    manoeuvre_probabilities,
+    kept_modes,
     predicted_boxes,
 )
 from riskplan.planning.tracking import follow_reference
@@ -73,23 +73,25 @@ def test_predicted_boxes_stretch_forward_by_speed_times_gap():
 
 
 def test_a_manoeuvre_spread_over_modes_is_kept_by_its_summed_probability():
-    """Hand-worked: a car going straight (0.91) or turning left into two exits whose paths coincide for the first
-    second (0.05 + 0.04, 1.5 m apart at most); with a floor of 0.08 neither turn mode is kept on its own, the turn is
-    (0.09) when modes within 2 m are one manoeuvre."""
+    """Hand-worked: a car going straight (0.90) or turning left into three exits whose paths coincide for the first
+    second (0.04 + 0.03 + 0.03; after 1 s b is 0.8 m from a, c 1.9 m from a and 1.1 m from b); with a floor of 0.08
+    no turn mode is kept on its own. With modes within 2 m as one manoeuvre the turn (0.10) is, by its likeliest mode
+    alone; within 1 m only a and b are one manoeuvre (0.07): below 0.08, above 0.05."""
     t = np.arange(1, 11)[:, None] * 0.1
     straight = np.hstack([10 * t, 0 * t, 0 * t])
     turn_a = np.hstack([8 * t, 6 * t, 0.6 + 0 * t])
-    turn_b = turn_a + np.hstack([0 * t, 1.5 * t, 0 * t])  # 0.15 m apart after 0.1 s, 1.5 m after 1 s
-    pred = AgentPrediction("car", np.stack([straight, turn_a, turn_b]), np.array([0.91, 0.05, 0.04]), 0.1)
+    turn_b = turn_a + np.hstack([0 * t, 0.8 * t, 0 * t])  # 0.8 m from turn_a after 1 s
+    turn_c = turn_a + np.hstack([0 * t, 1.9 * t, 0 * t])  # 1.9 m
+    probabilities = np.array([0.90, 0.04, 0.03, 0.03])
+    pred = AgentPrediction("car", np.stack([straight, turn_a, turn_b, turn_c]), probabilities, 0.1)
     times = np.array([0.5, 1.0])
     modes = pred.at_times(times)
-    assert manoeuvre_probabilities(modes, pred.probabilities, 2.0) == pytest.approx([0.91, 0.09, 0.09])
-    assert manoeuvre_probabilities(modes, pred.probabilities, 1.0) == pytest.approx([0.91, 0.05, 0.04])
-    assert manoeuvre_probabilities(modes, pred.probabilities, 0.0) is pred.probabilities
-    alone = PredictedPoses.of({"car": pred}, {}, times, 0.08)
+    assert kept_modes(modes, pred.probabilities, 0.08).tolist() == [True, False, False, False]
+    assert kept_modes(modes, pred.probabilities, 0.08, 2.0).tolist() == [True, True, False, False]
+    assert kept_modes(modes, pred.probabilities, 0.08, 1.0).tolist() == [True, False, False, False]
+    assert kept_modes(modes, pred.probabilities, 0.05, 1.0).tolist() == [True, True, False, False]
     grouped = PredictedPoses.of({"car": pred}, {}, times, 0.08, manoeuvre_radius_m=2.0)
-    assert len(alone.agents) == 1 and len(grouped.agents) == 3
-    np.testing.assert_allclose(grouped.poses[1:, -1, :2], [[8.0, 6.0], [8.0, 7.5]])
+    np.testing.assert_allclose(grouped.poses[:, -1, :2], [[10.0, 0.0], [8.0, 6.0]])
 
 
 def test_plan_check_rejects_a_plan_through_a_predicted_box_and_keeps_one_that_waits():
