@@ -134,24 +134,22 @@ def _run_in_processes(fn: Callable[[Item], Result], items: Sequence[Item], worke
     while todo:
         pool = ProcessPoolExecutor(min(workers, len(todo)), mp_context=multiprocessing.get_context("spawn"),
                                    initializer=_set_up_worker, initargs=(payload,))
-        finished = False
         try:
             futures = {pool.submit(_call_worker_fn, cloudpickle.dumps(todo[index])): index for index in todo}
             for future in as_completed(futures):
                 result = cloudpickle.loads(future.result())
                 deaths = 0
                 yield todo.pop(futures[future]), result
-            finished = True
-        except BrokenProcessPool:
+        except BrokenProcessPool:  # the pool is gone; the next one takes the unfinished jobs
             deaths += 1
             if deaths > WORKER_DEATH_RETRIES:
                 raise RuntimeError(f"a worker process died {deaths} times in a row without finishing a job "
                                    "(out of memory? see the system log)") from None
-            finished = True  # the pool is gone; the next one takes the unfinished jobs
+        except BaseException:  # Ctrl-C, a job's error or a caller that stopped early: running jobs are abandoned
+            for process in list(pool._processes.values()):  # no public way before Python 3.14's kill_workers
+                process.terminate()
+            raise
         finally:
-            if not finished:  # Ctrl-C, a job's error or a caller that stopped early: running jobs are abandoned
-                for process in list(pool._processes.values()):  # no public way before Python 3.14's kill_workers
-                    process.terminate()
             pool.shutdown(wait=True, cancel_futures=True)
 
 
