@@ -133,6 +133,30 @@ def test_path_decoder_moves_forward_along_the_path():
             assert (torch.diff(prog) >= -1e-3).all()
 
 
+def test_constant_speed_prior_makes_a_zero_output_constant_speed_along_the_path():
+    """With ``progress_prior="constant_speed"`` and the decoder's last layer zeroed, every mode's progress along
+    its path grows by exactly v0 * dt per step (v0 the target's current speed); without the prior it is the
+    speed-independent softplus(0) * step_scale."""
+    batch = collate(_mixed_samples()[:3])
+    for prior in ("constant_speed", "none"):
+        model = _model(progress_prior=prior, start_offset="retained")
+        last = model.trajectory_decoder.mlp[-1]
+        with torch.no_grad():
+            last.weight.zero_()
+            last.bias.zero_()
+            out = model(batch)
+        for b in range(3):
+            v0 = float(batch.history[b, -1, 3])
+            step = v0 * 0.5 if prior == "constant_speed" else math.log(2.0) * 3.0
+            for k in range(int(batch.path_mask[b].sum())):
+                frame = PathFrame.from_poses(batch.paths[b, k].double())
+                s, *_ = frame.project(*out.trajectories[b, k, :, :2].double().unbind(-1))
+                s0, _ = frame.project_origin()
+                inside = (s0 + step * torch.arange(1, 13, dtype=s.dtype)) < frame.s[-1] - 1e-6
+                expected = s0 + step * torch.arange(1, 13, dtype=s.dtype)
+                assert torch.allclose(s[inside], expected[inside], atol=1e-3), (prior, b, k)
+
+
 def test_target_frame_variant_runs():
     batch = collate(_mixed_samples())
     with torch.no_grad():

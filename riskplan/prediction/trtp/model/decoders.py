@@ -11,6 +11,8 @@ from torch import nn
 
 from riskplan.prediction.trtp.model.path_frame import PathFrame
 
+PRIOR_MIN_STEP = 1e-3  # smallest constant-speed step of the progress prior, in output units (softplus^-1 is finite)
+
 
 class TrajectoryDecoder(nn.Module):
     """``MLP(concat(E_t, E_path_k))`` -> ``steps`` poses per path, in the target's frame.
@@ -23,13 +25,22 @@ class TrajectoryDecoder(nn.Module):
     The lateral offset at step t is ``d0 + e_t`` (``start_offset="added"``) or ``d0 * r_t + e_t`` with a learned
     share ``r_t = sigmoid(.)`` of the start offset kept (``"retained"``): returning to the lane from any start
     offset is then one behaviour to learn (how fast ``r`` falls), not a product of ``d0`` with time that the MLP
-    would have to build from a small input feature."""
+    would have to build from a small input feature.
 
-    def __init__(self, hidden: int, mlp_hidden: int, steps: int, frame: str, step_scale: float, start_offset: str):
+    ``progress_prior="constant_speed"`` (path frame) shifts each progress output by the softplus inverse of the
+    target's constant-speed step ``v0 * dt``, so a zero output is constant speed along the path and the MLP learns
+    the deviation from it (speeding up, slowing down) instead of the speed itself."""
+
+    def __init__(
+        self, hidden: int, mlp_hidden: int, steps: int, frame: str, step_scale: float, start_offset: str,
+        progress_prior: str = "none", dt: float = 0.5,
+    ):  # fmt: skip
         super().__init__()
         self.steps = steps
         self.frame = frame
         self.step_scale = step_scale
+        self.constant_speed_prior = frame == "path" and progress_prior == "constant_speed"
+        self.dt = dt
         self.retained = frame == "path" and start_offset == "retained"
         self.channels = 3 if self.retained else 2
         self.mlp = nn.Sequential(
@@ -39,10 +50,11 @@ class TrajectoryDecoder(nn.Module):
 
     def forward(
         self, target: torch.Tensor, owner: torch.Tensor, paths: torch.Tensor, frame: PathFrame, s0: torch.Tensor,
-        d0: torch.Tensor,
+        d0: torch.Tensor, v0: torch.Tensor,
     ) -> torch.Tensor:
         """The targets' encodings ``[B, D]``, the sample each path belongs to ``[M]``, the paths' encodings
-        ``[M, D]``, their frame and the target's (s0, d0) on each ``[M]`` -> trajectories ``[M, steps, 3]``."""
+        ``[M, D]``, their frame, the target's (s0, d0) on each and its current speed in m/s ``[M]`` -> trajectories
+        ``[M, steps, 3]``."""
         # The first layer on concat(target[owner], path) = its target half on the B targets, gathered, plus its path
         # half: the same sum without building the [M, 2D] input.
         first, D = self.mlp[0], target.shape[-1]
@@ -51,6 +63,9 @@ class TrajectoryDecoder(nn.Module):
         raw = self.mlp[1:](hidden).unflatten(-1, (self.steps, self.channels))
         first_c, second_c = raw[..., 0].contiguous(), raw[..., 1].contiguous()
         if self.frame == "path":
+            if self.constant_speed_prior:
+                step = (v0.clamp(min=0.0) * (self.dt / self.step_scale)).clamp(min=PRIOR_MIN_STEP)
+                first_c = first_c + (step + torch.log(-torch.expm1(-step))).unsqueeze(-1)  # softplus^-1(step)
             ds = F.softplus(first_c) * self.step_scale
             s = s0.unsqueeze(-1) + ds.cumsum(-1)
             offset = d0.unsqueeze(-1)

@@ -44,6 +44,8 @@ class TRTPConfig(StrictModel):
     # that may fall to 0 (decoders.TrajectoryDecoder); "added" is how checkpoints before it were trained
     start_offset: Literal["added", "retained"] = "added"
     path_leader: bool = False  # leader features per path (LEADER_SCALARS); off in checkpoints before it
+    # "path" frame: progress outputs are deviations from constant speed ("constant_speed") or the steps themselves
+    progress_prior: Literal["none", "constant_speed"] = "none"
     step_scale: float = 3.0  # metres per output unit of a progress/displacement step
     scaling: InputScaling = InputScaling()
 
@@ -73,7 +75,8 @@ class TRTP(nn.Module):
         scalars = PATH_SCALARS + (LEADER_SCALARS if cfg.path_leader else 0)
         self.path_encoder = PathEncoder(cfg.path_embed, cfg.path_hidden, cfg.hidden, scalars)
         self.trajectory_decoder = TrajectoryDecoder(
-            cfg.hidden, cfg.decoder_hidden, cfg.future_steps, cfg.trajectory_frame, cfg.step_scale, cfg.start_offset
+            cfg.hidden, cfg.decoder_hidden, cfg.future_steps, cfg.trajectory_frame, cfg.step_scale, cfg.start_offset,
+            cfg.progress_prior, cfg.dt,
         )
         self.probability_decoder = ProbabilityDecoder(cfg.hidden)
 
@@ -103,13 +106,14 @@ class TRTP(nn.Module):
         real_paths, lengths = paths[path_mask], path_lengths[path_mask]
         frame = PathFrame.from_poses(real_paths)
         s0, d0 = frame.project_origin()
-        reach = history[owner, -1, 3] * self.cfg.dt * self.cfg.future_steps
+        v0 = history[owner, -1, 3]
+        reach = v0 * self.cfg.dt * self.cfg.future_steps
         scalars = torch.stack([lengths, lengths - s0, s0, d0, lengths - s0 - reach], dim=-1) / sc.path_length
         if self.cfg.path_leader:
             leader = path_leaders(frame, s0, lengths, neighbours[:, :, -1][owner], neighbour_valid[:, :, -1][owner])
             scalars = torch.cat([scalars, leader / leader.new_tensor([1.0, sc.path_length, sc.speed])], dim=-1)
         e_path = self.path_encoder(pose_features(real_paths[:, self.read_poses(paths.shape[2])], sc), scalars)
-        traj = self.trajectory_decoder(e_t, owner, e_path, frame, s0, d0)
+        traj = self.trajectory_decoder(e_t, owner, e_path, frame, s0, d0, v0)
 
         traj_dense = traj.new_zeros(*path_mask.shape, *traj.shape[1:])
         traj_dense[path_mask] = traj
