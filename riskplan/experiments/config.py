@@ -22,7 +22,8 @@ from riskplan.risk.field import RiskFieldConfig
 class PredictorConfig(StrictModel):
     """Which predictor the ego uses and how often it re-predicts (between updates the last prediction is aged)."""
 
-    name: str = Field("csp", description="registered predictor name: csp or trtp")
+    name: str = Field("csp", description="registered predictor name: csp, trtp or "
+                      "oracle (the true future from a first ego-less run of the same seed; a diagnostic)")
     checkpoint: str | None = Field(None, description="model checkpoint for learned predictors (trtp)")
     period_s: float = Field(0.05, gt=0.0, description="seconds between predictions; 0.05 = every simulation step")
     radius_m: float | None = Field(

@@ -17,7 +17,7 @@ from riskplan.prediction.base import Predictor
 DEFAULT_TRTP_CHECKPOINT = Path(riskplan.__file__).parent / "checkpoints" / "trtp_sumo.pt"
 
 # Result tables name a method after its predictor and planner, as the paper does ("TRTP + MPCC").
-PREDICTOR_LABELS = {"csp": "CSP", "trtp": "TRTP"}
+PREDICTOR_LABELS = {"csp": "CSP", "trtp": "TRTP", "oracle": "Replay oracle"}
 PLANNER_LABELS = {"mpcc": "MPCC", "pdm_closed": "PDM-Closed", "gpir_st": "GPIR s-t", "sumo_driver": "SUMO driver"}
 
 
@@ -52,7 +52,15 @@ def _make_trtp(config: PredictorConfig) -> Predictor:
     return TRTPPredictor.from_checkpoint(checkpoint, radius=config.radius_m, full_history=config.full_history)
 
 
-PREDICTORS: dict[str, Callable[[PredictorConfig], Predictor]] = {"csp": _make_csp, "trtp": _make_trtp}
+def _make_oracle(config: PredictorConfig) -> Predictor:
+    from riskplan.experiments.oracle import ReplayOracle
+
+    return ReplayOracle()
+
+
+PREDICTORS: dict[str, Callable[[PredictorConfig], Predictor]] = {
+    "csp": _make_csp, "trtp": _make_trtp, "oracle": _make_oracle,
+}
 
 
 def make_predictor(config: PredictorConfig) -> Predictor:

@@ -276,6 +276,12 @@ class SumoSimulation:
             timed_out=self.t >= self.spec.time_limit - 1e-9,
         )
 
+    def remove_ego(self) -> None:
+        """Take the ego out of SUMO: the traffic then runs as if it were not there (``step`` still moves our
+        bicycle, which nothing sees; for the replay oracle, ``experiments/oracle.py``)."""
+        if EGO_ID in libsumo.vehicle.getIDList():
+            libsumo.vehicle.remove(EGO_ID)
+
     def _note_insertions(self) -> None:
         """Remember when SUMO inserted each scheduled vehicle (it delays or refuses a depart without room)."""
         for vid in libsumo.simulation.getDepartedIDList():
