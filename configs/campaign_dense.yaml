@@ -10,5 +10,8 @@ methods:
     config: simulate_trtp.yaml
   - label: CSP + MPCC
     config: simulate_csp.yaml
+  - label: Replay oracle + MPCC  # a bound, not a method: the same MPCC with every car's true future (from a first
+    config: simulate_csp.yaml    # run of the seed without the ego); what the forecasts cost in time and safety
+    overrides: {predictor: {name: oracle}}
   - label: SUMO driver
     overrides: {planner: {name: sumo_driver}}

@@ -25,5 +25,8 @@ methods:
     overrides: {planner: {name: pdm_closed}}
   - label: CSP + GPIR s-t        # GPIR's s-t search + speed QP on the reference path, constant-velocity forecasts
     overrides: {predictor: {name: csp}, planner: {name: gpir_st}}
+  - label: Replay oracle + MPCC  # a bound, not a method: the same MPCC with every car's true future (from a first
+    config: simulate_csp.yaml    # run of the seed without the ego); what the forecasts cost in time and safety
+    overrides: {predictor: {name: oracle}}
   - label: SUMO driver           # SUMO's own driver model on the ego's route (obeys right of way)
     overrides: {planner: {name: sumo_driver}}
