@@ -5,6 +5,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+import pytest
 import torch
 from trtp_synthetic import make_sample
 
@@ -80,3 +81,31 @@ def test_metrics_hand_computed():
     assert math.isclose(m["minADE_1"], 3.0 + 0.5, rel_tol=1e-5) and m["MR_2_1"] == 1.0
     assert math.isclose(m["minADE_5"], 0.0 + 0.5, rel_tol=1e-5) and m["MR_2_5"] == 0.0
     assert math.isclose(m["minFDE_5"], 0.5, rel_tol=1e-5)
+
+
+def test_with_several_modes_per_path_the_loss_trains_the_gt_path_s_mode_nearest_the_truth():
+    # Two paths x two modes (slots path-major: 0, 1 = path 0; 2, 3 = path 1), gt path 1. Its mode 2 is off by 5 m
+    # everywhere, mode 3 by 1 m: the trajectory term is 1 and the probability term -log p(slot 3) = log 8; slot 0,
+    # although exact, belongs to another path and does not count.
+    batch = _batch([2], [1])
+    traj = torch.zeros(1, 4, 12, 3)
+    traj[0, 2, :, 0] = 5.0
+    traj[0, 3, :, 1] = 1.0
+    log_p = torch.log(torch.tensor([[0.5, 0.125, 0.25, 0.125]]))
+    terms = trtp_loss(TRTPOutput(traj, log_p), batch, LossConfig(alpha=0.5, beta=1.0))
+    assert math.isclose(float(terms.ade), 1.0, rel_tol=1e-6)
+    assert math.isclose(float(terms.nll), math.log(8.0), rel_tol=1e-6)
+
+
+def test_metrics_rank_every_mode_of_every_path_and_skip_padded_paths_modes():
+    # Sample with 1 real path of 2 padded slots, two modes each: the real path's second mode (p 0.75) is exact, so
+    # minADE_1 = 0 and no miss; the padded path's modes (exact too, but -inf) never count.
+    batch = _batch([1, 2], [0, 0])
+    traj = torch.full((2, 4, 12, 3), 10.0)
+    traj[0, 1] = 0.0
+    traj[0, 2:] = 0.0  # padded slots of sample 0
+    log_p = torch.log(torch.tensor([[0.25, 0.75, 0.0, 0.0], [0.25, 0.25, 0.25, 0.25]]))
+    sums = metric_sums(TRTPOutput(traj, log_p), batch, ks=(1, 5), dt=0.5)
+    assert sums["count"] == 2.0
+    assert sums["minADE_1"] == pytest.approx(0.0 + 10.0 * math.sqrt(2))
+    assert sums["MR_2_5"] == 1.0  # sample 1 misses with every mode; sample 0 hits

@@ -101,7 +101,8 @@ def breakdown(
     drift_m: float = 1.0,
 ) -> OffRoadBreakdown:
     """Classify the off-road modes of ``predictions`` (one ``ModeSet`` per sample, one mode per path in the
-    sample's path order; samples without paths count for the rate but are not classified)."""
+    sample's path order, or several per path one after the other; samples without paths count for the rate but
+    are not classified)."""
     out = OffRoadBreakdown()
     for sample, pred in zip(samples, predictions):
         graph = lane_graphs[sample.map_id]
@@ -115,7 +116,9 @@ def breakdown(
         off = ~ok.all(axis=-1)
         out.samples += 1
         out.offroad_rate_sum += float(off.mean())
-        has_paths = sample.num_paths == pred.num_modes and sample.num_paths > 0
+        # modes decoded per path, path-major (TRTP with speed_modes > 1 has several); 0: not path modes
+        per_path = pred.num_modes // sample.num_paths if sample.num_paths else 0
+        has_paths = per_path > 0 and per_path * sample.num_paths == pred.num_modes
         start_ok = bool(on_road(np.zeros((1, 2)))[0])
         for rank, k in enumerate(order, start=1):
             rb, pb = _rank_bin(rank), _prob_bin(float(pred.probabilities[k]))
@@ -128,7 +131,7 @@ def breakdown(
                 if is_off:
                     out.classes["no paths (CV)"] += 1
                 continue
-            path = sample.paths[k, :, :2].astype(float)
+            path = sample.paths[k // per_path, :, :2].astype(float)
             coords = project_onto_path(pred.trajectories[k, :, :2], path)
             inside = (coords.s >= 0.0) & (coords.s <= coords.length)
             out.lateral.append(np.abs(coords.d[inside]))

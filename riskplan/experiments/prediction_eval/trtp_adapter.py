@@ -4,6 +4,8 @@ paths gets the constant-velocity mode, as ``TRTPPredictor`` does in the closed l
 
 from __future__ import annotations
 
+import numpy as np
+
 from collections.abc import Sequence
 from pathlib import Path
 
@@ -43,7 +45,8 @@ class TRTPSamplePredictor:
         for s in samples:
             if s.num_paths > 0:
                 traj, probs = next(results)
-                traj = snap_modes(traj, s.paths, self.decode, self.dt)
+                paths = np.repeat(s.paths, len(traj) // s.num_paths, axis=0)  # the path of each mode
+                traj = snap_modes(traj, paths, self.decode, self.dt)
                 out.append(ModeSet(traj, probs / probs.sum()))
             else:
                 out.extend(self._cv.predict([s]))

@@ -63,12 +63,16 @@ Network = Callable[[Batch], TRTPOutput]
 @torch.inference_mode()
 def predict_samples(network: Network, samples: list[Sample], batch_size: int = 256) -> list[tuple[np.ndarray, np.ndarray]]:
     """Per sample with at least one path: trajectories ``[K, T, 3]`` in the sample's (target) frame and
-    probabilities ``[K]`` (K = its number of paths), in batches of ``batch_size``. ``network``: a ``TRTP`` or a
-    ``TracedTRTP``. Samples without paths must be handled by the caller."""
+    probabilities ``[K]`` (K = its number of paths times the model's modes per path, path-major), in batches of
+    ``batch_size``. ``network``: a ``TRTP`` or a ``TracedTRTP``. Samples without paths must be handled by the
+    caller."""
     results = []
     for start in range(0, len(samples), batch_size):
         chunk = samples[start : start + batch_size]
-        out = network(collate(chunk))
+        batch = collate(chunk)
+        out = network(batch)
+        per_path = out.modes_per_path(batch.path_mask.shape[1])
         traj, probs = out.trajectories.numpy(), out.probabilities.numpy()
-        results += [(traj[i, : s.num_paths].astype(float), probs[i, : s.num_paths].astype(float)) for i, s in enumerate(chunk)]
+        results += [(traj[i, : s.num_paths * per_path].astype(float), probs[i, : s.num_paths * per_path].astype(float))
+                    for i, s in enumerate(chunk)]  # fmt: skip
     return results

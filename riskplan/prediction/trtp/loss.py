@@ -1,4 +1,5 @@
-"""The TRTP training loss: ``alpha * ADE(tau*, gt) + beta * (-log p*)`` on the ground-truth path's mode.
+"""The TRTP training loss: ``alpha * ADE(tau*, gt) + beta * (-log p*)`` on the ground-truth path's mode (with
+several modes per path, the one of them nearest the truth).
 
 ``L_traj`` is the mean over the valid future steps of the x/y L2 error (the paper calls it the average
 displacement error; method.md writes a sum, we take the mean so the two terms keep their relative weight for any
@@ -42,10 +43,15 @@ def trtp_loss(output: TRTPOutput, batch: Batch, cfg: LossConfig) -> LossTerms:
         zero = output.trajectories.sum() * 0.0
         return LossTerms(zero, zero.detach(), zero.detach(), 0)
     gt = batch.gt_path[rows]
-    traj = output.trajectories[rows, gt, :, :2]
-    err = (traj - batch.future[rows, :, :2]).norm(dim=-1)
-    w = steps_valid[rows]
-    ade = (err * w).sum(-1) / w.sum(-1)
-    nll = -output.log_probs[rows, gt]
+    B, Np = batch.path_mask.shape
+    S = output.modes_per_path(Np)
+    # The ground-truth path's S modes: the one nearest the truth is trained (winner takes all) and named by the
+    # probability term, so the others stay free to cover other speed profiles on the same path.
+    traj = output.trajectories.view(B, Np, S, *output.trajectories.shape[2:])[rows, gt, :, :, :2]  # [R, S, T, 2]
+    err = (traj - batch.future[rows, None, :, :2]).norm(dim=-1)
+    w = steps_valid[rows, None]
+    ade_all = (err * w).sum(-1) / w.sum(-1)
+    ade, best = ade_all.min(dim=-1)
+    nll = -output.log_probs.view(B, Np, S)[rows, gt, best]
     total = (cfg.alpha * ade + cfg.beta * nll).mean()
     return LossTerms(total, ade.mean().detach(), nll.mean().detach(), int(rows.numel()))

@@ -32,7 +32,7 @@ def metric_sums(output: TRTPOutput, batch: Batch, ks: tuple[int, ...], dt: float
     has_path = batch.path_mask.any(-1)
     kmax = min(max(ks), output.log_probs.shape[1])
     order = output.log_probs.topk(kmax, dim=-1).indices  # -inf (padded) paths come last
-    ranked_ok = batch.path_mask.gather(1, order)
+    ranked_ok = output.mode_mask(batch.path_mask).gather(1, order)
     traj = output.trajectories[..., :2].gather(1, order[..., None, None].expand(-1, -1, *output.trajectories.shape[2:3], 2))
     cv = constant_velocity(batch, dt).unsqueeze(1)
     traj = torch.where(has_path[:, None, None, None], traj, cv.expand_as(traj))

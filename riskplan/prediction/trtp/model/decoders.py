@@ -29,11 +29,14 @@ class TrajectoryDecoder(nn.Module):
 
     ``progress_prior="constant_speed"`` (path frame) shifts each progress output by the softplus inverse of the
     target's constant-speed step ``v0 * dt``, so a zero output is constant speed along the path and the MLP learns
-    the deviation from it (speeding up, slowing down) instead of the speed itself."""
+    the deviation from it (speeding up, slowing down) instead of the speed itself.
+
+    ``modes > 1``: that many trajectories per path (e.g. one that stops at a junction and one that goes), each
+    with its own outputs, and a log-probability of each given the path (``mode_head``, softmax over them)."""
 
     def __init__(
         self, hidden: int, mlp_hidden: int, steps: int, frame: str, step_scale: float, start_offset: str,
-        progress_prior: str = "none", dt: float = 0.5,
+        progress_prior: str = "none", dt: float = 0.5, modes: int = 1,
     ):  # fmt: skip
         super().__init__()
         self.steps = steps
@@ -43,37 +46,49 @@ class TrajectoryDecoder(nn.Module):
         self.dt = dt
         self.retained = frame == "path" and start_offset == "retained"
         self.channels = 3 if self.retained else 2
+        self.modes = modes
         self.mlp = nn.Sequential(
             nn.Linear(2 * hidden, mlp_hidden), nn.ReLU(), nn.Linear(mlp_hidden, mlp_hidden), nn.ReLU(),
-            nn.Linear(mlp_hidden, self.channels * steps),
+            nn.Linear(mlp_hidden, modes * self.channels * steps),
         )  # fmt: skip
+        # Which of a path's trajectories (speed profiles) the target drives, from the same hidden features.
+        self.mode_head = nn.Linear(mlp_hidden, modes) if modes > 1 else None
 
     def forward(
         self, target: torch.Tensor, owner: torch.Tensor, paths: torch.Tensor, frame: PathFrame, s0: torch.Tensor,
         d0: torch.Tensor, v0: torch.Tensor,
-    ) -> torch.Tensor:
+    ) -> tuple[torch.Tensor, torch.Tensor]:
         """The targets' encodings ``[B, D]``, the sample each path belongs to ``[M]``, the paths' encodings
         ``[M, D]``, their frame, the target's (s0, d0) on each and its current speed in m/s ``[M]`` -> trajectories
-        ``[M, steps, 3]``."""
+        ``[M, modes, steps, 3]`` and each trajectory's log-probability given its path ``[M, modes]``."""
         # The first layer on concat(target[owner], path) = its target half on the B targets, gathered, plus its path
         # half: the same sum without building the [M, 2D] input.
         first, D = self.mlp[0], target.shape[-1]
         hidden = F.linear(target, first.weight[:, :D], first.bias)[owner] + F.linear(paths, first.weight[:, D:])
-        # [M, channels * steps] interleaved per step -> contiguous [M, steps] components (fast elementwise ops).
-        raw = self.mlp[1:](hidden).unflatten(-1, (self.steps, self.channels))
+        features = self.mlp[1:-1](hidden)
+        # [M, modes * steps * channels] interleaved per step -> contiguous [M, modes, steps] components (fast
+        # elementwise ops).
+        raw = self.mlp[-1](features).unflatten(-1, (self.modes, self.steps, self.channels))
         first_c, second_c = raw[..., 0].contiguous(), raw[..., 1].contiguous()
+        if self.mode_head is None:
+            mode_log_p = features.new_zeros(features.shape[0], 1)
+        else:
+            mode_log_p = torch.log_softmax(self.mode_head(features), dim=-1)
+        M = first_c.shape[0]
         if self.frame == "path":
             if self.constant_speed_prior:
                 step = (v0.clamp(min=0.0) * (self.dt / self.step_scale)).clamp(min=PRIOR_MIN_STEP)
-                first_c = first_c + (step + torch.log(-torch.expm1(-step))).unsqueeze(-1)  # softplus^-1(step)
+                first_c = first_c + (step + torch.log(-torch.expm1(-step)))[:, None, None]  # softplus^-1(step)
             ds = F.softplus(first_c) * self.step_scale
-            s = s0.unsqueeze(-1) + ds.cumsum(-1)
-            offset = d0.unsqueeze(-1)
+            s = s0[:, None, None] + ds.cumsum(-1)
+            offset = d0[:, None, None]
             if self.retained:
                 offset = offset * torch.sigmoid(raw[..., 2])
             d = offset + second_c
-            xy, tx, ty = frame.to_xy(s, d)
-            dd = torch.diff(d, dim=-1, prepend=d0.unsqueeze(-1))
+            # The frame maps [M, n] points per path: a path's modes go through it side by side.
+            xy, tx, ty = frame.to_xy(s.reshape(M, self.modes * self.steps), d.reshape(M, self.modes * self.steps))
+            xy, tx, ty = xy.view(*s.shape, 2), tx.view(s.shape), ty.view(s.shape)
+            dd = torch.diff(d, dim=-1, prepend=d0[:, None, None].expand(M, self.modes, 1))
             # Yaw = path heading + heading of (ds, dd) relative to it: the angle of (ds, dd) turned by the path
             # tangent, so one atan2 and already within (-pi, pi].
             yaw = torch.atan2(ty * ds + tx * dd, tx * ds - ty * dd)
@@ -81,7 +96,7 @@ class TrajectoryDecoder(nn.Module):
             dx, dy = first_c * self.step_scale, second_c * self.step_scale
             xy = torch.stack([dx.cumsum(-1), dy.cumsum(-1)], dim=-1)
             yaw = torch.atan2(dy, dx)
-        return torch.cat([xy, yaw.unsqueeze(-1)], dim=-1)
+        return torch.cat([xy, yaw.unsqueeze(-1)], dim=-1), mode_log_p
 
 
 class ProbabilityDecoder(nn.Module):

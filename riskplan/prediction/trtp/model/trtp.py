@@ -46,17 +46,27 @@ class TRTPConfig(StrictModel):
     path_leader: bool = False  # leader features per path (LEADER_SCALARS); off in checkpoints before it
     # "path" frame: progress outputs are deviations from constant speed ("constant_speed") or the steps themselves
     progress_prior: Literal["none", "constant_speed"] = "none"
+    # trajectories per candidate path (speed profiles), each with its probability given the path; 1 = the paper's
+    speed_modes: int = Field(1, ge=1, le=8)
     step_scale: float = 3.0  # metres per output unit of a progress/displacement step
     scaling: InputScaling = InputScaling()
 
 
 @dataclass
 class TRTPOutput:
-    """Per path: trajectories ``[B, Np, T, 3]`` (target frame; zeros for padded paths) and log-probabilities
-    ``[B, Np]`` (-inf for padded paths)."""
+    """Per mode: trajectories ``[B, Np * S, T, 3]`` (target frame; zeros for padded paths) and log-probabilities
+    ``[B, Np * S]`` (-inf for padded paths), S = ``speed_modes`` modes per path, path-major (``path_of_mode``)."""
 
     trajectories: torch.Tensor
     log_probs: torch.Tensor
+
+    def modes_per_path(self, num_path_slots: int) -> int:
+        """S, from the number of path slots ``Np`` of the batch."""
+        return self.log_probs.shape[1] // max(num_path_slots, 1)
+
+    def mode_mask(self, path_mask: torch.Tensor) -> torch.Tensor:
+        """``[B, Np * S]``: True where a mode belongs to a real path."""
+        return path_mask.repeat_interleave(self.modes_per_path(path_mask.shape[1]), dim=1)
 
     @property
     def probabilities(self) -> torch.Tensor:
@@ -76,7 +86,7 @@ class TRTP(nn.Module):
         self.path_encoder = PathEncoder(cfg.path_embed, cfg.path_hidden, cfg.hidden, scalars)
         self.trajectory_decoder = TrajectoryDecoder(
             cfg.hidden, cfg.decoder_hidden, cfg.future_steps, cfg.trajectory_frame, cfg.step_scale, cfg.start_offset,
-            cfg.progress_prior, cfg.dt,
+            cfg.progress_prior, cfg.dt, cfg.speed_modes,
         )
         self.probability_decoder = ProbabilityDecoder(cfg.hidden)
 
@@ -113,11 +123,17 @@ class TRTP(nn.Module):
             leader = path_leaders(frame, s0, lengths, neighbours[:, :, -1][owner], neighbour_valid[:, :, -1][owner])
             scalars = torch.cat([scalars, leader / leader.new_tensor([1.0, sc.path_length, sc.speed])], dim=-1)
         e_path = self.path_encoder(pose_features(real_paths[:, self.read_poses(paths.shape[2])], sc), scalars)
-        traj = self.trajectory_decoder(e_t, owner, e_path, frame, s0, d0, v0)
+        traj, mode_log_p = self.trajectory_decoder(e_t, owner, e_path, frame, s0, d0, v0)
 
-        traj_dense = traj.new_zeros(*path_mask.shape, *traj.shape[1:])
+        # Slots path-major: path k's modes are slots k * speed_modes ... (k + 1) * speed_modes - 1.
+        B, Np = path_mask.shape
+        traj_dense = traj.new_zeros(B, Np, *traj.shape[1:])
         traj_dense[path_mask] = traj
-        return traj_dense, self.probability_decoder(e_t, owner, e_path, path_mask)
+        mode_dense = mode_log_p.new_zeros(B, Np, mode_log_p.shape[-1])
+        mode_dense[path_mask] = mode_log_p
+        path_log_p = self.probability_decoder(e_t, owner, e_path, path_mask)
+        log_probs = path_log_p.unsqueeze(-1) + mode_dense  # -inf stays -inf on padded paths
+        return traj_dense.flatten(1, 2), log_probs.flatten(1, 2)
 
     def read_poses(self, num_points: int) -> list[int]:
         """Which of a path's ``num_points`` poses the path encoder reads: every ``path_stride``-th and the last."""
