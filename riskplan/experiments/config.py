@@ -22,8 +22,9 @@ from riskplan.risk.field import RiskFieldConfig
 class PredictorConfig(StrictModel):
     """Which predictor the ego uses and how often it re-predicts (between updates the last prediction is aged)."""
 
-    name: str = Field("csp", description="registered predictor name: csp, trtp or "
-                      "oracle (the true future from a first ego-less run of the same seed; a diagnostic)")
+    name: str = Field("csp", description="registered predictor name: csp, trtp, oracle (the true future from a first "
+                      "ego-less run of the same seed; a diagnostic) or oracle_route (that run's path at constant "
+                      "speed: the true route, not its timing)")
     checkpoint: str | None = Field(None, description="model checkpoint for learned predictors (trtp)")
     period_s: float = Field(0.05, gt=0.0, description="seconds between predictions; 0.05 = every simulation step")
     radius_m: float | None = Field(

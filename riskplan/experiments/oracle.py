@@ -40,15 +40,27 @@ def replayed_poses(track: np.ndarray, times: np.ndarray) -> np.ndarray:
                     axis=-1)  # fmt: skip
 
 
+def along_track_at_constant_speed(track: np.ndarray, t: float, speed: float, offsets: np.ndarray) -> np.ndarray:
+    """Poses ``[S, 3]`` at ``offsets [S]`` s after episode time ``t``, driving the recorded ``track [N, 5]``'s
+    own path from where it is at ``t`` at constant ``speed`` (m/s): the true route with constant-speed timing
+    (held at the track's end)."""
+    later = track[track[:, 0] > t + 1e-9, 0]
+    knots = np.concatenate([[t], later])  # episode times from now on
+    xy = replayed_poses(track, knots)[:, :2]
+    arc = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(xy, axis=0).T))])
+    return replayed_poses(track, np.interp(speed * offsets, arc, knots))
+
+
 class ReplayOracle:
     """One mode per vehicle, probability 1: where the ego-less run of the same seed put it ``dt .. horizon`` s
-    ahead; a vehicle that run never had (none in a deterministic simulation) gets constant speed.
+    ahead (``timing="true"``), or along that same path at the car's current speed (``"constant_speed"``: the true
+    route, not its timing); a vehicle that run never had (none in a deterministic simulation) gets constant speed.
     ``begin_episode(spec, seed)`` records the run; the closed loop calls it before every episode."""
 
-    name = "oracle"
-
-    def __init__(self, horizon: float = 6.0, dt: float = 0.1):
+    def __init__(self, horizon: float = 6.0, dt: float = 0.1, timing: str = "true"):
+        self.name = "oracle" if timing == "true" else "oracle_route"
         self.dt = dt
+        self.timing = timing
         self.offsets = dt * np.arange(1, int(round(horizon / dt)) + 1)
         self._tracks: dict[str, np.ndarray] = {}
 
@@ -61,6 +73,8 @@ class ReplayOracle:
             recorded = self._tracks.get(agent_id)
             if recorded is None:
                 poses = constant_speed_poses(track.current, self.dt, len(self.offsets))
+            elif self.timing == "constant_speed":
+                poses = along_track_at_constant_speed(recorded, scene.t, float(track.current[3]), self.offsets)
             else:
                 poses = replayed_poses(recorded, scene.t + self.offsets)
             out[agent_id] = AgentPrediction(agent_id, poses[None], np.ones(1), self.dt, {"source": "replay"})

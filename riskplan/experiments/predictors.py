@@ -17,7 +17,8 @@ from riskplan.prediction.base import Predictor
 DEFAULT_TRTP_CHECKPOINT = Path(riskplan.__file__).parent / "checkpoints" / "trtp_sumo.pt"
 
 # Result tables name a method after its predictor and planner, as the paper does ("TRTP + MPCC").
-PREDICTOR_LABELS = {"csp": "CSP", "trtp": "TRTP", "oracle": "Replay oracle"}
+PREDICTOR_LABELS = {"csp": "CSP", "trtp": "TRTP", "oracle": "Replay oracle",
+                    "oracle_route": "Route oracle"}
 PLANNER_LABELS = {"mpcc": "MPCC", "pdm_closed": "PDM-Closed", "gpir_st": "GPIR s-t", "sumo_driver": "SUMO driver"}
 
 
@@ -55,11 +56,11 @@ def _make_trtp(config: PredictorConfig) -> Predictor:
 def _make_oracle(config: PredictorConfig) -> Predictor:
     from riskplan.experiments.oracle import ReplayOracle
 
-    return ReplayOracle()
+    return ReplayOracle(timing="constant_speed" if config.name == "oracle_route" else "true")
 
 
 PREDICTORS: dict[str, Callable[[PredictorConfig], Predictor]] = {
-    "csp": _make_csp, "trtp": _make_trtp, "oracle": _make_oracle,
+    "csp": _make_csp, "trtp": _make_trtp, "oracle": _make_oracle, "oracle_route": _make_oracle,
 }
 
 

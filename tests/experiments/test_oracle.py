@@ -10,7 +10,7 @@ import pytest
 
 from riskplan.experiments.closed_loop import ClosedLoop
 from riskplan.experiments.config import SimulationConfig
-from riskplan.experiments.oracle import replayed_poses
+from riskplan.experiments.oracle import along_track_at_constant_speed, replayed_poses
 
 
 def test_replayed_poses_interpolate_turn_the_short_way_and_hold_the_last_pose():
@@ -39,3 +39,11 @@ def test_the_oracle_foresees_where_sumo_puts_every_car_when_none_reacts_to_the_e
                     worst = max(worst, math.dist(positions[j][agent_id], pose[:2]))
                     compared += 1
     assert compared > 1000 and worst < 1e-6
+
+
+def test_the_route_oracle_drives_the_recorded_path_at_the_current_speed():
+    # Recorded: 10 m along x in 1 s, then 10 m along y in the next (an L). At 5 m/s from t = 0 the car is 5 m along
+    # x after 1 s, at the corner after 2 s, 5 m up y after 3 s, and stays at the track's end after 4 s.
+    track = np.array([[0.0, 0.0, 0.0, 0.0, 10.0], [1.0, 10.0, 0.0, 0.0, 10.0], [2.0, 10.0, 10.0, math.pi / 2, 10.0]])
+    poses = along_track_at_constant_speed(track, 0.0, 5.0, np.array([1.0, 2.0, 3.0, 5.0]))
+    assert poses[:, :2] == pytest.approx(np.array([[5.0, 0.0], [10.0, 0.0], [10.0, 5.0], [10.0, 10.0]]))
