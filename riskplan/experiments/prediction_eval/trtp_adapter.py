@@ -4,16 +4,17 @@ paths gets the constant-velocity mode, as ``TRTPPredictor`` does in the closed l
 
 from __future__ import annotations
 
-import numpy as np
-
 from collections.abc import Sequence
 from pathlib import Path
+
+import numpy as np
 
 from riskplan.data.sample import Sample
 from riskplan.experiments.prediction_eval.baselines import ConstantVelocityBaseline
 from riskplan.experiments.prediction_eval.metrics import ModeSet
 from riskplan.prediction.trtp.checkpoint import load_checkpoint
 from riskplan.prediction.trtp.inference import TracedTRTP, predict_samples
+from riskplan.prediction.trtp.mode_merging import merge_near_duplicates
 from riskplan.prediction.trtp.model import TRTP
 from riskplan.prediction.trtp.path_projection import TRTPDecodeConfig, snap_modes
 
@@ -47,7 +48,10 @@ class TRTPSamplePredictor:
                 traj, probs = next(results)
                 paths = np.repeat(s.paths, len(traj) // s.num_paths, axis=0)  # the path of each mode
                 traj = snap_modes(traj, paths, self.decode, self.dt)
-                out.append(ModeSet(traj, probs / probs.sum()))
+                probs = probs / probs.sum()
+                if self.decode.merge_radius_m is not None:
+                    traj, probs = merge_near_duplicates(traj, probs, self.decode.merge_radius_m)
+                out.append(ModeSet(traj, probs))
             else:
                 out.extend(self._cv.predict([s]))
         return out

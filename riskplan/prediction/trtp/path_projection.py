@@ -25,7 +25,7 @@ _MIN_SEGMENT = 1e-9
 
 
 class TRTPDecodeConfig(StrictModel):
-    """Inference-time post-processing of TRTP's modes (no retraining; both off by default = the network's output)."""
+    """Inference-time post-processing of TRTP's modes (no retraining; all off by default = the network's output)."""
 
     lateral_bound_m: float | None = Field(
         None, gt=0.0, description="clip each decoded point's lateral offset from its own path to this (m); "
@@ -37,6 +37,10 @@ class TRTPDecodeConfig(StrictModel):
     )
     stop_at_path_end: bool = Field(
         False, description="hold progress beyond the end of a mode's path at the path's end (no straight extension)"
+    )
+    merge_radius_m: float | None = Field(
+        None, gt=0.0, description="merge modes whose largest pointwise distance to a more probable mode is below "
+        "this (m), adding up their probabilities (mode_merging.py; after the repair above); None: off"
     )
 
     @property
