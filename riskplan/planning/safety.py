@@ -62,9 +62,6 @@ class SafetyConfig(StrictModel):
     manoeuvre_radius_m: float = Field(0.0, ge=0.0, description="the floor also applies to manoeuvres: the agent's "
                                       "modes that stay within this of each other at every checked time, by their "
                                       "summed probability; one mode checked per manoeuvre (0: each mode alone) [m]")
-    stop_manoeuvre_radius_m: float = Field(0.0, ge=0.0, description="like manoeuvre_radius_m, but the manoeuvres "
-                                           "only enter the fallback (where a yielding ego stops, which candidate it "
-                                           "takes), never make it yield (0: off) [m]")
     horizon_s: float = Field(4.0, gt=0.0, description="how far ahead plans are checked [s]")
     time_gap_s: float = Field(0.5, ge=0.0, description="predicted boxes stretched forward by speed * this [s]")
     entry_time_gap_s: float = Field(0.5, ge=0.0, description="time gap a plan needs to drive on after a yield [s]")
@@ -369,21 +366,11 @@ class SafetyFilter:
             return plan
         hard = predicted.boxes(0.0)
         self._conflict = float(states[min(first, self.steps - 1), 5]) if first < self.steps else entry
-        return self._replace(plan, soft, hard, float(speed_limit), self._stop_boxes(predictions, agents, gap, soft))
+        return self._replace(plan, soft, hard, float(speed_limit))
 
-    def _stop_boxes(self, predictions: dict[str, AgentPrediction], agents: dict[str, AgentState], gap: float,
-                    soft: BoxSet) -> BoxSet:
-        """The boxes a yielding ego stops before: ``soft``, or with ``stop_manoeuvre_radius_m`` those of the kept
-        modes and manoeuvres (``kept_modes``)."""
-        cfg = self.config
-        if cfg.stop_manoeuvre_radius_m <= 0.0:
-            return soft
-        return PredictedPoses.of(predictions, agents, self.times, cfg.probability_floor, cfg.constant_velocity_mode,
-                                 max(cfg.manoeuvre_radius_m, cfg.stop_manoeuvre_radius_m)).boxes(gap)
-
-    def _replace(self, plan: Plan, soft: BoxSet, hard: BoxSet, speed_limit: float, stop_boxes: BoxSet) -> Plan:
+    def _replace(self, plan: Plan, soft: BoxSet, hard: BoxSet, speed_limit: float) -> Plan:
         """The fallback for ``plan``, remembered and handed to the planner as the executed plan."""
-        chosen = self._fallback(plan, soft, hard, self._conflict, speed_limit, stop_boxes)
+        chosen = self._fallback(plan, soft, hard, self._conflict, speed_limit)
         self._yielding = True
         self._last = chosen
         self.planner.adopt(chosen)
@@ -400,9 +387,7 @@ class SafetyFilter:
                     float("nan"), last.risk_params, meta={"held": True})
         predicted = PredictedPoses.of(predictions, agents, self.times, cfg.probability_floor,
                                       cfg.constant_velocity_mode, cfg.manoeuvre_radius_m)
-        soft = predicted.boxes(cfg.entry_time_gap_s)
-        stop_boxes = self._stop_boxes(predictions, agents, cfg.entry_time_gap_s, soft)
-        return self._replace(plan, soft, predicted.boxes(0.0), speed_limit, stop_boxes)
+        return self._replace(plan, predicted.boxes(cfg.entry_time_gap_s), predicted.boxes(0.0), speed_limit)
 
     def _stands_in_junction(self, states: np.ndarray) -> float | None:
         """The rear-axle arc length at which the ego would enter a junction that the plan ``states [S, 6]`` enters
@@ -458,11 +443,9 @@ class SafetyFilter:
                 stop_at = min(stop_at, before)
         return stop_at
 
-    def _fallback(self, plan: Plan, soft: BoxSet, hard: BoxSet, theta_conflict: float, speed_limit: float,
-                  stop_boxes: BoxSet | None = None) -> Plan:
-        """Candidates along the reference: the stop plan and constant accelerations. Against the stretched boxes
-        (``stop_boxes``: those plus the manoeuvres of ``stop_manoeuvre_radius_m``; ``soft`` when not given), then
-        the bare ones (no time gap, no margins): the clear and admissible candidate (stopped or still able to
+    def _fallback(self, plan: Plan, soft: BoxSet, hard: BoxSet, theta_conflict: float, speed_limit: float) -> Plan:
+        """Candidates along the reference: the stop plan and constant accelerations. Against the stretched boxes,
+        then the bare ones (no time gap, no margins): the clear and admissible candidate (stopped or still able to
         stop before the stop point at the horizon's end, or past the conflict) with the most progress ("yield" when
         it stays before the conflict, "commit" when past); else the clear one with the most progress ("commit");
         else the latest first contact with a bare box, then most progress, or below ``crawl_speed`` the least
@@ -470,8 +453,7 @@ class SafetyFilter:
         cfg, ctx = self.config, self.context
         x0 = plan.states[0]
         theta0, v0 = float(x0[5]), float(x0[4])
-        stop_boxes = soft if stop_boxes is None else stop_boxes
-        point = conflict_point(ctx.reference, theta0, theta_conflict, stop_boxes, ctx.ego, cfg)
+        point = conflict_point(ctx.reference, theta0, theta_conflict, soft, ctx.ego, cfg)
         stop_at = self._stop_point(theta0, v0, point if point is not None else theta_conflict)
         lim = ctx.limits
         stop_profile, feasible = stopping_accelerations(v0, stop_at - theta0, self.N, ctx.Ts, lim.a_min,
@@ -488,7 +470,7 @@ class SafetyFilter:
         if not admissible.any() and feasible:  # ... unless standing before it is impossible
             admissible[0] = True
         choice = None
-        for boxes, margins, status in ((stop_boxes, True, "yield"), (hard, False, "commit")):
+        for boxes, margins, status in ((soft, True, "yield"), (hard, False, "commit")):
             firsts = self._first_conflicts(states, boxes, margins)
             clear = (firsts >= self.steps) & admissible
             if clear.any():

@@ -150,30 +150,6 @@ def test_yield_plan_stays_before_the_conflict_point_and_can_stop_there():
     assert (plan.states[:, 0] + EGO.front_offset).max() < 29.1
 
 
-def _cutter(x: float) -> AgentPrediction:
-    """A car that most likely (0.88) stays far off the road, or with 0.04 each stands across it at x, x + 0.5 or
-    x + 1 m: three modes below the floor of 0.08 that run together as one manoeuvre of 0.12."""
-    away = crossing(100.0, 50.0, 0.0).trajectories[0]
-    near = [crossing(x + dx, 0.0, 0.0).trajectories[0] for dx in (0.0, 0.5, 1.0)]
-    return AgentPrediction("cutter", np.stack([away, *near]), np.array([0.88, 0.04, 0.04, 0.04]), 0.1)
-
-
-@pytest.mark.parametrize("radius", [0.0, 2.0])
-def test_a_manoeuvre_below_the_floor_moves_the_stop_point_but_never_makes_the_ego_yield(radius):
-    """``stop_manoeuvre_radius_m``: the cutter's manoeuvre at x = 20 m alone lets the plan pass; once a kept car at
-    x = 30 m makes the ego yield, the stop point is before the cutter's manoeuvre (x = 20 m) instead of the car."""
-    config = SafetyConfig(probability_floor=0.08, stop_manoeuvre_radius_m=radius)
-    x0 = np.array([0.0, 0.0, 0.0, 0.0, 8.0])
-    alone = SafetyFilter(Straight(), config, context()).plan(x0, {"cutter": _cutter(20.0)}, 10.0)
-    assert alone.meta.get("safety") == "pass"
-    layer = SafetyFilter(Straight(), config, context())
-    plan = layer.plan(x0, {"car": crossing(30.0, 0.0, 0.0), "cutter": _cutter(20.0)}, 10.0)
-    first = 20.0 if radius else 30.0  # the nearest box the stop point keeps clear of
-    expected = first - 0.9 - 1.0 - EGO.front_offset - config.stop_margin_m
-    assert plan.status == "yield" and plan.meta["stop_at"] == pytest.approx(expected, abs=1.0)
-    assert (plan.states[:, 0] + EGO.front_offset).max() < first - 0.9
-
-
 @pytest.mark.parametrize("approach_accel", [0.0, 1.0])
 def test_a_slow_yielding_ego_rolls_up_to_the_stop_point_instead_of_creeping(approach_accel):
     """A car stands across the road at x = 30 m; the ego rolls at 1.6 m/s 8.5 m before the stop point. Without the
