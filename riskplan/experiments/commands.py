@@ -47,7 +47,8 @@ def simulate(
         None, "--scenario", "-s", help="Scenario name (left_turn, merge) or a scenario YAML file. (default: left_turn)"
     ),
     predictor: Optional[str] = typer.Option(
-        None, "--predictor", "-p", help="Predictor of the ego: csp or trtp. (default: csp)"
+        None, "--predictor", "-p", help="Predictor of the ego: csp or trtp; oracle / oracle_route (diagnostics: the "
+        "true future / true route from a first run of the seed without the ego). (default: csp)"
     ),
     checkpoint: Optional[Path] = typer.Option(
         None, "--checkpoint", help="TRTP checkpoint. (default: riskplan/checkpoints/trtp_sumo.pt)"
