@@ -109,3 +109,17 @@ def test_metrics_rank_every_mode_of_every_path_and_skip_padded_paths_modes():
     assert sums["count"] == 2.0
     assert sums["minADE_1"] == pytest.approx(0.0 + 10.0 * math.sqrt(2))
     assert sums["MR_2_5"] == 1.0  # sample 1 misses with every mode; sample 0 hits
+
+
+def test_the_final_displacement_term_adds_the_error_at_the_last_valid_step():
+    # The gt mode is off by 1 m for the first 7 valid steps and by 5 m at the 8th, the last valid one (steps 9-12
+    # invalid, off by 100 m): ADE = (7 + 5) / 8 = 1.5, FDE = 5; total = 0.5 * 1.5 + 2 * 5 (log p* = 0).
+    batch = _batch([1], [0])
+    batch.future_valid[0, 8:] = False
+    traj = torch.zeros(1, 1, 12, 3)
+    traj[0, 0, :7, 1] = 1.0
+    traj[0, 0, 7, 1] = 5.0
+    traj[0, 0, 8:, 1] = 100.0
+    terms = trtp_loss(TRTPOutput(traj, torch.zeros(1, 1)), batch, LossConfig(alpha=0.5, beta=1.0, fde=2.0))
+    assert math.isclose(float(terms.ade), 1.5, rel_tol=1e-6)
+    assert math.isclose(float(terms.total), 0.5 * 1.5 + 2.0 * 5.0, rel_tol=1e-6)

@@ -1,5 +1,6 @@
 """The TRTP training loss: ``alpha * ADE(tau*, gt) + beta * (-log p*)`` on the ground-truth path's mode (with
-several modes per path, the one of them nearest the truth).
+several modes per path, the one of them nearest the truth), optionally ``+ fde * FDE(tau*, gt)`` (the error at the
+last valid step: misses are decided by the largest error, which is mostly the last).
 
 ``L_traj`` is the mean over the valid future steps of the x/y L2 error (the paper calls it the average
 displacement error; method.md writes a sum, we take the mean so the two terms keep their relative weight for any
@@ -22,6 +23,7 @@ class LossConfig(StrictModel):
 
     alpha: float = 0.5
     beta: float = 1.0
+    fde: float = 0.0  # weight of the trained mode's final displacement error, added to alpha * ADE (0: the paper's)
 
 
 @dataclass
@@ -53,5 +55,10 @@ def trtp_loss(output: TRTPOutput, batch: Batch, cfg: LossConfig) -> LossTerms:
     ade_all = (err * w).sum(-1) / w.sum(-1)
     ade, best = ade_all.min(dim=-1)
     nll = -output.log_probs.view(B, Np, S)[rows, gt, best]
-    total = (cfg.alpha * ade + cfg.beta * nll).mean()
+    total = cfg.alpha * ade + cfg.beta * nll
+    if cfg.fde:
+        last = (w.cumsum(-1) == w.sum(-1, keepdim=True)) & (w > 0)  # the last valid step [R, 1, T]
+        fde = (err * last).sum(-1).gather(1, best[:, None]).squeeze(1)
+        total = total + cfg.fde * fde
+    total = total.mean()
     return LossTerms(total, ade.mean().detach(), nll.mean().detach(), int(rows.numel()))
