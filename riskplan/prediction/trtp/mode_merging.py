@@ -16,11 +16,12 @@ def merge_near_duplicates(
 ) -> tuple[np.ndarray, np.ndarray]:
     """``trajectories [K, T, >=2]`` (m, one frame) and ``probabilities [K]`` -> the kept modes ``[K', T, >=2]``
     and their summed probabilities ``[K']``, most probable first (ties in the input's order)."""
-    order = np.argsort(-np.asarray(probabilities, dtype=float), kind="stable")
-    xy = np.asarray(trajectories, dtype=float)[order, :, :2]
+    trajectories, probabilities = np.asarray(trajectories, dtype=float), np.asarray(probabilities, dtype=float)
+    order = np.argsort(-probabilities, kind="stable")
+    xy = trajectories[order, :, :2]
     kept: list[int] = []
     mass: list[float] = []
-    for i, p in zip(range(len(order)), np.asarray(probabilities, dtype=float)[order]):
+    for i, p in enumerate(probabilities[order]):
         if kept:
             gaps = np.linalg.norm(xy[kept] - xy[i], axis=-1).max(axis=-1)
             nearest = int(np.argmin(gaps))
@@ -31,4 +32,4 @@ def merge_near_duplicates(
         mass.append(float(p))
     summed = np.array(mass)
     rank = np.argsort(-summed, kind="stable")
-    return np.asarray(trajectories, dtype=float)[order[np.array(kept)[rank]]], summed[rank]
+    return trajectories[order[np.array(kept)[rank]]], summed[rank]
