@@ -57,10 +57,11 @@ class TrajectoryDecoder(nn.Module):
     def forward(
         self, target: torch.Tensor, owner: torch.Tensor, paths: torch.Tensor, frame: PathFrame, s0: torch.Tensor,
         d0: torch.Tensor, v0: torch.Tensor,
-    ) -> tuple[torch.Tensor, torch.Tensor]:
+    ) -> tuple[torch.Tensor, torch.Tensor | None]:
         """The targets' encodings ``[B, D]``, the sample each path belongs to ``[M]``, the paths' encodings
         ``[M, D]``, their frame, the target's (s0, d0) on each and its current speed in m/s ``[M]`` -> trajectories
-        ``[M, modes, steps, 3]`` and each trajectory's log-probability given its path ``[M, modes]``."""
+        ``[M, modes, steps, 3]`` and each trajectory's log-probability given its path ``[M, modes]`` (None for one
+        mode per path: it is the path's)."""
         # The first layer on concat(target[owner], path) = its target half on the B targets, gathered, plus its path
         # half: the same sum without building the [M, 2D] input.
         first, D = self.mlp[0], target.shape[-1]
@@ -70,10 +71,7 @@ class TrajectoryDecoder(nn.Module):
         # elementwise ops).
         raw = self.mlp[-1](features).unflatten(-1, (self.modes, self.steps, self.channels))
         first_c, second_c = raw[..., 0].contiguous(), raw[..., 1].contiguous()
-        if self.mode_head is None:
-            mode_log_p = features.new_zeros(features.shape[0], 1)
-        else:
-            mode_log_p = torch.log_softmax(self.mode_head(features), dim=-1)
+        mode_log_p = None if self.mode_head is None else torch.log_softmax(self.mode_head(features), dim=-1)
         M = first_c.shape[0]
         if self.frame == "path":
             if self.constant_speed_prior:

@@ -55,7 +55,7 @@ class TRTPConfig(StrictModel):
 @dataclass
 class TRTPOutput:
     """Per mode: trajectories ``[B, Np * S, T, 3]`` (target frame; zeros for padded paths) and log-probabilities
-    ``[B, Np * S]`` (-inf for padded paths), S = ``speed_modes`` modes per path, path-major (``path_of_mode``)."""
+    ``[B, Np * S]`` (-inf for padded paths), S = ``speed_modes`` modes per path, path-major (path k's are slots k * S .. k * S + S - 1)."""
 
     trajectories: torch.Tensor
     log_probs: torch.Tensor
@@ -129,9 +129,11 @@ class TRTP(nn.Module):
         B, Np = path_mask.shape
         traj_dense = traj.new_zeros(B, Np, *traj.shape[1:])
         traj_dense[path_mask] = traj
+        path_log_p = self.probability_decoder(e_t, owner, e_path, path_mask)
+        if mode_log_p is None:  # one mode per path: its probability is the path's
+            return traj_dense.flatten(1, 2), path_log_p
         mode_dense = mode_log_p.new_zeros(B, Np, mode_log_p.shape[-1])
         mode_dense[path_mask] = mode_log_p
-        path_log_p = self.probability_decoder(e_t, owner, e_path, path_mask)
         log_probs = path_log_p.unsqueeze(-1) + mode_dense  # -inf stays -inf on padded paths
         return traj_dense.flatten(1, 2), log_probs.flatten(1, 2)
 
