@@ -23,36 +23,17 @@ def test_a_path_s_modes_share_its_probability_and_padded_paths_get_none():
     batch = collate([make_sample(rng, 0, n_paths=3, n_neighbours=2), make_sample(rng, 1, n_paths=1, n_neighbours=0)])
     torch.manual_seed(0)
     model = TRTP(SMALL.model_copy(update={"speed_modes": 3})).eval()
+    seen = []  # the path probability decoder's own output within the same forward pass
+    model.probability_decoder.register_forward_hook(lambda module, args, output: seen.append(output))
     with torch.no_grad():
         out = model(batch)
-        path_p = model.probability_decoder(*_path_decoder_inputs(model, batch)).exp()
+    path_p = seen[0].exp()
     assert out.trajectories.shape == (2, 9, 12, 3) and out.log_probs.shape == (2, 9)
     p = out.probabilities
     assert torch.allclose(p.sum(-1), torch.ones(2), atol=1e-6)
     assert (p[1, 3:] == 0).all() and (p[1, :3] > 0).all()  # sample 1 has one real path: slots 0-2
     assert torch.allclose(p.view(2, 3, 3).sum(-1), path_p, atol=1e-6)  # a path's modes add up to the path
     assert not torch.allclose(out.trajectories[0, 0], out.trajectories[0, 1])  # each mode has its own outputs
-
-
-def _path_decoder_inputs(model: TRTP, batch):
-    """The probability decoder's inputs, recomputed the way ``forward_tensors`` builds them."""
-    from riskplan.prediction.trtp.batching import pose_features, state_features
-    from riskplan.prediction.trtp.model.path_frame import PathFrame
-    from riskplan.prediction.trtp.model.trtp import PATH_SCALARS
-
-    sc = model.cfg.scaling
-    valid = torch.ones(batch.history.shape[:-1], dtype=torch.bool)
-    e_t = model.interaction(model.target_encoder(state_features(batch.history, valid, sc)),
-                            model.neighbour_encoder(state_features(batch.neighbours, batch.neighbour_valid, sc)),
-                            batch.neighbour_mask)  # fmt: skip
-    owner = batch.path_mask.nonzero()[:, 0]
-    real, lengths = batch.paths[batch.path_mask], batch.path_lengths[batch.path_mask]
-    s0, d0 = PathFrame.from_poses(real).project_origin()
-    reach = batch.history[owner, -1, 3] * model.cfg.dt * model.cfg.future_steps
-    scalars = torch.stack([lengths, lengths - s0, s0, d0, lengths - s0 - reach], dim=-1) / sc.path_length
-    assert scalars.shape[-1] == PATH_SCALARS
-    e_path = model.path_encoder(pose_features(real[:, model.read_poses(batch.paths.shape[2])], sc), scalars)
-    return e_t, owner, e_path, batch.path_mask
 
 
 def _stop_or_go(n: int, seed: int) -> list:
