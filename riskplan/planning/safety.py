@@ -63,8 +63,16 @@ class SafetyConfig(StrictModel):
                                       "modes that stay within this of each other at every checked time, by their "
                                       "summed probability; one mode checked per manoeuvre (0: each mode alone) [m]")
     horizon_s: float = Field(4.0, gt=0.0, description="how far ahead plans are checked [s]")
+    far_probability_floor: float = Field(0.0, ge=0.0, le=1.0, description="beyond far_after_s only modes at least "
+                                         "this likely are checked (each agent's likeliest always; 0: every kept "
+                                         "mode throughout)")
+    far_after_s: float = Field(2.0, ge=0.0, description="look-ahead from which far_probability_floor applies: an "
+                               "unlikely mode's late conflict is left to later steps, which see it again as it "
+                               "becomes likelier [s]")
     time_gap_s: float = Field(0.5, ge=0.0, description="predicted boxes stretched forward by speed * this [s]")
     entry_time_gap_s: float = Field(0.5, ge=0.0, description="time gap a plan needs to drive on after a yield [s]")
+    time_gap_growth: float = Field(0.0, ge=0.0, description="both time gaps grow by this per second of look-ahead "
+                                   "(forecasts err more the further ahead they look) [s/s]")
     ego_margin_front_m: float = Field(1.0, ge=0.0, description="ego box grown ahead of its front bumper [m]")
     ego_margin_side_m: float = Field(0.3, ge=0.0, description="ego box grown on each side [m]")
     stop_margin_m: float = Field(2.0, ge=0.0, description="the yield plan stops this far before the conflict [m]")
@@ -98,13 +106,15 @@ class SafetyConfig(StrictModel):
 
 @dataclass
 class BoxSet:
-    """Oriented boxes over time: ``centres [M, S, 2]``, ``yaw [M, S]``, half sizes ``[M, S]``; ``agents [M]``."""
+    """Oriented boxes over time: ``centres [M, S, 2]``, ``yaw [M, S]``, half sizes ``[M, S]``; ``agents [M]``;
+    ``checked [M, S]``: the stages at which each box counts in ``conflicts`` (None: all)."""
 
     centres: np.ndarray
     yaw: np.ndarray
     half_length: np.ndarray
     half_width: np.ndarray
     agents: list[str]
+    checked: np.ndarray | None = None
 
     @property
     def size(self) -> int:
@@ -114,46 +124,59 @@ class BoxSet:
 @dataclass
 class PredictedPoses:
     """The kept modes of every agent at the checked times, before they become boxes: ``poses [M, S, 3]`` (m, m,
-    rad), ``speeds [M, S]`` (m/s), box ``lengths`` and ``widths [M]`` (m), ``agents [M]``."""
+    rad), ``speeds [M, S]`` (m/s), box ``lengths`` and ``widths [M]`` (m), ``agents [M]``, the checked ``times [S]``
+    (s from now); ``checked [M, S]``: the stages at which each mode counts (None: all)."""
 
     poses: np.ndarray
     speeds: np.ndarray
     lengths: np.ndarray
     widths: np.ndarray
     agents: list[str]
+    times: np.ndarray
+    checked: np.ndarray | None = None
 
     @classmethod
     def of(cls, predictions: dict[str, AgentPrediction], agents: dict[str, AgentState], times: np.ndarray,
-           probability_floor: float, straight_on: bool = False, manoeuvre_radius_m: float = 0.0
-           ) -> "PredictedPoses":
+           probability_floor: float, straight_on: bool = False, manoeuvre_radius_m: float = 0.0,
+           far_floor: float = 0.0, far_after_s: float = 0.0) -> "PredictedPoses":
         """Each agent's modes with probability >= ``probability_floor`` (and its likeliest) at ``times [S]``
         (seconds from now), with ``straight_on`` one more for each agent whose pose ``agents`` holds (straight on at
         its observed speed); sizes from ``agents`` (4.5 x 1.8 m when unknown). With ``manoeuvre_radius_m`` also one
-        mode of each manoeuvre that is that likely (``kept_modes``)."""
-        poses, lengths, widths, ids = [], [], [], []
+        mode of each manoeuvre that is that likely (``kept_modes``). With ``far_floor`` the modes less likely than
+        that (not an agent's likeliest, not the straight-on one) count only at times up to ``far_after_s``."""
+        poses, lengths, widths, ids, late = [], [], [], [], []
         for agent_id, pred in predictions.items():
             modes = pred.at_times(times)  # [K, S, 3]
-            modes = modes[kept_modes(modes, pred.probabilities, probability_floor, manoeuvre_radius_m)]
+            keep = kept_modes(modes, pred.probabilities, probability_floor, manoeuvre_radius_m)
+            modes = modes[keep]
+            likely = (pred.probabilities >= far_floor) | (np.arange(len(keep)) == np.argmax(pred.probabilities))
+            late.append(likely[keep])
             observed = agents.get(agent_id, AgentState())
             if straight_on and np.isfinite(observed.x):
                 state = np.array([observed.x, observed.y, observed.yaw, observed.speed])
                 modes = np.concatenate([modes, constant_speed_poses_at(state, times)[None]])
+                late.append(np.ones(1, dtype=bool))
             poses.append(modes)
             kept = len(modes)
             lengths += [observed.length] * kept
             widths += [observed.width] * kept
             ids += [agent_id] * kept
         stacked = np.concatenate(poses) if poses else np.zeros((0, len(times), 3))
-        return cls(stacked, path_speeds(stacked[..., :2], times), np.array(lengths), np.array(widths), ids)
+        checked = None
+        if far_floor > 0.0:
+            late_ok = np.concatenate(late) if late else np.zeros(0, dtype=bool)
+            checked = late_ok[:, None] | (np.asarray(times) <= far_after_s + 1e-9)[None, :]
+        return cls(stacked, path_speeds(stacked[..., :2], times), np.array(lengths), np.array(widths), ids,
+                   np.asarray(times, dtype=float), checked)
 
-    def boxes(self, time_gap_s: float) -> BoxSet:
-        """The boxes, stretched forward by speed * ``time_gap_s`` (s)."""
-        stretch = self.speeds * time_gap_s
+    def boxes(self, time_gap_s: float, growth: float = 0.0) -> BoxSet:
+        """The boxes, stretched forward by speed * (``time_gap_s`` + ``growth`` * look-ahead time) (s, s/s)."""
+        stretch = self.speeds * (time_gap_s + growth * self.times)[None, :]
         yaw = np.ascontiguousarray(self.poses[..., 2])
         heading = np.stack([np.cos(yaw), np.sin(yaw)], axis=-1)
         half_width = np.repeat(self.widths[:, None] / 2, yaw.shape[1], axis=1)
         return BoxSet(self.poses[..., :2] + heading * stretch[..., None] / 2, yaw,
-                      self.lengths[:, None] / 2 + stretch / 2, half_width, list(self.agents))
+                      self.lengths[:, None] / 2 + stretch / 2, half_width, list(self.agents), self.checked)
 
 
 def kept_modes(modes: np.ndarray, probabilities: np.ndarray, floor: float, radius_m: float = 0.0) -> np.ndarray:
@@ -260,9 +283,12 @@ def _overlaps(centres_a: np.ndarray, yaw_a: np.ndarray, half_length_a: np.ndarra
 
 def conflicts(states: np.ndarray, others: BoxSet, ego: EgoGeometry, margin_front: float = 0.0,
               margin_side: float = 0.0) -> np.ndarray:
-    """``[C, M, S]`` overlaps of plans ``states [C, S, >=3]`` with ``others``, followers (see ``_overlaps``)
-    excluded."""
-    return _overlaps(*_box_arrays(ego_boxes(states, ego, margin_front, margin_side), others), True)
+    """``[C, M, S]`` overlaps of plans ``states [C, S, >=3]`` with ``others`` at the stages where they count
+    (``others.checked``), followers (see ``_overlaps``) excluded."""
+    hits = _overlaps(*_box_arrays(ego_boxes(states, ego, margin_front, margin_side), others), True)
+    if others.checked is not None:
+        hits &= others.checked[None, :, : hits.shape[2]]
+    return hits
 
 
 def first_conflict_step(hits: np.ndarray) -> np.ndarray:
@@ -281,8 +307,10 @@ def conflict_point(reference: ReferencePath, theta0: float, theta_max: float, ot
     poses = reference.evaluate(thetas)  # [P, 3]
     S = others.yaw.shape[1]
     stride = max(1, S // 20)  # every ~0.2 s of the horizon is enough to find where boxes pass
+    checked = None if others.checked is None else others.checked[:, ::stride].reshape(1, -1)
     flat = BoxSet(others.centres[:, ::stride].reshape(1, -1, 2), others.yaw[:, ::stride].reshape(1, -1),
-                  others.half_length[:, ::stride].reshape(1, -1), others.half_width[:, ::stride].reshape(1, -1), ["all"])
+                  others.half_length[:, ::stride].reshape(1, -1), others.half_width[:, ::stride].reshape(1, -1), ["all"],
+                  checked)
     states = np.repeat(poses[:, None, :], flat.yaw.shape[1], axis=1)  # [P, S', 3]: one pose against every box
     hits = conflicts(states, flat, ego, config.ego_margin_front_m, config.ego_margin_side_m)[:, 0]  # [P, S']
     rows = np.flatnonzero(hits.any(axis=1))
@@ -354,9 +382,8 @@ class SafetyFilter:
         self._held = 0
         plan = self.planner.plan(ego_state, predictions, speed_limit, agents)
         gap = cfg.entry_time_gap_s if self._yielding else cfg.time_gap_s
-        predicted = PredictedPoses.of(predictions, agents, self.times, cfg.probability_floor,
-                                      cfg.constant_velocity_mode, cfg.manoeuvre_radius_m)
-        soft = predicted.boxes(gap)
+        predicted = self._predicted(predictions, agents)
+        soft = predicted.boxes(gap, cfg.time_gap_growth)
         states = plan.states_at(self.times, self.context.Ts)
         first = self._plan_conflict(states, soft)
         entry = self._stands_in_junction(states)
@@ -385,9 +412,15 @@ class SafetyFilter:
         x0 = np.concatenate([ego_state[:5], theta])
         plan = Plan(x0[None], np.zeros((0, 3)), last.meta.get("planner_status", "solved"), float("nan"), 0,
                     float("nan"), last.risk_params, meta={"held": True})
-        predicted = PredictedPoses.of(predictions, agents, self.times, cfg.probability_floor,
-                                      cfg.constant_velocity_mode, cfg.manoeuvre_radius_m)
-        return self._replace(plan, predicted.boxes(cfg.entry_time_gap_s), predicted.boxes(0.0), speed_limit)
+        predicted = self._predicted(predictions, agents)
+        soft = predicted.boxes(cfg.entry_time_gap_s, cfg.time_gap_growth)
+        return self._replace(plan, soft, predicted.boxes(0.0), speed_limit)
+
+    def _predicted(self, predictions: dict[str, AgentPrediction], agents: dict[str, AgentState]) -> PredictedPoses:
+        """The modes the layer checks, at its stage times (``PredictedPoses.of`` with this config)."""
+        cfg = self.config
+        return PredictedPoses.of(predictions, agents, self.times, cfg.probability_floor, cfg.constant_velocity_mode,
+                                 cfg.manoeuvre_radius_m, cfg.far_probability_floor, cfg.far_after_s)
 
     def _stands_in_junction(self, states: np.ndarray) -> float | None:
         """The rear-axle arc length at which the ego would enter a junction that the plan ``states [S, 6]`` enters

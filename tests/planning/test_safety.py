@@ -70,6 +70,10 @@ def test_predicted_boxes_stretch_forward_by_speed_times_gap():
     # 10 m/s x 0.5 s = 5 m longer, centred 2.5 m ahead of the car's centre (heading +y).
     assert boxes.half_length[0] == pytest.approx([4.5, 4.5, 4.5])
     assert boxes.centres[0, :, 1] == pytest.approx(-20.0 + 10.0 * times + 2.5)
+    # Growing by 0.4 s per second of look-ahead: gaps 0.5, 0.7, 0.9 s -> 5, 7, 9 m longer.
+    grown = PredictedPoses.of({"car": pred}, {"car": AgentState(4.0, 2.0, 10.0)}, times, 0.05).boxes(0.5, 0.4)
+    assert grown.half_length[0] == pytest.approx([4.5, 5.5, 6.5])
+    assert grown.centres[0, :, 1] == pytest.approx(-20.0 + 10.0 * times + np.array([2.5, 3.5, 4.5]))
 
 
 def test_a_manoeuvre_spread_over_modes_is_kept_by_its_summed_probability():
@@ -109,6 +113,31 @@ def test_plan_check_rejects_a_plan_through_a_predicted_box_and_keeps_one_that_wa
         ego = VehicleBox("e", go[0, k, 0] + 1.35, go[0, k, 1], go[0, k, 2], 0.0, 4.5, 1.8).polygon()
         car = VehicleBox("c", *others.centres[0, k], others.yaw[0, k], 0.0, 4.5, 1.8).polygon()
         assert ego.intersects(car) == (k == first[0])
+
+
+def test_unlikely_modes_count_only_up_to_far_after_s():
+    """A car crossing the go-plan at about 1.8-2.8 s (see above) with probability 0.1 beside a likelier mode far
+    away: with a far floor of 0.25 its conflict counts when far_after_s reaches past 1.8 s, not when it ends at
+    1.5 s; the likeliest mode counts throughout even below the far floor, and the straight-on mode always."""
+    ctx = context()
+    x0 = np.array([0.0, 0.0, 0.0, 0.0, 8.0, 0.0])
+    go, _ = follow_reference(x0, np.zeros((1, 80)), ctx.reference, TS, 2.7, 10.0, 0.6, 1.0, -6.0)
+    times = TS * np.arange(81)
+    cross, away = crossing(20.0, -22.0, 10.0).trajectories[0], crossing(200.0, -22.0, 10.0).trajectories[0]
+
+    def first_hit(probabilities, far_after_s, straight_on=False, agents=None):
+        pred = AgentPrediction("car", np.stack([cross, away]), np.array(probabilities), 0.1)
+        poses = PredictedPoses.of({"car": pred}, agents or {}, times, 0.05, straight_on=straight_on, far_floor=0.25,
+                                  far_after_s=far_after_s)
+        return int(first_conflict_step(conflicts(go, poses.boxes(0.0), EGO))[0])
+
+    late = first_hit([0.1, 0.9], 2.5)
+    assert 1.7 < times[late] < 2.0
+    assert first_hit([0.1, 0.9], 1.5) == 81
+    assert first_hit([0.2, 0.1], 1.5) == late  # the likeliest, though below 0.25
+    # The straight-on mode of a car standing at (20, -3) heading north: 8 m/s ego front reaches it at ~1.9 s.
+    standing = {"car": AgentState(4.5, 1.8, 0.0, 20.0, -3.0, np.pi / 2)}
+    assert first_hit([0.1, 0.9], 1.5, straight_on=True, agents=standing) < 81
 
 
 class Straight:
