@@ -71,8 +71,6 @@ class SafetyConfig(StrictModel):
                                "becomes likelier [s]")
     time_gap_s: float = Field(0.5, ge=0.0, description="predicted boxes stretched forward by speed * this [s]")
     entry_time_gap_s: float = Field(0.5, ge=0.0, description="time gap a plan needs to drive on after a yield [s]")
-    time_gap_growth: float = Field(0.0, ge=0.0, description="both time gaps grow by this per second of look-ahead "
-                                   "(forecasts err more the further ahead they look) [s/s]")
     ego_margin_front_m: float = Field(1.0, ge=0.0, description="ego box grown ahead of its front bumper [m]")
     ego_margin_side_m: float = Field(0.3, ge=0.0, description="ego box grown on each side [m]")
     stop_margin_m: float = Field(2.0, ge=0.0, description="the yield plan stops this far before the conflict [m]")
@@ -124,15 +122,14 @@ class BoxSet:
 @dataclass
 class PredictedPoses:
     """The kept modes of every agent at the checked times, before they become boxes: ``poses [M, S, 3]`` (m, m,
-    rad), ``speeds [M, S]`` (m/s), box ``lengths`` and ``widths [M]`` (m), ``agents [M]``, the checked ``times [S]``
-    (s from now); ``checked [M, S]``: the stages at which each mode counts (None: all)."""
+    rad), ``speeds [M, S]`` (m/s), box ``lengths`` and ``widths [M]`` (m), ``agents [M]``; ``checked [M, S]``: the
+    stages at which each mode counts (None: all)."""
 
     poses: np.ndarray
     speeds: np.ndarray
     lengths: np.ndarray
     widths: np.ndarray
     agents: list[str]
-    times: np.ndarray
     checked: np.ndarray | None = None
 
     @classmethod
@@ -166,12 +163,11 @@ class PredictedPoses:
         if far_floor > 0.0:
             late_ok = np.concatenate(late) if late else np.zeros(0, dtype=bool)
             checked = late_ok[:, None] | (np.asarray(times) <= far_after_s + 1e-9)[None, :]
-        return cls(stacked, path_speeds(stacked[..., :2], times), np.array(lengths), np.array(widths), ids,
-                   np.asarray(times, dtype=float), checked)
+        return cls(stacked, path_speeds(stacked[..., :2], times), np.array(lengths), np.array(widths), ids, checked)
 
-    def boxes(self, time_gap_s: float, growth: float = 0.0) -> BoxSet:
-        """The boxes, stretched forward by speed * (``time_gap_s`` + ``growth`` * look-ahead time) (s, s/s)."""
-        stretch = self.speeds * (time_gap_s + growth * self.times)[None, :]
+    def boxes(self, time_gap_s: float) -> BoxSet:
+        """The boxes, stretched forward by speed * ``time_gap_s`` (s)."""
+        stretch = self.speeds * time_gap_s
         yaw = np.ascontiguousarray(self.poses[..., 2])
         heading = np.stack([np.cos(yaw), np.sin(yaw)], axis=-1)
         half_width = np.repeat(self.widths[:, None] / 2, yaw.shape[1], axis=1)
@@ -383,7 +379,7 @@ class SafetyFilter:
         plan = self.planner.plan(ego_state, predictions, speed_limit, agents)
         gap = cfg.entry_time_gap_s if self._yielding else cfg.time_gap_s
         predicted = self._predicted(predictions, agents)
-        soft = predicted.boxes(gap, cfg.time_gap_growth)
+        soft = predicted.boxes(gap)
         states = plan.states_at(self.times, self.context.Ts)
         first = self._plan_conflict(states, soft)
         entry = self._stands_in_junction(states)
@@ -413,8 +409,7 @@ class SafetyFilter:
         plan = Plan(x0[None], np.zeros((0, 3)), last.meta.get("planner_status", "solved"), float("nan"), 0,
                     float("nan"), last.risk_params, meta={"held": True})
         predicted = self._predicted(predictions, agents)
-        soft = predicted.boxes(cfg.entry_time_gap_s, cfg.time_gap_growth)
-        return self._replace(plan, soft, predicted.boxes(0.0), speed_limit)
+        return self._replace(plan, predicted.boxes(cfg.entry_time_gap_s), predicted.boxes(0.0), speed_limit)
 
     def _predicted(self, predictions: dict[str, AgentPrediction], agents: dict[str, AgentState]) -> PredictedPoses:
         """The modes the layer checks, at its stage times (``PredictedPoses.of`` with this config)."""

@@ -70,10 +70,6 @@ def test_predicted_boxes_stretch_forward_by_speed_times_gap():
     # 10 m/s x 0.5 s = 5 m longer, centred 2.5 m ahead of the car's centre (heading +y).
     assert boxes.half_length[0] == pytest.approx([4.5, 4.5, 4.5])
     assert boxes.centres[0, :, 1] == pytest.approx(-20.0 + 10.0 * times + 2.5)
-    # Growing by 0.4 s per second of look-ahead: gaps 0.5, 0.7, 0.9 s -> 5, 7, 9 m longer.
-    grown = PredictedPoses.of({"car": pred}, {"car": AgentState(4.0, 2.0, 10.0)}, times, 0.05).boxes(0.5, 0.4)
-    assert grown.half_length[0] == pytest.approx([4.5, 5.5, 6.5])
-    assert grown.centres[0, :, 1] == pytest.approx(-20.0 + 10.0 * times + np.array([2.5, 3.5, 4.5]))
 
 
 def test_a_manoeuvre_spread_over_modes_is_kept_by_its_summed_probability():
