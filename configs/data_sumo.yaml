@@ -12,7 +12,7 @@ traffic:
   slices: 4
   depart_rate_per_km: 0.08
   route_edges: [6, 20]
-runs_per_network: 2     # two traffic runs (different seeds) per network
+runs_per_network: 1
 scenario_networks: true  # + riskplan/scenarios/*/*.net.xml (training)
 networks:
   # training networks

@@ -9,8 +9,8 @@ model:
   start_offset: retained   # a learned share of the target's start offset from each path is kept (may fall to 0)
   path_leader: false       # true: per path the nearest neighbour ahead on it; no better on validation (README)
 train:
-  epochs: 32     # about 140 s each on one thread of the 2-core dev machine; cosine decay over all of them
-  patience: 6    # stop after 6 epochs without a better validation MR_2_10
+  epochs: 24     # about 70 s each on one thread of the 2-core dev machine; cosine decay over all of them
+  patience: 5    # stop after 5 epochs without a better validation MR_2_10
   batch_size: 64
   lr: 0.001
   weight_decay: 0.0001
