@@ -9,6 +9,8 @@ predictor:
   radius_m: 60.0             # predict only vehicles within 60 m of the ego
 safety:
   probability_floor: 0.08    # TRTP spreads a manoeuvre over several path modes (CSP: 0.05; tuning seeds, README)
+  far_probability_floor: 0.25  # a mode below this meeting the plan after 1.5 s passes while the ego can still stop
+  far_after_s: 1.5             # for it (merges 0.2-0.4 s faster on tuning seeds, roundabout unchanged; README)
 planner:
   solver:
     backend: acados          # SQP-RTI + HPIPM (ipopt: the reference backend, about 10x slower)

@@ -30,7 +30,10 @@ crossing traffic wait for the ego and the ego for it), and an ego and a vehicle 
 With ``constant_velocity_mode`` each observed vehicle gets one more checked mode, straight on at its speed: a learned
 predictor that forecasts a rule-breaker to yield no longer clears a plan across its path (off by default; tuning-seed
 ablation in the README). With ``standing_conflicts_pass`` a mode that meets the ego standing still no later than it
-meets the plan does not reject the plan (off by default; README).
+meets the plan does not reject the plan (off by default; README). With ``far_probability_floor`` an unlikely mode
+that meets the planner's plan only after ``far_after_s`` does not reject it while the ego, having followed the plan
+that long, could still stop before that mode's conflict point (a contingency: later steps yield when the mode
+becomes likely; off by default; README).
 
 Frames: world metres, yaw rad CCW from +x; ego states ``[x, y, yaw, delta, v, theta]`` of the rear axle.
 """
@@ -63,12 +66,13 @@ class SafetyConfig(StrictModel):
                                       "modes that stay within this of each other at every checked time, by their "
                                       "summed probability; one mode checked per manoeuvre (0: each mode alone) [m]")
     horizon_s: float = Field(4.0, gt=0.0, description="how far ahead plans are checked [s]")
-    far_probability_floor: float = Field(0.0, ge=0.0, le=1.0, description="beyond far_after_s only modes at least "
-                                         "this likely are checked (each agent's likeliest always; 0: every kept "
-                                         "mode throughout)")
-    far_after_s: float = Field(2.0, ge=0.0, description="look-ahead from which far_probability_floor applies: an "
-                               "unlikely mode's late conflict is left to later steps, which see it again as it "
-                               "becomes likelier [s]")
+    far_probability_floor: float = Field(0.0, ge=0.0, le=1.0, description="a mode less likely than this (not its "
+                                         "agent's likeliest) that meets the planner's plan only after far_after_s "
+                                         "does not reject it while the ego, where the plan has it at far_after_s, "
+                                         "can still stop before that mode's conflict point with comfortable_decel "
+                                         "(0: off)")
+    far_after_s: float = Field(1.5, ge=0.0, description="how long the plan is followed before the ego must still be "
+                               "able to stop for an unlikely mode (see far_probability_floor) [s]")
     time_gap_s: float = Field(0.5, ge=0.0, description="predicted boxes stretched forward by speed * this [s]")
     entry_time_gap_s: float = Field(0.5, ge=0.0, description="time gap a plan needs to drive on after a yield [s]")
     ego_margin_front_m: float = Field(1.0, ge=0.0, description="ego box grown ahead of its front bumper [m]")
@@ -104,15 +108,18 @@ class SafetyConfig(StrictModel):
 
 @dataclass
 class BoxSet:
-    """Oriented boxes over time: ``centres [M, S, 2]``, ``yaw [M, S]``, half sizes ``[M, S]``; ``agents [M]``;
-    ``checked [M, S]``: the stages at which each box counts in ``conflicts`` (None: all)."""
+    """Oriented boxes over time: ``centres [M, S, 2]``, ``yaw [M, S]``, half sizes ``[M, S]``; ``agents [M]``."""
 
     centres: np.ndarray
     yaw: np.ndarray
     half_length: np.ndarray
     half_width: np.ndarray
     agents: list[str]
-    checked: np.ndarray | None = None
+
+    def row(self, m: int) -> "BoxSet":
+        """Box ``m`` alone, over all stages."""
+        return BoxSet(self.centres[m : m + 1], self.yaw[m : m + 1], self.half_length[m : m + 1],
+                      self.half_width[m : m + 1], [self.agents[m]])
 
     @property
     def size(self) -> int:
@@ -122,48 +129,45 @@ class BoxSet:
 @dataclass
 class PredictedPoses:
     """The kept modes of every agent at the checked times, before they become boxes: ``poses [M, S, 3]`` (m, m,
-    rad), ``speeds [M, S]`` (m/s), box ``lengths`` and ``widths [M]`` (m), ``agents [M]``; ``checked [M, S]``: the
-    stages at which each mode counts (None: all)."""
+    rad), ``speeds [M, S]`` (m/s), box ``lengths`` and ``widths [M]`` (m), ``agents [M]``; ``unlikely [M]``: below the
+    far floor and not the agent's likeliest (all False without one)."""
 
     poses: np.ndarray
     speeds: np.ndarray
     lengths: np.ndarray
     widths: np.ndarray
     agents: list[str]
-    checked: np.ndarray | None = None
+    unlikely: np.ndarray
 
     @classmethod
     def of(cls, predictions: dict[str, AgentPrediction], agents: dict[str, AgentState], times: np.ndarray,
            probability_floor: float, straight_on: bool = False, manoeuvre_radius_m: float = 0.0,
-           far_floor: float = 0.0, far_after_s: float = 0.0) -> "PredictedPoses":
+           far_floor: float = 0.0) -> "PredictedPoses":
         """Each agent's modes with probability >= ``probability_floor`` (and its likeliest) at ``times [S]``
         (seconds from now), with ``straight_on`` one more for each agent whose pose ``agents`` holds (straight on at
         its observed speed); sizes from ``agents`` (4.5 x 1.8 m when unknown). With ``manoeuvre_radius_m`` also one
-        mode of each manoeuvre that is that likely (``kept_modes``). With ``far_floor`` the modes less likely than
-        that (not an agent's likeliest, not the straight-on one) count only at times up to ``far_after_s``."""
-        poses, lengths, widths, ids, late = [], [], [], [], []
+        mode of each manoeuvre that is that likely (``kept_modes``). ``unlikely`` marks the kept modes less likely
+        than ``far_floor``, not an agent's likeliest nor the straight-on one."""
+        poses, lengths, widths, ids, unlikely = [], [], [], [], []
         for agent_id, pred in predictions.items():
             modes = pred.at_times(times)  # [K, S, 3]
             keep = kept_modes(modes, pred.probabilities, probability_floor, manoeuvre_radius_m)
             modes = modes[keep]
-            likely = (pred.probabilities >= far_floor) | (np.arange(len(keep)) == np.argmax(pred.probabilities))
-            late.append(likely[keep])
+            likeliest = np.arange(len(keep)) == np.argmax(pred.probabilities)
+            unlikely.append(((pred.probabilities < far_floor) & ~likeliest)[keep])
             observed = agents.get(agent_id, AgentState())
             if straight_on and np.isfinite(observed.x):
                 state = np.array([observed.x, observed.y, observed.yaw, observed.speed])
                 modes = np.concatenate([modes, constant_speed_poses_at(state, times)[None]])
-                late.append(np.ones(1, dtype=bool))
+                unlikely.append(np.zeros(1, dtype=bool))
             poses.append(modes)
             kept = len(modes)
             lengths += [observed.length] * kept
             widths += [observed.width] * kept
             ids += [agent_id] * kept
         stacked = np.concatenate(poses) if poses else np.zeros((0, len(times), 3))
-        checked = None
-        if far_floor > 0.0:
-            late_ok = np.concatenate(late) if late else np.zeros(0, dtype=bool)
-            checked = late_ok[:, None] | (np.asarray(times) <= far_after_s + 1e-9)[None, :]
-        return cls(stacked, path_speeds(stacked[..., :2], times), np.array(lengths), np.array(widths), ids, checked)
+        flags = np.concatenate(unlikely) if unlikely else np.zeros(0, dtype=bool)
+        return cls(stacked, path_speeds(stacked[..., :2], times), np.array(lengths), np.array(widths), ids, flags)
 
     def boxes(self, time_gap_s: float) -> BoxSet:
         """The boxes, stretched forward by speed * ``time_gap_s`` (s)."""
@@ -172,7 +176,7 @@ class PredictedPoses:
         heading = np.stack([np.cos(yaw), np.sin(yaw)], axis=-1)
         half_width = np.repeat(self.widths[:, None] / 2, yaw.shape[1], axis=1)
         return BoxSet(self.poses[..., :2] + heading * stretch[..., None] / 2, yaw,
-                      self.lengths[:, None] / 2 + stretch / 2, half_width, list(self.agents), self.checked)
+                      self.lengths[:, None] / 2 + stretch / 2, half_width, list(self.agents))
 
 
 def kept_modes(modes: np.ndarray, probabilities: np.ndarray, floor: float, radius_m: float = 0.0) -> np.ndarray:
@@ -279,12 +283,9 @@ def _overlaps(centres_a: np.ndarray, yaw_a: np.ndarray, half_length_a: np.ndarra
 
 def conflicts(states: np.ndarray, others: BoxSet, ego: EgoGeometry, margin_front: float = 0.0,
               margin_side: float = 0.0) -> np.ndarray:
-    """``[C, M, S]`` overlaps of plans ``states [C, S, >=3]`` with ``others`` at the stages where they count
-    (``others.checked``), followers (see ``_overlaps``) excluded."""
-    hits = _overlaps(*_box_arrays(ego_boxes(states, ego, margin_front, margin_side), others), True)
-    if others.checked is not None:
-        hits &= others.checked[None, :, : hits.shape[2]]
-    return hits
+    """``[C, M, S]`` overlaps of plans ``states [C, S, >=3]`` with ``others``, followers (see ``_overlaps``)
+    excluded."""
+    return _overlaps(*_box_arrays(ego_boxes(states, ego, margin_front, margin_side), others), True)
 
 
 def first_conflict_step(hits: np.ndarray) -> np.ndarray:
@@ -303,10 +304,8 @@ def conflict_point(reference: ReferencePath, theta0: float, theta_max: float, ot
     poses = reference.evaluate(thetas)  # [P, 3]
     S = others.yaw.shape[1]
     stride = max(1, S // 20)  # every ~0.2 s of the horizon is enough to find where boxes pass
-    checked = None if others.checked is None else others.checked[:, ::stride].reshape(1, -1)
     flat = BoxSet(others.centres[:, ::stride].reshape(1, -1, 2), others.yaw[:, ::stride].reshape(1, -1),
-                  others.half_length[:, ::stride].reshape(1, -1), others.half_width[:, ::stride].reshape(1, -1), ["all"],
-                  checked)
+                  others.half_length[:, ::stride].reshape(1, -1), others.half_width[:, ::stride].reshape(1, -1), ["all"])
     states = np.repeat(poses[:, None, :], flat.yaw.shape[1], axis=1)  # [P, S', 3]: one pose against every box
     hits = conflicts(states, flat, ego, config.ego_margin_front_m, config.ego_margin_side_m)[:, 0]  # [P, S']
     rows = np.flatnonzero(hits.any(axis=1))
@@ -381,7 +380,7 @@ class SafetyFilter:
         predicted = self._predicted(predictions, agents)
         soft = predicted.boxes(gap)
         states = plan.states_at(self.times, self.context.Ts)
-        first = self._plan_conflict(states, soft)
+        first = self._plan_conflict(states, soft, predicted.unlikely)
         entry = self._stands_in_junction(states)
         if first >= self.steps and entry is None:
             self._yielding = False
@@ -415,7 +414,7 @@ class SafetyFilter:
         """The modes the layer checks, at its stage times (``PredictedPoses.of`` with this config)."""
         cfg = self.config
         return PredictedPoses.of(predictions, agents, self.times, cfg.probability_floor, cfg.constant_velocity_mode,
-                                 cfg.manoeuvre_radius_m, cfg.far_probability_floor, cfg.far_after_s)
+                                 cfg.manoeuvre_radius_m, cfg.far_probability_floor)
 
     def _stands_in_junction(self, states: np.ndarray) -> float | None:
         """The rear-axle arc length at which the ego would enter a junction that the plan ``states [S, 6]`` enters
@@ -436,17 +435,38 @@ class SafetyFilter:
             out = np.where(np.isnan(out) & hit, entry - ego.front_offset, out)
         return out
 
-    def _plan_conflict(self, states: np.ndarray, others: BoxSet) -> int:
+    def _plan_conflict(self, states: np.ndarray, others: BoxSet, unlikely: np.ndarray) -> int:
         """First conflicting stage of the planner's plan ``states [S, 6]`` (``S``: none). With
         ``standing_conflicts_pass`` the modes that meet the ego standing still at ``states[0]`` no later than they
-        meet the plan are left out: standing would not avoid them (a car cutting the corner across a waiting ego)."""
+        meet the plan are left out: standing would not avoid them (a car cutting the corner across a waiting ego).
+        Unlikely modes (``unlikely [M]``) the ego can still stop for later are left out too (``_stoppable_later``)."""
         hits = self._hits(states[None], others)  # [1, M, S]
+        if unlikely.any() and hits.any():
+            hits[0, self._stoppable_later(states, others, hits[0], unlikely)] = False
         if self.config.standing_conflicts_pass and hits.any():
             standing = np.concatenate([states[:1, :4], [[0.0]], states[:1, 5:]], axis=1)  # [1, 6]: v = 0
             still = self._hits(np.repeat(standing[None], self.steps, axis=1), others)
             first_plan, first_still = first_conflict_step(hits[0][:, None]), first_conflict_step(still[0][:, None])
             hits[0, (first_still < self.steps) & (first_still <= first_plan)] = False
         return int(first_conflict_step(hits)[0])
+
+    def _stoppable_later(self, states: np.ndarray, others: BoxSet, hits: np.ndarray, unlikely: np.ndarray
+                         ) -> np.ndarray:
+        """``[M]``: unlikely modes that meet the plan ``states [S, 6]`` (``hits [M, S]``) only after ``far_after_s``
+        and before whose conflict point (``conflict_point`` of that mode alone, else where the plan meets it; as
+        the fallback takes it) the ego, where the plan has it at
+        ``far_after_s``, can still stop with ``comfortable_decel``: later steps, which see the mode again as it
+        becomes likelier, can still yield to it."""
+        cfg, ctx = self.config, self.context
+        k = int(round(cfg.far_after_s / ctx.Ts))
+        firsts = first_conflict_step(hits[:, None, :])  # [M]: each mode's first conflicting stage
+        out = np.zeros(len(hits), dtype=bool)
+        theta_k, v_k = float(states[min(k, self.steps - 1), 5]), float(states[min(k, self.steps - 1), 4])
+        for m in np.flatnonzero(unlikely & (firsts > k) & (firsts < self.steps)):
+            meets = float(states[firsts[m], 5])  # where the plan meets it, when no earlier reference pose does
+            point = conflict_point(ctx.reference, float(states[0, 5]), meets, others.row(m), ctx.ego, cfg)
+            out[m] = (meets if point is None else point) - theta_k >= v_k**2 / (2 * cfg.comfortable_decel)
+        return out
 
     def _hits(self, states: np.ndarray, others: BoxSet, margins: bool = True) -> np.ndarray:
         """``[C, M, S]`` overlaps of plans ``states [C, >=S, 6]`` with ``others`` within the checked horizon, the ego

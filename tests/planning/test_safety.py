@@ -111,31 +111,6 @@ def test_plan_check_rejects_a_plan_through_a_predicted_box_and_keeps_one_that_wa
         assert ego.intersects(car) == (k == first[0])
 
 
-def test_unlikely_modes_count_only_up_to_far_after_s():
-    """A car crossing the go-plan at about 1.8-2.8 s (see above) with probability 0.1 beside a likelier mode far
-    away: with a far floor of 0.25 its conflict counts when far_after_s reaches past 1.8 s, not when it ends at
-    1.5 s; the likeliest mode counts throughout even below the far floor, and the straight-on mode always."""
-    ctx = context()
-    x0 = np.array([0.0, 0.0, 0.0, 0.0, 8.0, 0.0])
-    go, _ = follow_reference(x0, np.zeros((1, 80)), ctx.reference, TS, 2.7, 10.0, 0.6, 1.0, -6.0)
-    times = TS * np.arange(81)
-    cross, away = crossing(20.0, -22.0, 10.0).trajectories[0], crossing(200.0, -22.0, 10.0).trajectories[0]
-
-    def first_hit(probabilities, far_after_s, straight_on=False, agents=None):
-        pred = AgentPrediction("car", np.stack([cross, away]), np.array(probabilities), 0.1)
-        poses = PredictedPoses.of({"car": pred}, agents or {}, times, 0.05, straight_on=straight_on, far_floor=0.25,
-                                  far_after_s=far_after_s)
-        return int(first_conflict_step(conflicts(go, poses.boxes(0.0), EGO))[0])
-
-    late = first_hit([0.1, 0.9], 2.5)
-    assert 1.7 < times[late] < 2.0
-    assert first_hit([0.1, 0.9], 1.5) == 81
-    assert first_hit([0.2, 0.1], 1.5) == late  # the likeliest, though below 0.25
-    # The straight-on mode of a car standing at (20, -3) heading north: 8 m/s ego front reaches it at ~1.9 s.
-    standing = {"car": AgentState(4.5, 1.8, 0.0, 20.0, -3.0, np.pi / 2)}
-    assert first_hit([0.1, 0.9], 1.5, straight_on=True, agents=standing) < 81
-
-
 class Straight:
     """A planner that always drives on with ``acceleration`` (0: at its current speed; the kind of plan the safety
     layer must catch)."""
@@ -155,6 +130,31 @@ class Straight:
         profile = np.full((1, 80), self.acceleration)
         states, controls = follow_reference(x0, profile, road(), TS, 2.7, speed_limit, 0.6, 1.0, -6.0)
         return Plan(states[0], controls[0], "solved", 0.0, 0, 0.0)
+
+
+def test_an_unlikely_late_conflict_passes_only_while_the_ego_can_still_stop_for_it():
+    """Hand-worked: the ego drives on at 6 m/s (rear axle from x = 0); a mode of probability 0.1 crosses at x = 19
+    (north at 10 m/s from y = -25), beside a likelier one far away. The ego's front (+1 m margin) reaches the
+    car's near side (18.1 m) with the rear axle at 13.5 m, at 2.25 s, while the car (its box stretched 5 m ahead by
+    the 0.5 s time gap) covers the road from 1.65 to 2.65 s: the conflict is at 13.5 m (no reference pose on the
+    1 m search grid before it meets the car). Followed for 1 s the plan has the ego at 6 m, 7.5 m short of it, and
+    stopping from 6 m/s at 4 m/s^2 takes 4.5 m: the plan passes. Followed for 2 s (12 m: 1.5 m short) it does not;
+    nor when the conflict comes before
+    far_after_s (2.5 s), nor when that mode is the car's likeliest, nor without a far floor."""
+
+    def status(probabilities, far_after_s, far_floor=0.25):
+        pred = AgentPrediction("car", np.stack([crossing(19.0, -25.0, 10.0).trajectories[0],
+                                                crossing(200.0, -25.0, 10.0).trajectories[0]]),
+                               np.array(probabilities), 0.1)
+        config = SafetyConfig(far_probability_floor=far_floor, far_after_s=far_after_s)
+        layer = SafetyFilter(Straight(), config, context())
+        return layer.plan(np.array([0.0, 0.0, 0.0, 0.0, 6.0]), {"car": pred}, 10.0).meta["safety"]
+
+    assert status([0.1, 0.9], 1.0) == "pass"
+    assert status([0.1, 0.9], 2.0) != "pass"
+    assert status([0.1, 0.9], 2.5) != "pass"
+    assert status([0.2, 0.1], 1.0) != "pass"
+    assert status([0.1, 0.9], 1.0, far_floor=0.0) != "pass"
 
 
 def test_yield_plan_stays_before_the_conflict_point_and_can_stop_there():
