@@ -1,5 +1,5 @@
-"""What the safety layer adds per planner step: closed-loop SUMO episodes (tuning seeds) with the shipped CSP + MPCC
-config, the inner MPCC timed separately from the whole step (layer = step - MPCC call).
+"""What the safety layer adds per planner step: closed-loop SUMO episodes (tuning seeds) with a shipped config (CSP +
+MPCC unless ``--config``), the inner MPCC timed separately from the whole step (layer = step - MPCC call).
 
 Prints the machine and, over all steps, median / p95 / p99 of: the solver call (acados or IPOPT), the MPCC ``plan``
 call (risk parameters + solve), the safety layer's own work (predicted boxes, plan check, fallback rollouts), the
@@ -7,6 +7,7 @@ whole step; and how many steps the layer replaced and how many skipped the plann
 4th step).
 
     OMP_NUM_THREADS=1 .venv/bin/python benchmarks/safety_layer_cost.py [--scenario left_turn] [--seeds 1000 1001 ...]
+        [--config configs/simulate_trtp.yaml] [--safety "{far_probability_floor: 0.0}"]
 """
 
 from __future__ import annotations
@@ -18,6 +19,7 @@ import time
 from collections import Counter
 
 import numpy as np
+import yaml
 
 import riskplan.experiments.closed_loop as closed_loop
 from riskplan.config import load_config
@@ -49,6 +51,8 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--scenario", default="left_turn")
     parser.add_argument("--seeds", type=int, nargs="+", default=[1000, 1001, 1002, 1003, 1004])
+    parser.add_argument("--config", default="configs/simulate_csp.yaml", help="SimulationConfig YAML")
+    parser.add_argument("--safety", default="{}", help="YAML mapping merged over the config's safety block")
     args = parser.parse_args()
     timed: list[TimedPlanner] = []
     make = closed_loop.make_planner
@@ -58,7 +62,8 @@ def main() -> None:
         return timed[-1]
 
     closed_loop.make_planner = make_timed
-    config = load_config(SimulationConfig, "configs/simulate_csp.yaml", {"scenario": args.scenario})
+    overrides = {"scenario": args.scenario, "safety": yaml.safe_load(args.safety)}
+    config = load_config(SimulationConfig, args.config, overrides)
     loop = closed_loop.ClosedLoop(config)
     steps = []
     for seed in args.seeds:
@@ -67,6 +72,7 @@ def main() -> None:
     called = [s for s in steps if np.isfinite(s.solve_time_s)]
     print(f"machine: {platform.platform()}, {platform.processor() or platform.machine()}, {os.cpu_count()} cores, "
           f"OMP_NUM_THREADS={os.environ.get('OMP_NUM_THREADS')}")
+    print(f"{args.config}, safety {args.safety}")
     print(f"{args.scenario}, seeds {args.seeds}: {len(steps)} steps, statuses {dict(Counter(s.status for s in steps))}")
     print(f"steps that consulted the MPCC: {len(called)} ({len(steps) - len(called)} yielding steps skipped it)")
     print(f"{'':32s} median  /   p95   /   p99")
