@@ -453,15 +453,14 @@ class SafetyFilter:
     def _stoppable_later(self, states: np.ndarray, others: BoxSet, hits: np.ndarray, unlikely: np.ndarray
                          ) -> np.ndarray:
         """``[M]``: unlikely modes that meet the plan ``states [S, 6]`` (``hits [M, S]``) only after ``far_after_s``
-        and before whose conflict point (``conflict_point`` of that mode alone, else where the plan meets it; as
-        the fallback takes it) the ego, where the plan has it at
-        ``far_after_s``, can still stop with ``comfortable_decel``: later steps, which see the mode again as it
-        becomes likelier, can still yield to it."""
+        and before whose conflict point (``conflict_point`` of that mode alone, else where the plan meets it, as the
+        fallback takes it) the ego, where the plan has it at ``far_after_s``, can still stop with
+        ``comfortable_decel``: later steps, which see the mode again as it becomes likelier, can still yield to it."""
         cfg, ctx = self.config, self.context
-        k = int(round(cfg.far_after_s / ctx.Ts))
+        k = min(int(round(cfg.far_after_s / ctx.Ts)), self.steps - 1)
         firsts = first_conflict_step(hits[:, None, :])  # [M]: each mode's first conflicting stage
         out = np.zeros(len(hits), dtype=bool)
-        theta_k, v_k = float(states[min(k, self.steps - 1), 5]), float(states[min(k, self.steps - 1), 4])
+        theta_k, v_k = float(states[k, 5]), float(states[k, 4])
         for m in np.flatnonzero(unlikely & (firsts > k) & (firsts < self.steps)):
             meets = float(states[firsts[m], 5])  # where the plan meets it, when no earlier reference pose does
             point = conflict_point(ctx.reference, float(states[0, 5]), meets, others.row(m), ctx.ego, cfg)
