@@ -55,7 +55,8 @@ class TRTPConfig(StrictModel):
 @dataclass
 class TRTPOutput:
     """Per mode: trajectories ``[B, Np * S, T, 3]`` (target frame; zeros for padded paths) and log-probabilities
-    ``[B, Np * S]`` (-inf for padded paths), S = ``speed_modes`` modes per path, path-major (path k's are slots k * S .. k * S + S - 1)."""
+    ``[B, Np * S]`` (-inf for padded paths), S = ``speed_modes`` modes per path, path-major (path k's are slots
+    k * S .. k * S + S - 1)."""
 
     trajectories: torch.Tensor
     log_probs: torch.Tensor
