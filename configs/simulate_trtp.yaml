@@ -11,6 +11,7 @@ safety:
   probability_floor: 0.08    # TRTP spreads a manoeuvre over several path modes (CSP: 0.05; tuning seeds, README)
   far_probability_floor: 0.25  # a mode below this meeting the plan after 1.5 s passes while the ego can still stop
   far_after_s: 1.5             # for it (merges 0.2-0.4 s faster on tuning seeds, roundabout unchanged; README)
+  junction_standoff_m: 2.0     # wait 2 m before a junction, out of the path of cars cutting its corner (README)
 planner:
   solver:
     backend: acados          # SQP-RTI + HPIPM (ipopt: the reference backend, about 10x slower)

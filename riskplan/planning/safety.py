@@ -78,6 +78,8 @@ class SafetyConfig(StrictModel):
     ego_margin_front_m: float = Field(1.0, ge=0.0, description="ego box grown ahead of its front bumper [m]")
     ego_margin_side_m: float = Field(0.3, ge=0.0, description="ego box grown on each side [m]")
     stop_margin_m: float = Field(2.0, ge=0.0, description="the yield plan stops this far before the conflict [m]")
+    junction_standoff_m: float = Field(0.5, ge=0.0, description="a yield plan that waits before a junction stops "
+                                       "its front bumper this far before the junction's entry [m]")
     comfortable_decel: float = Field(4.0, gt=0.0, description="a fallback must still be able to stop before the stop "
                                      "point with this at the horizon's end [m/s^2]")
     accelerations: tuple[float, ...] = Field((2.0, 1.0, 0.0, -1.0, -2.0, -3.0, -4.5, -6.0), min_length=1,
@@ -485,7 +487,7 @@ class SafetyFilter:
         stop_at = conflict - cfg.stop_margin_m
         for entry, exit_ in self.context.junctions:
             inside = entry <= conflict + ego.front_offset <= exit_ + ego.length
-            before = entry - ego.front_offset - 0.5  # front bumper half a metre before the junction
+            before = entry - ego.front_offset - cfg.junction_standoff_m  # front bumper before the junction
             if inside and theta0 <= before and v0**2 <= 2 * -self.context.limits.a_min * (before - theta0):
                 stop_at = min(stop_at, before)
         return stop_at

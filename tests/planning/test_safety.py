@@ -197,14 +197,15 @@ def test_a_slow_yielding_ego_rolls_up_to_the_stop_point_instead_of_creeping(appr
         assert travelled <= 1.6 * 4.0 + 1e-6 and end_speed <= 1.6 + 1e-6
 
 
-def test_stop_goes_to_the_junction_entry_when_the_conflict_is_inside_it():
+@pytest.mark.parametrize("standoff", [0.5, 2.0])
+def test_stop_goes_to_the_junction_entry_when_the_conflict_is_inside_it(standoff):
     ctx = context(junctions=[(28.0, 40.0)])
-    layer = SafetyFilter(Straight(), SafetyConfig(), ctx)
+    layer = SafetyFilter(Straight(), SafetyConfig(junction_standoff_m=standoff), ctx)
     plan = layer.plan(np.array([0.0, 0.0, 0.0, 0.0, 8.0]), {"car": crossing(34.0, 0.0, 0.0)}, 10.0)
     assert plan.status == "yield"
-    # The car stands inside the junction (28-40 m): the stop point moves to the front bumper 0.5 m before entry.
-    assert plan.meta["stop_at"] == pytest.approx(28.0 - 0.5 - EGO.front_offset)
-    assert (plan.states[:, 0] + EGO.front_offset).max() <= 28.0 - 0.5 + 0.05
+    # The car stands inside the junction (28-40 m): the stop point moves to the front bumper `standoff` before entry.
+    assert plan.meta["stop_at"] == pytest.approx(28.0 - standoff - EGO.front_offset)
+    assert (plan.states[:, 0] + EGO.front_offset).max() <= 28.0 - standoff + 0.05
 
 
 def test_mpcc_with_safety_yields_to_a_crossing_car_then_reaches_the_goal():
