@@ -139,8 +139,8 @@ def test_an_unlikely_late_conflict_passes_only_while_the_ego_can_still_stop_for_
     the 0.5 s time gap) covers the road from 1.65 to 2.65 s: the conflict is at 13.5 m (no reference pose on the
     1 m search grid before it meets the car). Followed for 1 s the plan has the ego at 6 m, 7.5 m short of it, and
     stopping from 6 m/s at 4 m/s^2 takes 4.5 m: the plan passes. Followed for 2 s (12 m: 1.5 m short) it does not;
-    nor when the conflict comes before
-    far_after_s (2.5 s), nor when that mode is the car's likeliest, nor without a far floor."""
+    nor when the conflict comes before far_after_s (2.5 s), nor when that mode is the car's likeliest, nor without
+    a far floor."""
 
     def status(probabilities, far_after_s, far_floor=0.25):
         pred = AgentPrediction("car", np.stack([crossing(19.0, -25.0, 10.0).trajectories[0],
