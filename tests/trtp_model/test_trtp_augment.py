@@ -1,7 +1,10 @@
 """Start-offset augmentation: the shifted sample is the same scene seen from a target beside its lane, and a
-network trained with it learns to return to the lane (checked against one trained without it)."""
+network trained with it learns to return to the lane (checked against one trained without it). History noise: the
+noise has the configured spread and touches nothing but the observed history states."""
 
 from __future__ import annotations
+
+import dataclasses
 
 import numpy as np
 import pytest
@@ -10,7 +13,14 @@ from shapely.geometry import LineString, Point
 from trtp_synthetic import DT, synthetic_samples
 
 from riskplan.data.windows import SampleConfig
-from riskplan.prediction.trtp.augment import AugmentedEpoch, StartOffsetConfig, offset_start, remaining_offset
+from riskplan.prediction.trtp.augment import (
+    AugmentedEpoch,
+    HistoryNoiseConfig,
+    StartOffsetConfig,
+    noisy_history,
+    offset_start,
+    remaining_offset,
+)
 from riskplan.prediction.trtp.batching import collate
 from riskplan.prediction.trtp.checkpoint import load_checkpoint
 from riskplan.prediction.trtp.model import TRTPConfig
@@ -65,6 +75,45 @@ def test_an_epoch_is_augmented_as_configured_reproducibly_and_only_when_read():
     assert np.array_equal(a[i].future, offset_start(samples[i], delta[i], closing[i], DT).future)
     with pytest.raises(ValueError, match="closing_s"):
         StartOffsetConfig(closing_s=(5.0, 2.0))
+
+
+def test_history_noise_has_the_configured_spread_and_leaves_the_origin_future_and_unobserved_steps():
+    sample = next(s for s in synthetic_samples(20, seed=5) if s.neighbours.shape[0] and not s.neighbour_valid.all())
+    noise = HistoryNoiseConfig(probability=1.0, position_m=0.1, yaw_rad=0.02, speed_mps=0.3, acceleration_mps2=0.7,
+                               yaw_rate_radps=0.05)  # fmt: skip
+    rng = np.random.default_rng(0)
+    draws = [noisy_history(sample, noise.std(), rng) for _ in range(4000)]
+    hist = np.stack([d.history for d in draws]) - sample.history  # [D, H, 6]
+    assert np.all(hist[:, -1, :3] == -sample.history[-1, :3])  # the current pose stays the origin (0, 0, 0)
+    expected = [0.1, 0.1, 0.02, 0.3, 0.7, 0.05]  # the synthetic speeds are >= 3 m/s: clipping at 0 never acts
+    np.testing.assert_allclose(hist[:, :-1].std(axis=(0, 1)), expected, rtol=0.05)
+    np.testing.assert_allclose(hist[:, -1, 3:].std(axis=0), expected[3:], rtol=0.05)
+    assert np.abs(hist[:, :-1].mean(axis=(0, 1))).max() < 0.01
+    nb = np.stack([d.neighbours for d in draws]) - sample.neighbours
+    assert np.all(nb[:, ~sample.neighbour_valid] == 0.0)
+    np.testing.assert_allclose(nb[:, sample.neighbour_valid].std(axis=(0, 1)), expected, rtol=0.05)
+    for d in draws[:5]:
+        np.testing.assert_array_equal(d.future, sample.future)
+        np.testing.assert_array_equal(d.paths, sample.paths)
+    standing = noisy_history(dataclasses.replace(sample, history=sample.history * [1, 1, 1, 0, 1, 1]), noise.std(), rng)
+    assert np.all(standing.history[:, 3] >= 0.0)  # a standing target's noisy speed is never negative
+
+
+def test_noise_draws_follow_the_offset_draws_so_switching_noise_on_leaves_them():
+    samples = synthetic_samples(40, seed=6)
+    offsets = StartOffsetConfig(probability=0.5)
+    noise = HistoryNoiseConfig(probability=0.5)
+    plain = AugmentedEpoch(samples, offsets, DT, np.random.default_rng([3, 4]))
+    noisy = AugmentedEpoch(samples, offsets, DT, np.random.default_rng([3, 4]), noise)
+    assert all(np.array_equal(plain[i].paths, noisy[i].paths) for i in range(40))  # the same offsets
+    rng = np.random.default_rng([3, 4])
+    rng.random(40), rng.uniform(size=40), rng.uniform(size=40)  # chosen, offsets, closing times
+    chosen, seeds = rng.random(40) < 0.5, rng.integers(0, 2**63 - 1, 40)
+    changed = [not np.array_equal(noisy[i].history, plain[i].history) for i in range(40)]
+    assert changed == list(chosen) and 10 <= sum(changed) <= 30
+    i = int(np.argmax(chosen))
+    expected = noisy_history(plain[i], noise.std(), np.random.default_rng(seeds[i]))
+    np.testing.assert_array_equal(noisy[i].history, expected.history)
 
 
 SMALL = TRTPConfig(embed=16, hidden=32, heads=2, decoder_hidden=64, path_embed=8, path_hidden=16)

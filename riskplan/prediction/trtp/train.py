@@ -23,7 +23,7 @@ from tqdm import tqdm
 from riskplan.config import StrictModel
 from riskplan.data.sample import Sample
 from riskplan.errors import UserError
-from riskplan.prediction.trtp.augment import AugmentedEpoch, StartOffsetConfig
+from riskplan.prediction.trtp.augment import AugmentedEpoch, HistoryNoiseConfig, StartOffsetConfig
 from riskplan.prediction.trtp.batching import collate
 from riskplan.prediction.trtp.checkpoint import load_checkpoint, save_checkpoint
 from riskplan.prediction.trtp.loss import LossConfig, trtp_loss
@@ -49,6 +49,7 @@ class TrainConfig(StrictModel):
     patience: int | None = Field(None, ge=1)  # stop after this many epochs without a better validation metric
     loss: LossConfig = LossConfig()
     start_offset: StartOffsetConfig = StartOffsetConfig()  # targets that start beside their lane (augment.py)
+    history_noise: HistoryNoiseConfig = HistoryNoiseConfig()  # noisy history states, as real tracks (augment.py)
 
 
 class TRTPTrainFile(StrictModel):
@@ -196,7 +197,9 @@ def train_trtp(
         started, cpu_started = time.perf_counter(), time.process_time()
         model.train()
         order = np.random.default_rng([seed, epoch]).permutation(len(train_samples))
-        epoch_samples = AugmentedEpoch(train_samples, tc.start_offset, cfg.model.dt, np.random.default_rng([seed, epoch, 1]))
+        epoch_samples = AugmentedEpoch(
+            train_samples, tc.start_offset, cfg.model.dt, np.random.default_rng([seed, epoch, 1]), tc.history_noise
+        )
         totals = np.zeros(3)
         used = 0
         batches = range(0, len(order), tc.batch_size)
