@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 
 from riskplan.prediction.base import AgentPrediction, Scene
-from riskplan.prediction.csp import constant_speed_poses
+from riskplan.prediction.constant_velocity import constant_speed_poses
 from riskplan.sim.scenario import ScenarioSpec
 
 

@@ -23,7 +23,7 @@ PLANNER_LABELS = {"mpcc": "MPCC", "pdm_closed": "PDM-Closed", "gpir_st": "GPIR s
 
 
 def _make_csp(config: PredictorConfig) -> Predictor:
-    from riskplan.prediction.csp import ConstantSpeedPredictor
+    from riskplan.prediction.constant_velocity import ConstantSpeedPredictor
 
     return ConstantSpeedPredictor()
 

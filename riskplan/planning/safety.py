@@ -51,7 +51,7 @@ from riskplan.maps.reference_path import ReferencePath
 from riskplan.planning.base import AgentState, EgoGeometry, Plan, PlanningContext
 from riskplan.planning.tracking import constant_accelerations, follow_reference, refine_theta, stopping_accelerations
 from riskplan.prediction.base import AgentPrediction, path_speeds
-from riskplan.prediction.csp import constant_speed_poses_at
+from riskplan.prediction.constant_velocity import constant_speed_poses_at
 
 ALIGNED_YAW = np.pi / 4  # a vehicle behind the ego heading within this of the ego's heading is a follower
 

@@ -1,6 +1,6 @@
 """Prediction: the interface (scene in, multimodal trajectories out), CSP, and the learned TRTP model."""
 
 from riskplan.prediction.base import AgentPrediction, AgentTrack, Predictor, Scene
-from riskplan.prediction.csp import ConstantSpeedPredictor
+from riskplan.prediction.constant_velocity import ConstantSpeedPredictor
 
 __all__ = ["AgentPrediction", "AgentTrack", "ConstantSpeedPredictor", "Predictor", "Scene"]

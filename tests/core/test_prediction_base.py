@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from riskplan.prediction.base import AgentPrediction, AgentTrack, Scene, path_speeds
-from riskplan.prediction.csp import ConstantSpeedPredictor
+from riskplan.prediction.constant_velocity import ConstantSpeedPredictor
 
 
 def make_pred(probs):

@@ -7,7 +7,7 @@ import pytest
 
 from riskplan.experiments.closed_loop import PredictionSchedule
 from riskplan.prediction.base import AgentTrack, Scene
-from riskplan.prediction.csp import ConstantSpeedPredictor
+from riskplan.prediction.constant_velocity import ConstantSpeedPredictor
 
 
 class CountingCSP(ConstantSpeedPredictor):

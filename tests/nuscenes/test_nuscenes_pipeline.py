@@ -101,7 +101,7 @@ def _unambiguous(sample, mode_set, area, margin: float = 0.3) -> bool:
 def test_our_metrics_equal_the_devkit_on_hand_made_modes(trainval_root, helper):
     """Per sample: the truth shifted 1 m sideways (a hit), 3 m ahead (a miss), 9 m sideways (mostly off the
     road), and a standing car; probabilities in a different order than the errors."""
-    from riskplan.data.nuscenes_eval import load_eval_source, shared_reader
+    from riskplan.experiments.prediction_eval.nuscenes import load_eval_source, shared_reader
     from riskplan.data.nuscenes_submission import devkit_config, devkit_metrics, submission
     from riskplan.experiments.prediction_eval.evaluate import PredictionEvalConfig, score_predictions
     from riskplan.experiments.prediction_eval.metrics import ModeSet
@@ -134,7 +134,7 @@ def test_our_metrics_equal_the_devkit_on_hand_made_modes(trainval_root, helper):
 def test_devkit_off_road_rate_is_one_for_modes_beside_the_road(trainval_root, helper):
     """Every mode 25 m to either side of the truth, off the fixture's roads: the devkit's own OffRoadRate (its
     raster of the drivable area) is exactly 1, and so is ours on the same modes."""
-    from riskplan.data.nuscenes_eval import load_eval_source, shared_reader
+    from riskplan.experiments.prediction_eval.nuscenes import load_eval_source, shared_reader
     from riskplan.data.nuscenes_submission import devkit_config, devkit_metrics, submission
     from riskplan.experiments.prediction_eval.evaluate import PredictionEvalConfig, score_predictions
     from riskplan.experiments.prediction_eval.metrics import ModeSet

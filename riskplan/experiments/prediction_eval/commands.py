@@ -118,7 +118,7 @@ def eval_prediction(
     figure = _plot_examples(samples, scores, eval_data, config, out) if config.plots else None
     typer.echo((out / "metrics.md").read_text())
     if submission is not None:
-        from riskplan.data.nuscenes_eval import comparison_table, write_challenge_outputs
+        from riskplan.experiments.prediction_eval.nuscenes import comparison_table, write_challenge_outputs
 
         rows = write_challenge_outputs(request, scores, samples, submission_method, submission, out)
         typer.echo(f"submission {submission}; devkit compute_metrics vs ours:\n{comparison_table(rows)}")

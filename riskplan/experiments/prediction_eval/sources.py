@@ -47,7 +47,7 @@ SourceLoader = Callable[[SourceRequest], EvalData]
 # name -> (module, function): the function takes a SourceRequest and returns EvalData.
 SOURCES: dict[str, tuple[str, str]] = {
     "cache": ("riskplan.experiments.prediction_eval.sources", "load_cache_source"),
-    "nuscenes": ("riskplan.data.nuscenes_eval", "load_eval_source"),
+    "nuscenes": ("riskplan.experiments.prediction_eval.nuscenes", "load_eval_source"),
 }
 
 

@@ -14,7 +14,7 @@ import numpy as np
 
 from riskplan.data.sample import Sample
 from riskplan.prediction.base import AgentPrediction, Scene
-from riskplan.prediction.csp import constant_speed_poses
+from riskplan.prediction.constant_velocity import constant_speed_poses
 from riskplan.prediction.trtp.checkpoint import load_checkpoint
 from riskplan.prediction.trtp.inference import TracedTRTP, predict_samples
 from riskplan.prediction.trtp.model import TRTP
