@@ -43,7 +43,7 @@ def challenge_prediction(sample: Sample, trajectories: np.ndarray, probabilities
 
 def submission(samples: Sequence[Sample], mode_sets: Sequence[Any], max_modes: int = MAX_MODES) -> list[dict]:
     """Serialised predictions of every sample; ``mode_sets`` are objects with ``trajectories``/``probabilities``
-    (the evaluation's ``ModeSet``), one per sample, in the sample's frame."""
+    (``AgentPrediction``), one per sample, in the sample's frame."""
     if len(samples) != len(mode_sets):
         raise ValueError(f"{len(mode_sets)} predictions for {len(samples)} samples")
     return [challenge_prediction(s, m.trajectories, m.probabilities, max_modes) for s, m in zip(samples, mode_sets)]

@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 
 from riskplan.prediction.base import AgentPrediction, Scene
-from riskplan.prediction.constant_velocity import constant_speed_poses
+from riskplan.prediction.constant_velocity import constant_velocity_poses
 from riskplan.sim.scenario import ScenarioSpec
 
 
@@ -72,7 +72,7 @@ class ReplayOracle:
         for agent_id, track in scene.others().items():
             recorded = self._tracks.get(agent_id)
             if recorded is None:
-                poses = constant_speed_poses(track.current, self.dt, len(self.offsets))
+                poses = constant_velocity_poses(track.current, self.dt, len(self.offsets))
             elif self.timing == "constant_speed":
                 poses = along_track_at_constant_speed(recorded, scene.t, float(track.current[3]), self.offsets)
             else:

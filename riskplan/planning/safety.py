@@ -51,7 +51,7 @@ from riskplan.maps.reference_path import ReferencePath
 from riskplan.planning.base import AgentState, EgoGeometry, Plan, PlanningContext
 from riskplan.planning.tracking import constant_accelerations, follow_reference, refine_theta, stopping_accelerations
 from riskplan.prediction.base import AgentPrediction, path_speeds
-from riskplan.prediction.constant_velocity import constant_speed_poses_at
+from riskplan.prediction.constant_velocity import constant_velocity_poses_at
 
 ALIGNED_YAW = np.pi / 4  # a vehicle behind the ego heading within this of the ego's heading is a follower
 
@@ -160,7 +160,7 @@ class PredictedPoses:
             observed = agents.get(agent_id, AgentState())
             if straight_on and np.isfinite(observed.x):
                 state = np.array([observed.x, observed.y, observed.yaw, observed.speed])
-                modes = np.concatenate([modes, constant_speed_poses_at(state, times)[None]])
+                modes = np.concatenate([modes, constant_velocity_poses_at(state, times)[None]])
                 unlikely.append(np.zeros(1, dtype=bool))
             poses.append(modes)
             kept = len(modes)

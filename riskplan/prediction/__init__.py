@@ -1,6 +1,6 @@
-"""Prediction: the interface (scene in, multimodal trajectories out), CSP, and the learned TRTP model."""
+"""Prediction: the interface (scene in, multimodal trajectories out), constant velocity, and the learned TRTP model."""
 
 from riskplan.prediction.base import AgentPrediction, AgentTrack, Predictor, Scene
-from riskplan.prediction.constant_velocity import ConstantSpeedPredictor
+from riskplan.prediction.constant_velocity import ConstantVelocityPredictor
 
-__all__ = ["AgentPrediction", "AgentTrack", "ConstantSpeedPredictor", "Predictor", "Scene"]
+__all__ = ["AgentPrediction", "AgentTrack", "ConstantVelocityPredictor", "Predictor", "Scene"]

@@ -2,6 +2,10 @@
 
 A ``Scene`` is what a predictor may look at: each agent's recent history in the world frame, its box size, and
 the lane graph. Predictions are K trajectories of poses with probabilities; K may differ per agent.
+
+The closed loop builds scenes from the simulation; the prediction evaluation builds them from prepared Samples
+(``Scene.from_samples``: each target in its own Sample's frame, its neighbours and candidate paths in the Sample),
+so both call the same predictors.
 """
 
 from __future__ import annotations
@@ -13,6 +17,7 @@ from typing import Protocol, runtime_checkable
 import numpy as np
 from numba import njit
 
+from riskplan.data.sample import Sample
 from riskplan.maps.lane_graph import LaneGraph
 
 # Columns of an agent history row.
@@ -48,22 +53,45 @@ class AgentTrack:
 
 @dataclass
 class Scene:
-    """Everything a predictor may use at time ``t``: the agents' tracks, the lane graph and who the ego is."""
+    """Everything a predictor may use at time ``t``: the agents' tracks, the lane graph and who the ego is, and
+    for some agents a prepared ``Sample`` (model inputs in that agent's own frame; its prediction comes back in
+    that frame, over the Sample's future steps)."""
 
     t: float
     agents: dict[str, AgentTrack]
     lane_graph: LaneGraph | None = None
     ego_id: str | None = None
+    samples: dict[str, Sample] = field(default_factory=dict)
+
+    @classmethod
+    def from_samples(cls, samples: list[Sample], dt: float) -> "Scene":
+        """The evaluation's scene: one agent per Sample, keyed by its position in ``samples`` ("0", "1", ...),
+        whose track is the Sample's history (target frame, rows ``dt`` s apart, the last one now). No lane graph
+        and no ego: the candidate paths and neighbours are in the Samples."""
+        agents, by_key = {}, {}
+        for i, sample in enumerate(samples):
+            key = str(i)
+            steps = len(sample.history)
+            times = sample.t0 - dt * np.arange(steps - 1, -1, -1)
+            agents[key] = AgentTrack(key, times, np.asarray(sample.history[:, :6], dtype=float))
+            by_key[key] = sample
+        return cls(t=samples[0].t0 if samples else 0.0, agents=agents, samples=by_key)
 
     def others(self) -> dict[str, AgentTrack]:
         """Tracks of every agent but the ego."""
         return {k: v for k, v in self.agents.items() if k != self.ego_id}
 
+    def future_steps(self, agent_id: str, default: int) -> int:
+        """Steps to predict for ``agent_id``: its Sample's future steps, else ``default``."""
+        sample = self.samples.get(agent_id)
+        return default if sample is None else int(sample.future.shape[0])
+
 
 @dataclass
 class AgentPrediction:
-    """K future trajectories ``[K, T, 3]`` (x, y, yaw; world frame) at ``dt`` spacing, starting ``dt`` after now,
-    with probabilities ``[K]`` that sum to 1."""
+    """K future trajectories ``[K, T, 3]`` (x, y, yaw; the scene's frame: world, or the agent's Sample frame) at
+    ``dt`` spacing, starting ``dt`` after now, with probabilities ``[K]`` that sum to 1. Predictions that know no
+    headings (the devkit's kinematic models, a submission file) are ``[K, T, 2]``; the closed loop needs the yaw."""
 
     agent_id: str
     trajectories: np.ndarray
@@ -74,8 +102,8 @@ class AgentPrediction:
     def __post_init__(self) -> None:
         self.trajectories = np.asarray(self.trajectories, dtype=float)
         self.probabilities = np.asarray(self.probabilities, dtype=float)
-        if self.trajectories.ndim != 3 or self.trajectories.shape[-1] != 3:
-            raise ValueError(f"trajectories must be [K, T, 3], got {self.trajectories.shape}")
+        if self.trajectories.ndim != 3 or self.trajectories.shape[-1] not in (2, 3):
+            raise ValueError(f"trajectories must be [K, T, 3] or [K, T, 2], got {self.trajectories.shape}")
         if self.probabilities.shape != (self.trajectories.shape[0],):
             raise ValueError("one probability per trajectory is required")
 
@@ -106,6 +134,8 @@ class AgentPrediction:
         interpolated (yaw unwrapped); time 0 is extrapolated back from the first two steps and times past the horizon
         hold the last pose. Compiled, all modes and columns in one pass (the planner calls this for every agent at
         every step)."""
+        if self.trajectories.shape[-1] != 3:
+            raise ValueError("poses at given times need the yaw column: trajectories [K, T, 3]")
         return _poses_at(np.ascontiguousarray(self.trajectories), float(self.dt), np.asarray(times, dtype=float))
 
 

@@ -17,8 +17,8 @@ from matplotlib.patches import PathPatch, Polygon as PolygonPatch
 from matplotlib.path import Path as MplPath
 
 from riskplan.data.sample import Sample, world_to_frame
-from riskplan.experiments.prediction_eval.metrics import ModeSet
 from riskplan.maps.lane_graph import LaneGraph
+from riskplan.prediction.base import AgentPrediction
 from riskplan.viz.style import in_default_style
 
 PROBABILITY_NORM = PowerNorm(gamma=0.5, vmin=0.0, vmax=1.0)
@@ -61,7 +61,7 @@ def view_extent(sample: Sample, modes: np.ndarray, min_size: float = 30.0, margi
 
 @in_default_style
 def plot_prediction(
-    ax: plt.Axes, sample: Sample, prediction: ModeSet, lane_graph: LaneGraph | None, top_k: int = 10
+    ax: plt.Axes, sample: Sample, prediction: AgentPrediction, lane_graph: LaneGraph | None, top_k: int = 10
 ) -> None:
     """Draw one sample in its target frame: map, neighbours, history, truth and the ``top_k`` likeliest modes."""
     order = np.argsort(-prediction.probabilities, kind="stable")[:top_k]
@@ -100,7 +100,7 @@ def plot_prediction(
 @in_default_style
 def plot_prediction_grid(
     samples: Sequence[Sample],
-    predictions: Sequence[ModeSet],
+    predictions: Sequence[AgentPrediction],
     lane_graphs: dict[str, LaneGraph],
     path: Path,
     method: str = "",

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from riskplan.prediction.base import AgentPrediction, AgentTrack, Scene, path_speeds
-from riskplan.prediction.constant_velocity import ConstantSpeedPredictor
+from riskplan.prediction.constant_velocity import ConstantVelocityPredictor
 
 
 def make_pred(probs):
@@ -70,7 +70,7 @@ def test_track_resample_oldest_first():
 def test_csp_constant_speed_along_heading():
     states = np.array([[0.0, 0.0, np.pi / 2, 4.0, 0.0, 0.0]])
     scene = Scene(t=0.0, agents={"ego": AgentTrack("ego", np.zeros(1), states), "b": AgentTrack("b", np.zeros(1), states)}, ego_id="ego")
-    preds = ConstantSpeedPredictor(horizon=2.0, dt=0.5).predict(scene)
+    preds = ConstantVelocityPredictor(horizon=2.0, dt=0.5).predict(scene)
     assert list(preds) == ["b"]
     assert np.allclose(preds["b"].trajectories[0, :, 1], [2.0, 4.0, 6.0, 8.0])
     assert np.allclose(preds["b"].trajectories[0, :, 0], 0.0, atol=1e-12)

@@ -7,10 +7,10 @@ import pytest
 
 from riskplan.experiments.closed_loop import PredictionSchedule
 from riskplan.prediction.base import AgentTrack, Scene
-from riskplan.prediction.constant_velocity import ConstantSpeedPredictor
+from riskplan.prediction.constant_velocity import ConstantVelocityPredictor
 
 
-class CountingCSP(ConstantSpeedPredictor):
+class CountingCSP(ConstantVelocityPredictor):
     """The real constant-speed predictor, counting its calls."""
 
     calls = 0

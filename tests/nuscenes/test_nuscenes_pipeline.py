@@ -104,7 +104,7 @@ def test_our_metrics_equal_the_devkit_on_hand_made_modes(trainval_root, helper):
     from riskplan.experiments.prediction_eval.nuscenes import load_eval_source, shared_reader
     from riskplan.data.nuscenes_submission import devkit_config, devkit_metrics, submission
     from riskplan.experiments.prediction_eval.evaluate import PredictionEvalConfig, score_predictions
-    from riskplan.experiments.prediction_eval.metrics import ModeSet
+    from riskplan.prediction.base import AgentPrediction
     from riskplan.experiments.prediction_eval.sources import SourceRequest
 
     request = SourceRequest(trainval_root.path, "val", {"version": "v1.0-trainval"})
@@ -114,7 +114,7 @@ def test_our_metrics_equal_the_devkit_on_hand_made_modes(trainval_root, helper):
     for s in data.samples:
         gt = s.future[:, :2]
         modes = np.stack([gt + [0.0, 1.0], gt + [3.0, 0.0], gt + [0.0, 9.0], np.zeros_like(gt)])
-        mode_sets.append(ModeSet(modes, np.array([0.2, 0.4, 0.3, 0.1])))
+        mode_sets.append(AgentPrediction("target", modes, np.array([0.2, 0.4, 0.3, 0.1]), 0.5))
     # Keep the samples whose modes are clearly on or off the road (a raster and a polygon may disagree at edges).
     area = data.lane_graphs["boston-seaport"].drivable_area
     keep = [i for i, (s, m) in enumerate(zip(data.samples, mode_sets)) if _unambiguous(s, m, area)]
@@ -137,13 +137,13 @@ def test_devkit_off_road_rate_is_one_for_modes_beside_the_road(trainval_root, he
     from riskplan.experiments.prediction_eval.nuscenes import load_eval_source, shared_reader
     from riskplan.data.nuscenes_submission import devkit_config, devkit_metrics, submission
     from riskplan.experiments.prediction_eval.evaluate import PredictionEvalConfig, score_predictions
-    from riskplan.experiments.prediction_eval.metrics import ModeSet
+    from riskplan.prediction.base import AgentPrediction
     from riskplan.experiments.prediction_eval.sources import SourceRequest
 
     request = SourceRequest(trainval_root.path, "val", {"version": "v1.0-trainval"})
     shared_reader(str(trainval_root.path), "v1.0-trainval")._helper = helper
     data = load_eval_source(request)
-    mode_sets = [ModeSet(np.stack([s.future[:, :2] + [0.0, 25.0], s.future[:, :2] - [0.0, 25.0]]), np.array([0.6, 0.4]))
+    mode_sets = [AgentPrediction("target", np.stack([s.future[:, :2] + [0.0, 25.0], s.future[:, :2] - [0.0, 25.0]]), np.array([0.6, 0.4]), 0.5)
                  for s in data.samples]
     area = data.lane_graphs["boston-seaport"].drivable_area
     keep = [i for i, (s, m) in enumerate(zip(data.samples, mode_sets)) if _unambiguous(s, m, area)]

@@ -1,5 +1,6 @@
-"""Baselines on synthetic Samples with analytic answers: CV on constant velocity, the physics oracle on motions that
-one of the devkit's kinematic models reproduces exactly, constant speed along hand-made paths."""
+"""Baselines on synthetic Samples with analytic answers, through the evaluation's path (registry -> predictor on
+``Scene.from_samples``): CV on constant velocity, the physics oracle on motions that one of the devkit's kinematic
+models reproduces exactly, constant speed along hand-made paths."""
 
 from __future__ import annotations
 
@@ -7,28 +8,31 @@ import numpy as np
 import pytest
 from pred_eval_fixtures import DT, STEPS, make_sample, poses, straight_history
 
-from riskplan.experiments.prediction_eval.baselines import (
-    ConstantSpeedPathsBaseline,
-    ConstantVelocityBaseline,
-    PhysicsOracleBaseline,
-)
+from riskplan.experiments.prediction_eval.evaluate import predict_all
+from riskplan.experiments.prediction_eval.methods import make_predictors
 from riskplan.experiments.prediction_eval.metrics import RankedBatch, prediction_metrics
 
 T = DT * np.arange(1, STEPS + 1)
 
 
-def _ade1(predictor, sample) -> float:
-    batch = RankedBatch.from_mode_sets(predictor.predict([sample]))
+def _predict(method: str, sample):
+    (scored,) = make_predictors([method], DT, None)
+    (pred,) = predict_all(scored, [sample], batch_size=4, dt=DT)
+    return pred
+
+
+def _ade1(method: str, sample) -> float:
+    batch = RankedBatch.from_mode_sets([_predict(method, sample)])
     return float(prediction_metrics(batch, sample.future[None, :, :2], ks=[1])["MinADE_1"][0])
 
 
 def test_cv_is_exact_on_a_constant_velocity_sample():
     v = 7.3
     sample = make_sample(np.column_stack([v * T, np.zeros(STEPS)]), history=straight_history(v), origin=(50, -3, 1.1))
-    (pred,) = ConstantVelocityBaseline(DT).predict([sample])
+    pred = _predict("cv", sample)
     assert pred.num_modes == 1 and pred.probabilities[0] == 1.0
-    np.testing.assert_allclose(pred.trajectories[0], sample.future[:, :2], atol=1e-12)
-    assert _ade1(ConstantVelocityBaseline(DT), sample) == pytest.approx(0.0, abs=1e-12)
+    np.testing.assert_allclose(pred.trajectories[0, :, :2], sample.future[:, :2], atol=1e-12)
+    assert _ade1("cv", sample) == pytest.approx(0.0, abs=1e-12)
 
 
 def test_physics_oracle_picks_the_kinematic_model_that_matches():
@@ -39,15 +43,16 @@ def test_physics_oracle_picks_the_kinematic_model_that_matches():
     hist = straight_history(v)
     hist[-1, 5] = w
     turning = make_sample(turn, history=hist)
-    assert _ade1(PhysicsOracleBaseline(DT), turning) == pytest.approx(0.0, abs=1e-9)
-    assert _ade1(ConstantVelocityBaseline(DT), turning) > 1.0
+    assert _ade1("physics_oracle", turning) == pytest.approx(0.0, abs=1e-9)
+    assert _ade1("cv", turning) > 1.0
 
     a = -1.2  # constant acceleration along the heading: x = v t + a t^2 / 2
     hist = straight_history(v)
     hist[-1, 4] = a
     braking = make_sample(np.column_stack([v * T + 0.5 * a * T**2, np.zeros(STEPS)]), history=hist)
-    assert _ade1(PhysicsOracleBaseline(DT), braking) == pytest.approx(0.0, abs=1e-9)
-    assert PhysicsOracleBaseline.oracle and not ConstantVelocityBaseline.oracle
+    assert _ade1("physics_oracle", braking) == pytest.approx(0.0, abs=1e-9)
+    oracle, cv = make_predictors(["physics_oracle", "cv"], DT, None)
+    assert oracle.oracle and not cv.oracle and (oracle.name, cv.name) == ("PhysicsOracle (ORACLE)", "CV")
 
 
 def test_constant_speed_along_every_path():
@@ -57,7 +62,7 @@ def test_constant_speed_along_every_path():
     short = poses(np.array([[0.0, 0.0], [2.5, 0.0], [5.0, 0.0]]))  # ends before the horizon: extended straight
     paths = np.stack([straight, left, short])
     sample = make_sample(np.column_stack([v * T, np.zeros(STEPS)]), history=straight_history(v), paths=paths)
-    (pred,) = ConstantSpeedPathsBaseline(DT).predict([sample])
+    pred = _predict("cs_paths", sample)
     assert pred.num_modes == 3
     np.testing.assert_allclose(pred.probabilities, 1.0 / 3)
     s = np.arange(1, 13, dtype=float)
@@ -70,7 +75,7 @@ def test_constant_speed_along_every_path():
 
 def test_constant_speed_paths_falls_back_to_cv_without_paths():
     sample = make_sample(np.column_stack([3.0 * T, np.zeros(STEPS)]), history=straight_history(3.0))
-    (pred,) = ConstantSpeedPathsBaseline(DT).predict([sample])
+    pred = _predict("cs_paths", sample)
     assert pred.num_modes == 1
-    np.testing.assert_allclose(pred.trajectories[0], sample.future[:, :2], atol=1e-12)
+    np.testing.assert_allclose(pred.trajectories[0, :, :2], sample.future[:, :2], atol=1e-12)
 

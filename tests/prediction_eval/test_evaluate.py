@@ -13,7 +13,7 @@ from pred_eval_fixtures import DT, STEPS, make_sample, poses, straight_history, 
 
 import riskplan
 from riskplan.experiments.prediction_eval.evaluate import PredictionEvalConfig, evaluate
-from riskplan.experiments.prediction_eval.metrics import ModeSet
+from riskplan.prediction.base import AgentPrediction
 from riskplan.experiments.prediction_eval.sources import EvalData
 
 T = DT * np.arange(1, STEPS + 1)
@@ -26,11 +26,11 @@ def _split_case():
     for i, (speed, offset) in enumerate([(2.0, 1.0), (2.0, 1.0), (2.0, 1.0), (0.2, 3.0), (0.2, 3.0)]):
         gt = np.column_stack([speed * T, np.zeros(STEPS)])
         samples.append(make_sample(gt, name=f"s{i}"))
-        preds.append(ModeSet((gt + [0.0, offset])[None], np.ones(1)))
+        preds.append(AgentPrediction("target", (gt + [0.0, offset])[None], np.ones(1), 0.5))
     valid = np.arange(STEPS) < 6
     gt = np.column_stack([2.0 * T, np.zeros(STEPS)])
     samples.append(make_sample(gt, future_valid=valid, name="partial"))
-    preds.append(ModeSet((gt + [0.0, 0.5])[None], np.ones(1)))
+    preds.append(AgentPrediction("target", (gt + [0.0, 0.5])[None], np.ones(1), 0.5))
     return EvalData(samples, {"road": straight_road(width=4.0)}, predictions={"fixed": preds})
 
 

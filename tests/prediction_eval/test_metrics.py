@@ -11,8 +11,8 @@ from nuscenes.eval.prediction.data_classes import Prediction
 from pred_eval_fixtures import l_road, make_sample, straight_road
 
 from riskplan.data.sample import frame_to_world
+from riskplan.prediction.base import AgentPrediction
 from riskplan.experiments.prediction_eval.metrics import (
-    ModeSet,
     RankedBatch,
     densify,
     off_road_rate,
@@ -23,14 +23,14 @@ KS = [1, 5, 10]
 
 
 def _random_case(rng: np.random.Generator, n: int, mode_counts: list[int], horizon: int = 12):
-    """Ground truths ``[n, T, 2]`` and one ModeSet per sample with K drawn from ``mode_counts`` (distinct probs)."""
+    """Ground truths ``[n, T, 2]`` and one AgentPrediction per sample with K drawn from ``mode_counts`` (distinct probs)."""
     gt = np.cumsum(rng.normal(1.0, 0.8, size=(n, horizon, 2)), axis=1)
     sets = []
     for i in range(n):
         k = mode_counts[i % len(mode_counts)]
         traj = gt[i][None] + rng.normal(0.0, 1.2, size=(k, horizon, 2)) * rng.uniform(0.2, 3.0, size=(k, 1, 1))
         p = rng.dirichlet(np.ones(k))
-        sets.append(ModeSet(traj, p))
+        sets.append(AgentPrediction("target", traj, p, 0.5))
     return gt, sets
 
 
@@ -72,7 +72,7 @@ def test_metrics_equal_devkit_functions_on_a_batch():
 
 
 def _one(traj: np.ndarray, probs: list[float], gt: np.ndarray, valid=None, ks=KS):
-    batch = RankedBatch.from_mode_sets([ModeSet(traj, np.array(probs))])
+    batch = RankedBatch.from_mode_sets([AgentPrediction("target", traj, np.array(probs), 0.5)])
     return {k: float(v[0]) for k, v in prediction_metrics(batch, gt[None], valid, ks=ks).items()}
 
 
@@ -132,7 +132,7 @@ def test_off_road_rate_matches_independent_shapely_on_a_convex_road():
         heading = rng.uniform(-0.15, 0.15, size=(k, 1, 1))
         speed = rng.uniform(1.0, 8.0, size=(k, 1, 1))
         traj = np.concatenate([speed * t * np.cos(heading), speed * t * np.sin(heading)], axis=-1)
-        sets.append(ModeSet(traj, rng.dirichlet(np.ones(k))))
+        sets.append(AgentPrediction("target", traj, rng.dirichlet(np.ones(k)), 0.5))
         samples.append(make_sample(traj[0], origin=origin, name=str(i)))
         world = frame_to_world(traj, np.asarray(origin))
         off = [not area.contains(shapely.LineString(w)) for w in world]  # independent: the whole polyline
@@ -149,7 +149,7 @@ def test_off_road_rate_densifies_segments_that_cut_a_corner():
     corner_cut = np.array([[0.0, 0.0], [5.0, 0.0], [10.0, 0.0]] + [[19.0, 12.0 + 2.0 * j] for j in range(9)])
     on_road = np.column_stack([np.linspace(-18, 18, 12), np.zeros(12)])
     sample = make_sample(on_road, map_id="l_road")
-    batch = RankedBatch.from_mode_sets([ModeSet(np.stack([corner_cut, on_road]), np.array([0.5, 0.5]))])
+    batch = RankedBatch.from_mode_sets([AgentPrediction("target", np.stack([corner_cut, on_road]), np.array([0.5, 0.5]), 0.5)])
     assert area.contains(shapely.MultiPoint(corner_cut))  # every predicted pose is on the road ...
     assert not area.contains(shapely.LineString(corner_cut))  # ... but the drive between two of them is not
     assert off_road_rate(batch, [sample], {"l_road": graph}, substeps=0)[0] == 0.0

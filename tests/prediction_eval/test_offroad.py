@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 from pred_eval_fixtures import make_sample, poses, straight_road
 
-from riskplan.experiments.prediction_eval.metrics import ModeSet
+from riskplan.prediction.base import AgentPrediction
 from riskplan.experiments.prediction_eval.offroad_breakdown import breakdown
 from riskplan.prediction.trtp.path_projection import (
     TRTPDecodeConfig,
@@ -68,13 +68,13 @@ def test_a_parallel_offset_mode_is_pulled_onto_a_road_it_left():
     # The road is |y| <= 2 m in the world; the target stands at y = 1.5 m there.
     sample = make_sample(np.column_stack([x, np.zeros(12)]), paths=path[None], origin=(0.0, 1.5, 0.0))
     graphs = {"road": straight_road(width=4.0)}
-    before = breakdown([sample], [ModeSet(traj[None], np.ones(1))], graphs)
+    before = breakdown([sample], [AgentPrediction("target", traj[None], np.ones(1), 0.5)], graphs)
     assert before.offroad_rate == 1.0 and before.classes["start offset kept"] == 1
     cfg = TRTPDecodeConfig(lateral_bound_m=1.0, lateral_converge_s=3.0)
     fixed = snap_modes(traj[None], path[None], cfg, dt=0.5)[0]
     # Bound at t = 3.5 s onward: 1 m, i.e. y <= -1.5 + 1 = -0.5 in the target frame; before that max(1, 1.5 (1 - t/3)).
     assert fixed[6:, 1] == pytest.approx(np.full(6, -0.5))
-    after = breakdown([sample], [ModeSet(fixed[None], np.ones(1))], graphs)
+    after = breakdown([sample], [AgentPrediction("target", fixed[None], np.ones(1), 0.5)], graphs)
     assert after.offroad_rate == 0.0
 
 
@@ -83,5 +83,5 @@ def test_breakdown_names_a_mode_past_its_path_end():
     # On the straight road the end is not off-road; turn the mode left after the 10 m path ends.
     traj = np.column_stack([2.0 * np.arange(1, 13), np.r_[np.zeros(5), 1.0 * np.arange(1, 8)], np.zeros(12)])
     sample = make_sample(traj[:, :2], paths=path[None])
-    out = breakdown([sample], [ModeSet(traj[None], np.ones(1))], {"road": straight_road(width=4.0)})
+    out = breakdown([sample], [AgentPrediction("target", traj[None], np.ones(1), 0.5)], {"road": straight_road(width=4.0)})
     assert out.offroad_rate == 1.0 and out.classes["past path end"] == 1

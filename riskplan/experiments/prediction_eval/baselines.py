@@ -1,30 +1,28 @@
-"""Baseline predictors on Samples: constant velocity (CV), constant speed along every candidate path (CS-paths),
-and the nuScenes devkit's physics oracle (which sees the ground truth and is marked ORACLE in every table).
+"""Baseline predictors that need a prepared Sample per agent (the evaluation's scenes, ``Scene.from_samples``):
+constant speed along every candidate path (CS-paths) and the nuScenes devkit's physics oracle (which sees the
+ground truth and is marked ORACLE in every table). Constant velocity (CV) is ``prediction.constant_velocity``.
 
-All three work in the target's frame (the Sample's frame). The kinematic rollouts are the devkit's own functions in
-``nuscenes.prediction.models.physics``, fed from the sample's current state instead of nuScenes annotation tokens.
+Both work in the target's frame (the Sample's frame). The oracle's kinematic rollouts are the devkit's own functions
+in ``nuscenes.prediction.models.physics``, fed from the sample's current state instead of nuScenes annotation tokens.
 """
 
 from __future__ import annotations
-
-from collections.abc import Sequence
-from typing import Protocol
 
 import numpy as np
 from nuscenes.prediction.models import physics
 
 from riskplan.data.sample import Sample
-from riskplan.experiments.prediction_eval.metrics import ModeSet
+from riskplan.errors import UserError
+from riskplan.prediction.base import AgentPrediction, Scene
+from riskplan.prediction.constant_velocity import StepTimes, constant_velocity_poses
 
 
-class SamplePredictor(Protocol):
-    """Anything that predicts a ``ModeSet`` (target frame) for each of a list of Samples; ``oracle`` marks methods
-    that look at the ground truth."""
-
-    name: str
-    oracle: bool
-
-    def predict(self, samples: Sequence[Sample]) -> list[ModeSet]: ...
+def prepared_samples(scene: Scene, method: str) -> dict[str, Sample]:
+    """The Sample of every agent to predict; a scene without them (the closed loop's) is a UserError."""
+    missing = [agent_id for agent_id in scene.others() if agent_id not in scene.samples]
+    if missing:
+        raise UserError(f"{method} predicts prepared Samples only (riskplan eval-prediction), not live scenes")
+    return {agent_id: scene.samples[agent_id] for agent_id in scene.others()}
 
 
 def kinematics_from_sample(sample: Sample) -> tuple[float, ...]:
@@ -47,29 +45,12 @@ def _rollout(function, sample: Sample, dt: float) -> np.ndarray:
     return np.asarray(xy[:steps], dtype=float)
 
 
-class ConstantVelocityBaseline:
-    """One mode: the current velocity vector held for the whole horizon (the devkit's ConstantVelocityHeading)."""
-
-    name = "CV"
-    oracle = False
-
-    def __init__(self, dt: float = 0.5):
-        self.dt = dt
-
-    def predict(self, samples: Sequence[Sample]) -> list[ModeSet]:
-        out = []
-        for s in samples:
-            xy = _rollout(physics._constant_velocity_heading_from_kinematics, s, self.dt)
-            out.append(ModeSet(xy[None], np.ones(1)))
-        return out
-
-
-class PhysicsOracleBaseline:
+class PhysicsOraclePredictor:
     """ORACLE: the devkit's four kinematic models (constant velocity/heading, constant acceleration/heading,
     constant speed/yaw rate, constant acceleration magnitude/yaw rate) and the one closest to the ground truth
     (Frobenius norm over the valid future steps), as the devkit's ``PhysicsOracle`` picks."""
 
-    name = "PhysicsOracle (ORACLE)"
+    name = "physics_oracle"
     oracle = True
     MODELS = (
         physics._constant_acceleration_and_heading,
@@ -81,13 +62,13 @@ class PhysicsOracleBaseline:
     def __init__(self, dt: float = 0.5):
         self.dt = dt
 
-    def predict(self, samples: Sequence[Sample]) -> list[ModeSet]:
-        out = []
-        for s in samples:
+    def predict(self, scene: Scene) -> dict[str, AgentPrediction]:
+        out = {}
+        for agent_id, s in prepared_samples(scene, self.name).items():
             candidates = np.stack([_rollout(f, s, self.dt) for f in self.MODELS])  # [4, T, 2]
             valid = np.asarray(s.future_valid, dtype=bool)
             err = np.linalg.norm((candidates - s.future[None, :, :2])[:, valid].reshape(len(candidates), -1), axis=1)
-            out.append(ModeSet(candidates[int(np.argmin(err))][None], np.ones(1)))
+            out[agent_id] = AgentPrediction(agent_id, candidates[int(np.argmin(err))][None], np.ones(1), self.dt)
         return out
 
 
@@ -112,26 +93,28 @@ def constant_speed_along(paths_xy: np.ndarray, start: np.ndarray, distances: np.
     return np.concatenate([xy, np.arctan2(d_t[..., 1], d_t[..., 0])[..., None]], axis=-1)
 
 
-class ConstantSpeedPathsBaseline:
+class ConstantSpeedPathsPredictor:
     """One mode per candidate path: the current speed held along the path, uniform probabilities ("CS-paths").
-    A sample without paths gets the CV mode, so every sample has a prediction."""
+    A sample without paths gets the constant-velocity mode (on ``grid``), so every sample has a prediction."""
 
-    name = "CS-paths"
-    oracle = False
+    name = "cs_paths"
 
-    def __init__(self, dt: float = 0.5):
+    def __init__(self, dt: float = 0.5, grid: StepTimes = "devkit"):
         self.dt = dt
-        self._cv = ConstantVelocityBaseline(dt)
+        self.grid = grid
 
-    def predict(self, samples: Sequence[Sample]) -> list[ModeSet]:
-        out = []
-        for s in samples:
+    def predict(self, scene: Scene) -> dict[str, AgentPrediction]:
+        out = {}
+        for agent_id, s in prepared_samples(scene, self.name).items():
+            steps = s.future.shape[0]
             if s.num_paths == 0:
-                out.extend(self._cv.predict([s]))
+                state = np.where(np.isnan(s.history[-1, :4]), 0.0, s.history[-1, :4])
+                cv = constant_velocity_poses(state, self.dt, steps, self.grid)[None]
+                out[agent_id] = AgentPrediction(agent_id, cv, np.ones(1), self.dt)
                 continue
             speed = max(float(np.nan_to_num(s.history[-1, 3])), 0.0)
-            distances = speed * self.dt * np.arange(1, s.future.shape[0] + 1)
+            distances = speed * self.dt * np.arange(1, steps + 1)
             start = s.history[-1, :2]
             modes = constant_speed_along(s.paths[:, :, :2].astype(float), start, distances)
-            out.append(ModeSet(modes, np.full(len(modes), 1.0 / len(modes))))
+            out[agent_id] = AgentPrediction(agent_id, modes, np.full(len(modes), 1.0 / len(modes)), self.dt)
         return out

@@ -18,10 +18,11 @@ from tqdm import tqdm
 from riskplan.config import StrictModel
 from riskplan.data.sample import Sample
 from riskplan.errors import UserError
-from riskplan.experiments.prediction_eval.baselines import SamplePredictor
-from riskplan.experiments.prediction_eval.metrics import ModeSet, RankedBatch, off_road_rate, prediction_metrics
+from riskplan.experiments.prediction_eval.methods import EvalMethod
+from riskplan.experiments.prediction_eval.metrics import RankedBatch, off_road_rate, prediction_metrics
 from riskplan.experiments.prediction_eval.sources import EvalData
 from riskplan.maps.lane_graph import LaneGraph
+from riskplan.prediction.base import AgentPrediction, Scene
 from riskplan.prediction.trtp.path_projection import TRTPDecodeConfig
 
 
@@ -29,7 +30,7 @@ class PredictionEvalConfig(StrictModel):
     """Metric, subset and output settings of ``riskplan eval-prediction`` (defaults: the nuScenes protocol)."""
 
     methods: list[str] = Field(
-        ["trtp", "cv", "cs_paths", "physics_oracle"], description="registered methods to score (see methods.METHODS)"
+        ["trtp", "cv", "cs_paths", "physics_oracle"], description="registered predictors to score (see predictors.PREDICTORS)"
     )
     ks: list[int] = Field([1, 5, 10], description="top-k values of MinADE, MinFDE and the miss rate")
     miss_tolerance_m: float = Field(2.0, gt=0.0, description="a mode misses when its max pointwise error >= this")
@@ -56,7 +57,7 @@ class MethodScores:
     oracle: bool
     values: dict[str, np.ndarray]
     num_modes: np.ndarray
-    predictions: list[ModeSet]
+    predictions: list[AgentPrediction]
 
 
 def select_samples(samples: Sequence[Sample], partial_futures: str) -> list[Sample]:
@@ -81,12 +82,12 @@ def final_displacement(samples: Sequence[Sample]) -> np.ndarray:
 def score_predictions(
     name: str,
     oracle: bool,
-    predictions: Sequence[ModeSet],
+    predictions: Sequence[AgentPrediction],
     samples: Sequence[Sample],
     lane_graphs: dict[str, LaneGraph],
     config: PredictionEvalConfig,
 ) -> MethodScores:
-    """Per-sample metrics of ``predictions`` (one ModeSet per sample), in chunks of ``config.batch_size``."""
+    """Per-sample metrics of ``predictions`` (one AgentPrediction per sample), in chunks of ``config.batch_size``."""
     if len(predictions) != len(samples):
         raise ValueError(f"{name}: {len(predictions)} predictions for {len(samples)} samples")
     keep_modes = max(max(config.ks), config.offroad_max_modes)
@@ -113,28 +114,29 @@ def score_predictions(
 
 
 class ReadyPredictions:
-    """Predictions that came with the data (e.g. a submission file) as a SamplePredictor, looked up per sample."""
+    """Predictions that came with the data (e.g. a submission file) as a predictor of the evaluation's scenes,
+    looked up per sample."""
 
-    oracle = False
-
-    def __init__(self, name: str, samples: Sequence[Sample], predictions: Sequence[ModeSet]):
+    def __init__(self, name: str, samples: Sequence[Sample], predictions: Sequence[AgentPrediction]):
         if len(samples) != len(predictions):
             raise ValueError(f"{name}: {len(predictions)} predictions for {len(samples)} samples")
         self.name = name
         self._by_sample = {id(s): p for s, p in zip(samples, predictions)}
 
-    def predict(self, samples: Sequence[Sample]) -> list[ModeSet]:
-        return [self._by_sample[id(s)] for s in samples]
+    def predict(self, scene: Scene) -> dict[str, AgentPrediction]:
+        return {agent_id: self._by_sample[id(s)] for agent_id, s in scene.samples.items()}
 
 
-def predict_all(predictor: SamplePredictor, samples: Sequence[Sample], batch_size: int) -> list[ModeSet]:
-    """Run ``predictor`` over ``samples`` in batches, with a progress bar."""
-    out: list[ModeSet] = []
-    with tqdm(total=len(samples), desc=predictor.name, unit="sample", leave=False) as bar:
+def predict_all(method: EvalMethod, samples: Sequence[Sample], batch_size: int, dt: float) -> list[AgentPrediction]:
+    """Run ``method``'s predictor over ``samples`` (steps ``dt`` s apart) in scenes of ``batch_size`` Samples
+    (``Scene.from_samples``), with a progress bar; one prediction per sample, in its target frame."""
+    out: list[AgentPrediction] = []
+    with tqdm(total=len(samples), desc=method.name, unit="sample", leave=False) as bar:
         for lo in range(0, len(samples), batch_size):
-            chunk = samples[lo : lo + batch_size]
-            out.extend(predictor.predict(chunk))
-            bar.update(len(chunk))
+            scene = Scene.from_samples(list(samples[lo : lo + batch_size]), dt)
+            predictions = method.predictor.predict(scene)
+            out.extend(predictions[key] for key in scene.samples)
+            bar.update(len(scene.samples))
     return out
 
 
@@ -153,12 +155,12 @@ def table_rows(scores: MethodScores, moving: np.ndarray) -> list[dict[str, Any]]
 
 def evaluate(
     data: EvalData,
-    predictors: Sequence[SamplePredictor],
+    methods: Sequence[EvalMethod],
     config: PredictionEvalConfig,
     out_dir: Path | None = None,
     meta: dict[str, Any] | None = None,
 ) -> tuple[list[dict[str, Any]], list[MethodScores], list[Sample]]:
-    """Score every predictor and every ready-made prediction set of ``data``; write the tables to ``out_dir``
+    """Score every method and every ready-made prediction set of ``data``; write the tables to ``out_dir``
     after each method. Returns the table rows, the per-method scores and the scored samples."""
     from riskplan.experiments.prediction_eval.tables import write_tables
 
@@ -170,10 +172,11 @@ def evaluate(
     moving = final_displacement(samples) > config.moving_threshold_m
     rows: list[dict[str, Any]] = []
     all_scores: list[MethodScores] = []
-    ready_made = [ReadyPredictions(name, data.samples, preds) for name, preds in data.predictions.items()]
-    for predictor in [*predictors, *ready_made]:
-        preds = predict_all(predictor, samples, config.batch_size)
-        scores = score_predictions(predictor.name, predictor.oracle, preds, samples, data.lane_graphs, config)
+    ready_made = [EvalMethod(name, False, ReadyPredictions(name, data.samples, preds))
+                  for name, preds in data.predictions.items()]
+    for method in [*methods, *ready_made]:
+        preds = predict_all(method, samples, config.batch_size, data.dt)
+        scores = score_predictions(method.name, method.oracle, preds, samples, data.lane_graphs, config)
         all_scores.append(scores)
         rows.extend(table_rows(scores, moving))
         if out_dir is not None:

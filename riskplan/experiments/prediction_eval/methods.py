@@ -1,49 +1,47 @@
-"""Registry of the methods ``riskplan eval-prediction`` can score, by name: TRTP from a checkpoint and the
-baselines. Factories take the samples' step ``dt`` (s), the checkpoint path and TRTP's inference-time
-``TRTPDecodeConfig`` (both used by TRTP only)."""
+"""The methods ``riskplan eval-prediction`` scores: predictors of the one registry (``experiments.predictors``) by
+name, built for the samples' step ``dt`` (s) with the devkit's constant-velocity grid, TRTP from a checkpoint
+with its inference-time ``TRTPDecodeConfig``; each labelled as result tables name it."""
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from dataclasses import dataclass
 from pathlib import Path
 
 from riskplan.errors import UserError
+from riskplan.experiments.predictors import PREDICTORS, PredictorContext, build_predictor
+from riskplan.prediction.base import Predictor
 from riskplan.prediction.trtp.path_projection import TRTPDecodeConfig
-from riskplan.experiments.prediction_eval.baselines import (
-    ConstantSpeedPathsBaseline,
-    ConstantVelocityBaseline,
-    PhysicsOracleBaseline,
-    SamplePredictor,
-)
 
 
-def _make_trtp(dt: float, checkpoint: Path | None, decode: TRTPDecodeConfig | None) -> SamplePredictor:
-    from riskplan.experiments.prediction_eval.trtp_adapter import TRTPSamplePredictor
+@dataclass(frozen=True)
+class EvalMethod:
+    """One scored method: its table ``name``, whether it looks at the ground truth (``oracle``) and its
+    predictor (called on ``Scene.from_samples`` scenes)."""
 
-    return TRTPSamplePredictor.from_checkpoint(checkpoint, dt=dt, decode=decode)
-
-
-METHODS: dict[str, Callable[[float, Path | None, TRTPDecodeConfig | None], SamplePredictor]] = {
-    "trtp": _make_trtp,
-    "cv": lambda dt, _ckpt, _decode: ConstantVelocityBaseline(dt),
-    "cs_paths": lambda dt, _ckpt, _decode: ConstantSpeedPathsBaseline(dt),
-    "physics_oracle": lambda dt, _ckpt, _decode: PhysicsOracleBaseline(dt),
-}
+    name: str
+    oracle: bool
+    predictor: Predictor
 
 
 def check_methods(methods: list[str], checkpoint: Path | None) -> None:
     """Fail early (before loading data): unknown method names, or TRTP without its checkpoint file."""
-    unknown = [m for m in methods if m not in METHODS]
+    unknown = [m for m in methods if m not in PREDICTORS]
     if unknown:
-        raise UserError(f"unknown prediction method(s) {', '.join(unknown)}: choose from {', '.join(METHODS)}")
+        raise UserError(f"unknown prediction method(s) {', '.join(unknown)}: choose from {', '.join(PREDICTORS.names())}")
     if "trtp" in methods and (checkpoint is None or not checkpoint.is_file()):
         raise UserError(f"TRTP checkpoint not found: {checkpoint} (train one with `riskplan train`, or --checkpoint)")
 
 
 def make_predictors(
     methods: list[str], dt: float, checkpoint: Path | None, trtp_decode: TRTPDecodeConfig | None = None
-) -> list[SamplePredictor]:
-    """The predictors named in ``methods``, in order, rolling out on steps of ``dt`` seconds; TRTP post-processes
+) -> list[EvalMethod]:
+    """The methods named in ``methods``, in order, rolling out on steps of ``dt`` seconds; TRTP post-processes
     its modes per ``trtp_decode`` (None: the network's output)."""
     check_methods(methods, checkpoint)
-    return [METHODS[m](dt, checkpoint, trtp_decode) for m in methods]
+    context = PredictorContext(dt=dt, grid="devkit")
+    out = []
+    for m in methods:
+        predictor = build_predictor(m, context, checkpoint=None if checkpoint is None else str(checkpoint),
+                                    decode=trtp_decode)
+        out.append(EvalMethod(PREDICTORS.label(m), bool(getattr(predictor, "oracle", False)), predictor))
+    return out

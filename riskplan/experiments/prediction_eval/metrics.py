@@ -25,27 +25,7 @@ import numpy as np
 
 from riskplan.data.sample import Sample
 from riskplan.maps.lane_graph import LaneGraph
-
-
-@dataclass
-class ModeSet:
-    """One sample's prediction: ``trajectories [K, T, >=2]`` in the target's frame (the Sample's frame), one per
-    mode, starting one step after now, with ``probabilities [K]``."""
-
-    trajectories: np.ndarray
-    probabilities: np.ndarray
-
-    def __post_init__(self) -> None:
-        self.trajectories = np.asarray(self.trajectories, dtype=float)
-        self.probabilities = np.asarray(self.probabilities, dtype=float).reshape(-1)
-        if self.trajectories.ndim != 3 or self.trajectories.shape[-1] < 2:
-            raise ValueError(f"trajectories must be [K, T, >=2], got {self.trajectories.shape}")
-        if self.trajectories.shape[0] != self.probabilities.shape[0] or self.trajectories.shape[0] == 0:
-            raise ValueError("need at least one mode and one probability per mode")
-
-    @property
-    def num_modes(self) -> int:
-        return int(self.trajectories.shape[0])
+from riskplan.prediction.base import AgentPrediction
 
 
 @dataclass
@@ -58,7 +38,7 @@ class RankedBatch:
     mode_valid: np.ndarray
 
     @classmethod
-    def from_mode_sets(cls, mode_sets: Sequence[ModeSet], max_modes: int | None = None) -> "RankedBatch":
+    def from_mode_sets(cls, mode_sets: Sequence[AgentPrediction], max_modes: int | None = None) -> "RankedBatch":
         """Rank each sample's modes (stable on ties), keep at most ``max_modes``, and pad with masks."""
         horizons = {m.trajectories.shape[1] for m in mode_sets}
         if len(horizons) != 1:

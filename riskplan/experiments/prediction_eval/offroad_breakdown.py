@@ -26,8 +26,9 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from riskplan.data.sample import Sample
-from riskplan.experiments.prediction_eval.metrics import ModeSet, densify
+from riskplan.experiments.prediction_eval.metrics import densify
 from riskplan.maps.lane_graph import LaneGraph
+from riskplan.prediction.base import AgentPrediction
 from riskplan.prediction.trtp.path_projection import point_on_path, project_onto_path
 
 CLASSES = (
@@ -94,13 +95,13 @@ def classify_mode(
 
 def breakdown(
     samples: Sequence[Sample],
-    predictions: Sequence[ModeSet],
+    predictions: Sequence[AgentPrediction],
     lane_graphs: dict[str, LaneGraph],
     max_modes: int = 25,
     substeps: int = 4,
     drift_m: float = 1.0,
 ) -> OffRoadBreakdown:
-    """Classify the off-road modes of ``predictions`` (one ``ModeSet`` per sample, one mode per path in the
+    """Classify the off-road modes of ``predictions`` (one ``AgentPrediction`` per sample, one mode per path in the
     sample's path order, or several per path one after the other; samples without paths count for the rate but
     are not classified)."""
     out = OffRoadBreakdown()

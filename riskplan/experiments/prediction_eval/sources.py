@@ -15,8 +15,8 @@ from typing import Any
 
 from riskplan.data.sample import Sample
 from riskplan.errors import UserError
-from riskplan.experiments.prediction_eval.metrics import ModeSet
 from riskplan.maps.lane_graph import LaneGraph
+from riskplan.prediction.base import AgentPrediction
 
 
 @dataclass
@@ -32,12 +32,12 @@ class SourceRequest:
 @dataclass
 class EvalData:
     """Samples to score, the lane graphs they were built on (by ``Sample.map_id``), predictions that came with
-    the source (method name -> one ``ModeSet`` per sample, in the sample's target frame) and the samples' step
+    the source (method name -> one ``AgentPrediction`` per sample, in the sample's target frame) and the samples' step
     ``dt`` (s; the baselines roll out on it)."""
 
     samples: list[Sample]
     lane_graphs: dict[str, LaneGraph]
-    predictions: dict[str, list[ModeSet]] = field(default_factory=dict)
+    predictions: dict[str, list[AgentPrediction]] = field(default_factory=dict)
     description: dict[str, Any] = field(default_factory=dict)
     dt: float = 0.5
 

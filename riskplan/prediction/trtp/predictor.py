@@ -1,9 +1,11 @@
-"""TRTP as a ``Predictor``: one mode per candidate path for the agents near the ego, in the world frame.
+"""TRTP as a ``Predictor``: one mode per candidate path, for the closed loop and the prediction evaluation.
 
-Per call: a sample per agent (``windows.samples_from_scene``: history on the model's grid, neighbours, paths), one
-batched forward pass of the traced network (``inference.TracedTRTP``), and the trajectories mapped back to the
-world. An agent TRTP cannot serve (beyond the radius, a track shorter than the model's history, no candidate path)
-gets one constant-velocity mode.
+Per call: a sample per agent (the scene's prepared Samples, else ``windows.samples_from_scene``: history on the
+model's grid, neighbours, paths), one batched forward pass of the traced network (``inference.TracedTRTP``), the
+optional inference-time decoding of ``TRTPDecodeConfig`` (snapping to the mode's path, merging near-duplicates),
+and the trajectories mapped back to the world (a prepared Sample's agent stays in its Sample's frame). An agent
+TRTP cannot serve (beyond the radius, a track shorter than the model's history, no candidate path) gets one
+constant-velocity mode.
 """
 
 from __future__ import annotations
@@ -14,40 +16,53 @@ import numpy as np
 
 from riskplan.data.sample import Sample
 from riskplan.prediction.base import AgentPrediction, Scene
-from riskplan.prediction.constant_velocity import constant_speed_poses
+from riskplan.prediction.constant_velocity import StepTimes, constant_velocity_poses
 from riskplan.prediction.trtp.checkpoint import load_checkpoint
 from riskplan.prediction.trtp.inference import TracedTRTP, predict_samples
+from riskplan.prediction.trtp.mode_merging import merge_near_duplicates
 from riskplan.prediction.trtp.model import TRTP
+from riskplan.prediction.trtp.path_projection import TRTPDecodeConfig, snap_modes
 
 
 class TRTPPredictor:
     """Target-region based prediction from a trained checkpoint for the agents within ``radius`` (m) of the ego
     whose tracks span the model's history (2 s); every other agent gets one constant-velocity mode, so no vehicle
-    is left out of the risk field (a vehicle just entering the scene, or one beyond the radius, still counts)."""
+    is left out of the risk field (a vehicle just entering the scene, or one beyond the radius, still counts).
+    The agents of a scene's prepared Samples are all predicted (radius and history do not apply).
+
+    ``decode``: inference-time decoding of the modes (None: the network's output, as the closed loop uses it).
+    ``dt``: the output step (s) the caller's data uses (None: the model's); it spaces the constant-velocity
+    fallback on ``fallback_grid`` and the lateral bounds of ``decode``."""
 
     name = "trtp"
 
-    def __init__(self, model: TRTP, sample_config, radius: float | None = None, full_history: bool = True):
+    def __init__(self, model: TRTP, sample_config, radius: float | None = None, full_history: bool = True,
+                 decode: TRTPDecodeConfig | None = None, dt: float | None = None,
+                 fallback_grid: StepTimes = "multiples"):
         if (sample_config.future_steps, sample_config.dt) != (model.cfg.future_steps, model.cfg.dt):
             raise ValueError("the model and the sample config disagree on the future steps or their spacing")
         self.model = model.eval()
         self.network = TracedTRTP(self.model)
         self.sample_config = sample_config
         self.radius = radius
-        self.dt = float(sample_config.dt)
+        self.decode = decode
+        self.dt = float(sample_config.dt) if dt is None else dt
+        self.fallback_grid = fallback_grid
         # Shorter tracks would be padded by holding their oldest state: a stationary past the model reads as
         # "accelerating from rest" and under-predicts the speed of a car that entered the scene at speed.
         self.min_history_s = float(sample_config.history_steps * sample_config.dt) if full_history else 0.0
 
     @classmethod
-    def from_checkpoint(cls, path: str | Path, radius: float | None = None, full_history: bool = True) -> "TRTPPredictor":
+    def from_checkpoint(cls, path: str | Path, radius: float | None = None, full_history: bool = True,
+                        decode: TRTPDecodeConfig | None = None, dt: float | None = None,
+                        fallback_grid: StepTimes = "multiples") -> "TRTPPredictor":
         """Load a ``riskplan train`` checkpoint; a missing or broken file is a one-line ``UserError``."""
         from riskplan.config import build_config
         from riskplan.data.windows import SampleConfig
 
         ckpt = load_checkpoint(path)
         sample_config = build_config(SampleConfig, ckpt.sample_config, source=f"{path} sample config")
-        return cls(ckpt.model, sample_config, radius, full_history)
+        return cls(ckpt.model, sample_config, radius, full_history, decode, dt, fallback_grid)
 
     def _targets(self, scene: Scene) -> list[str]:
         """The agents TRTP predicts: non-ego, with enough history, within ``radius`` of the ego when both are known."""
@@ -58,23 +73,41 @@ class TRTPPredictor:
         ego = scene.agents[scene.ego_id].current[:2]
         return [a for a in others if np.hypot(*(scene.agents[a].current[:2] - ego)) <= self.radius]
 
-    def predict(self, scene: Scene) -> dict[str, AgentPrediction]:
+    def _samples(self, scene: Scene) -> dict[str, Sample]:
+        """Model inputs by agent id: the scene's prepared Samples, else built for ``_targets`` from the lane graph."""
         from riskplan.data.windows import samples_from_scene
 
-        steps = self.sample_config.future_steps
+        if scene.samples:
+            return scene.samples
         targets = self._targets(scene)
-        samples: dict[str, Sample] = {}
-        if scene.lane_graph is not None and targets:
-            samples = samples_from_scene(scene, self.sample_config, targets, map_id=scene.lane_graph.name)
-        with_paths = [s for s in samples.values() if s.num_paths > 0]
-        results = dict(zip((s.agent_id for s in with_paths), predict_samples(self.network, with_paths)))
+        if scene.lane_graph is None or not targets:
+            return {}
+        return samples_from_scene(scene, self.sample_config, targets, map_id=scene.lane_graph.name)
+
+    def _decoded(self, traj: np.ndarray, probs: np.ndarray, sample: Sample) -> tuple[np.ndarray, np.ndarray]:
+        """Modes ``[K, T, 3]`` and probabilities ``[K]`` (normalised) after ``decode`` (sample frame)."""
+        if self.decode is not None:
+            paths = np.repeat(sample.paths, len(traj) // sample.num_paths, axis=0)  # the path of each mode
+            traj = snap_modes(traj, paths, self.decode, self.dt)
+        probs = probs / probs.sum()
+        if self.decode is not None and self.decode.merge_radius_m is not None:
+            traj, probs = merge_near_duplicates(traj, probs, self.decode.merge_radius_m)
+        return traj, probs
+
+    def predict(self, scene: Scene) -> dict[str, AgentPrediction]:
+        samples = self._samples(scene)
+        ids = [agent_id for agent_id, s in samples.items() if s.num_paths > 0]
+        results = dict(zip(ids, predict_samples(self.network, [samples[agent_id] for agent_id in ids])))
         out = {}
         for agent_id in scene.others():
             if agent_id in results:
-                traj, probs = results[agent_id]
-                world = samples[agent_id].to_world(traj)
-                out[agent_id] = AgentPrediction(agent_id, world, probs / probs.sum(), self.dt, {"source": "trtp"})
+                traj, probs = self._decoded(*results[agent_id], samples[agent_id])
+                if agent_id not in scene.samples:
+                    traj = samples[agent_id].to_world(traj)
+                out[agent_id] = AgentPrediction(agent_id, traj, probs, self.dt, {"source": "trtp"})
             else:
-                cv = constant_speed_poses(scene.agents[agent_id].current, self.dt, steps)[None]
+                steps = scene.future_steps(agent_id, self.sample_config.future_steps)
+                cv = constant_velocity_poses(np.nan_to_num(scene.agents[agent_id].current), self.dt, steps,
+                                             self.fallback_grid)[None]
                 out[agent_id] = AgentPrediction(agent_id, cv, np.ones(1), self.dt, {"source": "constant_velocity"})
         return out
