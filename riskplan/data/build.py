@@ -5,15 +5,14 @@ whole in one split (splits are by scene or network, never by window) and is writ
 the jobs already written.
 
 Adding a source (e.g. nuScenes): write a module with an object ``SOURCE`` that has ``config_model`` (a
-``DatasetConfig`` subclass) and ``jobs(config, seed, input_dir, work_dir) -> list[BuildJob]``, then add ONE line
-``"nuscenes": "riskplan.data.nuscenes_source:SOURCE"`` to ``SOURCES`` below. A job either wraps recordings
+``DatasetConfig`` subclass) and ``jobs(config, seed, input_dir, work_dir) -> list[BuildJob]``, then register a
+factory that imports and returns it in ``DATA_SOURCES`` below. A job either wraps recordings
 (``recordings_job``) or returns samples itself (``BuildJob(job_id, split, run)`` with ``run(sample_config) ->
 JobOutput``).
 """
 
 from __future__ import annotations
 
-import importlib
 import json
 import time
 from collections.abc import Callable
@@ -29,13 +28,7 @@ from riskplan.data.sample import Sample
 from riskplan.errors import UserError
 from riskplan.maps.lane_graph import LaneGraph
 from riskplan.parallel import ParallelConfig, run_jobs
-
-# source name -> "module:attribute" of its DataSource object (imported only when used).
-SOURCES: dict[str, str] = {
-    "sumo": "riskplan.data.sumo_traffic:SOURCE",
-    "scenarionet": "riskplan.data.scenarionet:SOURCE",
-    "nuscenes": "riskplan.data.nuscenes_source:SOURCE",
-}
+from riskplan.registry import Registry
 
 
 class DatasetConfig(StrictModel):
@@ -69,12 +62,34 @@ class DataSource(Protocol):
     def jobs(self, config: Any, seed: int, input_dir: Path | None, work_dir: Path) -> list[BuildJob]: ...
 
 
+# The sources of ``riskplan data build --source``; each factory imports its module only when chosen.
+DATA_SOURCES = Registry[DataSource]("data source")
+
+
+@DATA_SOURCES.register("sumo", label="SUMO traffic")
+def _sumo() -> DataSource:
+    from riskplan.data.sumo_traffic import SOURCE
+
+    return SOURCE
+
+
+@DATA_SOURCES.register("scenarionet", label="ScenarioNet")
+def _scenarionet() -> DataSource:
+    from riskplan.data.scenarionet import SOURCE
+
+    return SOURCE
+
+
+@DATA_SOURCES.register("nuscenes", label="nuScenes")
+def _nuscenes() -> DataSource:
+    from riskplan.data.nuscenes_source import SOURCE
+
+    return SOURCE
+
+
 def get_source(name: str) -> DataSource:
     """The registered source ``name``; an unknown name is a UserError listing the known ones."""
-    if name not in SOURCES:
-        raise UserError(f"unknown data source {name!r}: use one of {', '.join(sorted(SOURCES))}")
-    module, attr = SOURCES[name].split(":")
-    return getattr(importlib.import_module(module), attr)
+    return DATA_SOURCES.build(name)
 
 
 def map_id_of(recording: Recording) -> str:

@@ -1,14 +1,12 @@
 """Where evaluation samples come from: a source turns (data path, split, options) into Samples, their lane graphs
 and, optionally, ready-made predictions (e.g. a submission file) to score next to the registered methods.
 
-Sources are registered by name in ``SOURCES`` as (module, function) and imported only when chosen, so a data source
-with heavy dependencies (the nuScenes devkit tables) costs nothing unless used.
+Sources are registered by name in ``EVAL_SOURCES``; each factory imports its module only when chosen, so a data
+source with heavy dependencies (the nuScenes devkit tables) costs nothing unless used.
 """
 
 from __future__ import annotations
 
-import importlib
-from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -17,6 +15,7 @@ from riskplan.data.sample import Sample
 from riskplan.errors import UserError
 from riskplan.maps.lane_graph import LaneGraph
 from riskplan.prediction.base import AgentPrediction
+from riskplan.registry import Registry
 
 
 @dataclass
@@ -42,15 +41,11 @@ class EvalData:
     dt: float = 0.5
 
 
-SourceLoader = Callable[[SourceRequest], EvalData]
-
-# name -> (module, function): the function takes a SourceRequest and returns EvalData.
-SOURCES: dict[str, tuple[str, str]] = {
-    "cache": ("riskplan.experiments.prediction_eval.sources", "load_cache_source"),
-    "nuscenes": ("riskplan.experiments.prediction_eval.nuscenes", "load_eval_source"),
-}
+# name -> loader: ``loader(request: SourceRequest) -> EvalData``.
+EVAL_SOURCES = Registry[EvalData]("prediction source")
 
 
+@EVAL_SOURCES.register("cache", label="dataset cache")
 def load_cache_source(request: SourceRequest) -> EvalData:
     """Samples of ``split`` from a dataset cache (``riskplan data build``) and every lane graph they refer to."""
     from riskplan.config import build_config
@@ -78,10 +73,13 @@ def load_cache_source(request: SourceRequest) -> EvalData:
     return EvalData(samples, graphs, description=description, dt=sample_config.dt)
 
 
+@EVAL_SOURCES.register("nuscenes", label="nuScenes")
+def _load_nuscenes(request: SourceRequest) -> EvalData:
+    from riskplan.experiments.prediction_eval.nuscenes import load_eval_source
+
+    return load_eval_source(request)
+
+
 def load_source(name: str, request: SourceRequest) -> EvalData:
-    """Load the registered source ``name``."""
-    if name not in SOURCES:
-        raise UserError(f"unknown prediction source {name!r}: choose one of {', '.join(sorted(SOURCES))}")
-    module, attr = SOURCES[name]
-    loader: SourceLoader = getattr(importlib.import_module(module), attr)
-    return loader(request)
+    """Load the registered source ``name``; an unknown name is a UserError listing the known ones."""
+    return EVAL_SOURCES.build(name, request)
