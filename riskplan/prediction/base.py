@@ -205,7 +205,8 @@ def path_speeds(positions: np.ndarray, times: np.ndarray) -> np.ndarray:
 
 @runtime_checkable
 class Predictor(Protocol):
-    """Anything with ``predict(scene)``; ``name`` labels result tables."""
+    """Anything with ``predict(scene)``; ``name`` is its registry name (``experiments.predictors.PREDICTORS``, which
+    also holds its table label), recorded with closed-loop results."""
 
     name: str
 

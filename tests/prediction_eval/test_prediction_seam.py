@@ -20,7 +20,7 @@ from riskplan.experiments.config import PredictorConfig
 from riskplan.experiments.prediction_eval.evaluate import predict_all
 from riskplan.experiments.prediction_eval.methods import make_predictors
 from riskplan.experiments.prediction_eval.sources import EVAL_SOURCES
-from riskplan.experiments.predictors import PREDICTORS, PredictorContext, build_predictor, make_predictor
+from riskplan.experiments.predictors import PREDICTORS, build_predictor, make_predictor
 from riskplan.maps.lane_graph import Lane, LaneGraph
 from riskplan.prediction.base import AgentTrack, Scene
 from riskplan.prediction.constant_velocity import ConstantVelocityPredictor, step_times

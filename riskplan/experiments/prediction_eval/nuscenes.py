@@ -19,6 +19,7 @@ from riskplan.data.nuscenes_source import NuScenesReader, check_request, iter_sp
 from riskplan.data.nuscenes_submission import compare_metrics, devkit_metrics, submission, write_submission
 from riskplan.data.sample import Sample
 from riskplan.errors import UserError
+from riskplan.experiments.prediction_eval.sources import EvalData
 
 OFFROAD_ATOL = 0.02  # ours checks polygons, the devkit a 10 px/m raster of the same polygons: edges may differ
 
@@ -29,12 +30,11 @@ def shared_reader(dataroot: str, version: str) -> NuScenesReader:
     return NuScenesReader(Path(dataroot), version)
 
 
-def load_eval_source(request) -> Any:
+def load_eval_source(request) -> EvalData:
     """``SourceRequest`` -> ``EvalData``: samples of every challenge token of ``request.split`` (options:
     ``version``, ``samples`` = SampleConfig keys)."""
     from riskplan.config import build_config
     from riskplan.data.windows import SampleConfig
-    from riskplan.experiments.prediction_eval.sources import EvalData
 
     version = request.options.get("version") or "v1.0-trainval"
     root = check_request(request.data, version, request.split)
