@@ -67,29 +67,29 @@ def closed_loop_page(campaigns: list[Path]) -> str:
     return "\n".join(lines)
 
 
-def _metric(row: dict[str, Any], key: str, percent: bool) -> str:
+def _metric(row: dict[str, Any], key: str, unit: str) -> str:
+    """A metric as the README's tables show it: metres to 2 decimals, miss rates in percent, OffRoadRate to 3."""
     value = row.get(key)
     if value is None:
         return "-"
-    return f"{100 * value:.1f} %" if percent else f"{value:.2f}"
+    return {"m": f"{value:.2f}", "%": f"{100 * value:.1f} %", "rate": f"{value:.3f}"}[unit]
 
 
 def prediction_section(label: str, folder: Path) -> list[str]:
     """One evaluation: a table per subset (all, moving) with MinADE_k, MR_k and OffRoadRate per method."""
     doc = _read_json(folder / "metrics.json")
     tolerance = f"{doc['config']['miss_tolerance_m']:g}"
-    columns = [(f"MinADE_{k}", f"MinADE_{k}", False) for k in PREDICTION_KS]
-    columns += [(f"MissRateTopK_{tolerance}_{k}", f"MR_{tolerance}_{k}", True) for k in PREDICTION_KS]
-    columns += [("OffRoadRate", "OffRoadRate", False)]
+    columns = [(f"MinADE_{k}", f"MinADE_{k}", "m") for k in PREDICTION_KS]
+    columns += [(f"MissRateTopK_{tolerance}_{k}", f"MR_{tolerance}_{k}", "%") for k in PREDICTION_KS]
+    columns += [("OffRoadRate", "OffRoadRate", "rate")]
     lines = [f"## {label}", ""]
     if doc.get("machine"):
         lines += [f"Machine: {machine_line(doc['machine'])}.", ""]
     lines += ["| subset (n) | method | " + " | ".join(h for _, h, _ in columns) + " |",
               "|" + " --- |" * (len(columns) + 2)]
     for row in doc["rows"]:
-        method = row["method"] + (" (ORACLE)" if row.get("oracle") else "")
-        cells = [_metric(row, key, percent) for key, _, percent in columns]
-        lines.append(f"| {row['subset']} ({row['samples']}) | {method} | " + " | ".join(cells) + " |")
+        cells = [_metric(row, key, unit) for key, _, unit in columns]
+        lines.append(f"| {row['subset']} ({row['samples']}) | {row['method']} | " + " | ".join(cells) + " |")
     return lines + [""]
 
 

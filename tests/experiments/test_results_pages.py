@@ -29,9 +29,9 @@ def campaign_folder(root, scenarios):
 def eval_folder(root):
     folder = root / "eval_small"
     folder.mkdir()
-    rows = [{"subset": "all", "method": "trtp", "oracle": False, "samples": 40, "MinADE_5": 2.304, "MinADE_10": 1.425,
+    rows = [{"subset": "all", "method": "TRTP", "oracle": False, "samples": 40, "MinADE_5": 2.304, "MinADE_10": 1.425,
              "MissRateTopK_2_5": 0.4494, "MissRateTopK_2_10": 0.335, "OffRoadRate": 0.0021},
-            {"subset": "moving", "method": "physics_oracle", "oracle": True, "samples": 31, "MinADE_5": 6.976,
+            {"subset": "moving", "method": "PhysicsOracle (ORACLE)", "oracle": True, "samples": 31, "MinADE_5": 6.976,
              "MinADE_10": None, "MissRateTopK_2_5": 0.8644, "MissRateTopK_2_10": 0.8644, "OffRoadRate": 0.303}]
     doc = {"config": {"miss_tolerance_m": 2.0, "ks": [1, 5, 10]}, "machine": MACHINE, "rows": rows}
     (folder / "metrics.json").write_text(json.dumps(doc))
@@ -55,8 +55,8 @@ def test_prediction_page_formats_distances_and_percentages(tmp_path):
     [page] = write_pages(tmp_path / "site", [], [("SUMO test", eval_folder(tmp_path))])
     lines = page.read_text().splitlines()
     assert "| subset (n) | method | MinADE_5 | MinADE_10 | MR_2_5 | MR_2_10 | OffRoadRate |" in lines
-    assert "| all (40) | trtp | 2.30 | 1.43 | 44.9 % | 33.5 % | 0.00 |" in lines
-    assert "| moving (31) | physics_oracle (ORACLE) | 6.98 | - | 86.4 % | 86.4 % | 0.30 |" in lines
+    assert "| all (40) | TRTP | 2.30 | 1.43 | 44.9 % | 33.5 % | 0.002 |" in lines
+    assert "| moving (31) | PhysicsOracle (ORACLE) | 6.98 | - | 86.4 % | 86.4 % | 0.303 |" in lines
 
 
 def test_a_folder_without_its_report_is_a_user_error(tmp_path):
