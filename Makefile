@@ -7,7 +7,7 @@ CASADI := $(shell grep -o '"casadi==[0-9.]*"' pyproject.toml | tr -d '"')
 export OMP_NUM_THREADS ?= 1
 export MPLBACKEND := Agg
 
-.PHONY: venv demo test test-fast bench clean
+.PHONY: venv demo test test-fast docs bench clean
 
 # The acados extra (comma-deps-acados) ships a slim casadi as the top-level package 'casadi': the pinned full
 # casadi (IPOPT, interpolants) is put back over it.
@@ -15,7 +15,7 @@ $(STAMP): pyproject.toml
 	$(PY) -m venv $(VENV)
 	$(BIN)/pip install -q --upgrade pip
 	$(BIN)/pip install -q "torch==2.13.0"
-	$(BIN)/pip install -q -e ".[test,acados]"
+	$(BIN)/pip install -q -e ".[test,acados,docs]"
 	$(BIN)/pip install -q --force-reinstall --no-deps "$(CASADI)"
 	$(BIN)/python -c "import casadi; assert casadi.has_nlpsol('ipopt'), casadi.__file__"
 	touch $(STAMP)
@@ -31,6 +31,10 @@ test: $(STAMP)
 test-fast: $(STAMP)
 	$(BIN)/python -m pytest -q -m "not slow"
 
+# The documentation site (mkdocs.yml, pages in docs/) into site/; --strict turns every warning into an error.
+docs: $(STAMP)
+	$(BIN)/python -m mkdocs build --strict
+
 bench: $(STAMP)
 	$(BIN)/python benchmarks/mpcc_solve_time.py --variant exact acados acados_sqp
 	$(BIN)/python benchmarks/mpcc_solve_time.py --scenario stopped_car --variant exact acados acados_sqp
@@ -39,4 +43,4 @@ bench: $(STAMP)
 	$(BIN)/python benchmarks/safety_layer_cost.py
 
 clean:
-	rm -rf $(VENV) runs
+	rm -rf $(VENV) runs site
