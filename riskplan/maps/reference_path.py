@@ -69,7 +69,7 @@ class ReferencePath:
         return float(self.theta[_nearest_point(*self.columns[:3], float(x), float(y), guess, float(window))])
 
     def errors(self, x: float, y: float, theta: float) -> tuple[float, float]:
-        """Contouring and lag error of point (x, y) against the reference at ``theta`` (method.md §3)."""
+        """Contouring and lag error of point (x, y) against the reference at ``theta`` (docs/method.md §MPCC)."""
         X, Y, phi = self.evaluate(theta)
         dx, dy = X - x, Y - y
         return float(np.sin(phi) * dx - np.cos(phi) * dy), float(np.cos(phi) * dx + np.sin(phi) * dy)

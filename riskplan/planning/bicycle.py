@@ -1,4 +1,4 @@
-"""Rear-wheel kinematic bicycle (method.md §3), one definition for the planner (CasADi) and the simulator (numpy).
+"""Rear-wheel kinematic bicycle (docs/method.md §MPCC): one definition for planner (CasADi) and simulator (numpy).
 
 State ``[x, y, yaw, delta, v]``, input ``[delta_dot, a]``:
 ``x' = v cos(yaw)``, ``y' = v sin(yaw)``, ``yaw' = v tan(delta) / L``, ``delta' = delta_dot``, ``v' = a``.

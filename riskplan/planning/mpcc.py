@@ -1,4 +1,4 @@
-"""Risk-aware Model Predictive Contouring Control (method.md §3): CasADi ``nlpsol`` (SX, IPOPT, exact Hessian).
+"""Risk-aware Model Predictive Contouring Control (docs/method.md §MPCC): CasADi ``nlpsol`` (SX, IPOPT, exact Hessian).
 
 State ``[x, y, yaw, delta, v, theta]`` (rear axle, radians CCW from +x, arc length ``theta`` along the reference),
 input ``[delta_dot, a, v_theta]``. Stage cost ``q_c e_c^2 + q_l e_l^2 + u' R u + q_r Theta^k(ego) - q_v v_theta``,
@@ -53,7 +53,7 @@ class MPCCBounds(StrictModel):
 
 
 class SolverOptions(StrictModel):
-    """Backend and IPOPT settings; the defaults are the measured fast setting of shared/notes/mpcc-solvers.md."""
+    """Backend and IPOPT settings; the defaults are the fastest setting measured (docs/method.md §Solvers)."""
 
     backend: Literal["ipopt", "acados"] = Field(
         "ipopt", description="NLP solver: IPOPT, or acados (riskplan.planning.mpcc_acados) with IPOPT when it fails")

@@ -1,4 +1,4 @@
-"""Risk potential field of method.md §2: a sum of oriented Gaussians at the predicted poses of other agents.
+"""Risk potential field (docs/method.md §Risk potential field): oriented Gaussians at the predicted poses of agents.
 
 ``Theta^k(x, y) = gamma^k * sum_i sum_j p_ij exp(-(dx^2 / a_ij^2 + dy^2 / b^2))`` with ``(dx, dy)`` the offset to
 mode ``j``'s pose rotated into that pose's heading frame and ``a_ij = a + time_gap_s * v_ij`` (the mode's predicted

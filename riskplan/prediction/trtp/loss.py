@@ -3,7 +3,7 @@ several modes per path, the one of them nearest the truth), optionally ``+ fde *
 last valid step: misses are decided by the largest error, which is mostly the last).
 
 ``L_traj`` is the mean over the valid future steps of the x/y L2 error (the paper calls it the average
-displacement error; method.md writes a sum, we take the mean so the two terms keep their relative weight for any
+displacement error; the paper writes a sum, we take the mean so the two terms keep their relative weight for any
 horizon). Samples without a ground-truth path (``gt_path = -1``) or without a valid future step are skipped.
 """
 
