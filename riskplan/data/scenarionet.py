@@ -18,7 +18,7 @@ from riskplan.data.build import DatasetConfig, recordings_job
 from riskplan.data.lane_cleanup import clean_lane_graph
 from riskplan.data.recording import Recording, Track
 from riskplan.errors import UserError
-from riskplan.maps.lane_graph import wrap_angle
+from riskplan.geometry import wrap_angle
 from riskplan.maps.scenarionet_adapter import lane_graph_from_map_features
 
 # What a scenario pickle may reference: numpy array reconstruction and plain containers, nothing else.

@@ -14,9 +14,10 @@ from pydantic import Field, model_validator
 
 from riskplan.config import StrictModel
 from riskplan.data.recording import Recording
-from riskplan.data.sample import Sample, world_to_frame
+from riskplan.data.sample import Sample
 from riskplan.errors import UserError
-from riskplan.maps.lane_graph import LaneGraph, wrap_angle
+from riskplan.geometry import world_to_frame, wrap_angle
+from riskplan.maps.lane_graph import LaneGraph
 from riskplan.prediction.base import AgentTrack, Scene
 from riskplan.prediction.trtp.paths import PathConfig, PathSet, generate_paths, generate_paths_many, path_containing
 

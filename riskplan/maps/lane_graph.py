@@ -16,11 +16,7 @@ from shapely.geometry import LineString, Point
 from shapely.strtree import STRtree
 
 from riskplan.errors import UserError
-
-
-def wrap_angle(angle: np.ndarray | float) -> np.ndarray | float:
-    """Wrap angles to [-pi, pi)."""
-    return (np.asarray(angle) + np.pi) % (2.0 * np.pi) - np.pi
+from riskplan.geometry import wrap_angle
 
 
 def polyline_headings(points: np.ndarray) -> np.ndarray:

@@ -13,6 +13,8 @@ import numpy as np
 from numba import njit
 from shapely.geometry import Polygon
 
+from riskplan.geometry import box_corners, box_polygon, box_reach
+
 MOVING_SPEED = 0.1  # m/s: slower than this counts as standing still
 
 
@@ -30,19 +32,15 @@ class VehicleBox:
 
     def corners(self) -> np.ndarray:
         """The four corners ``[4, 2]`` (front-left, rear-left, rear-right, front-right)."""
-        c, s = math.cos(self.yaw), math.sin(self.yaw)
-        fx, fy, lx, ly = c * self.length / 2, s * self.length / 2, -s * self.width / 2, c * self.width / 2
-        x, y = self.x, self.y
-        return np.array([[x + fx + lx, y + fy + ly], [x - fx + lx, y - fy + ly], [x - fx - lx, y - fy - ly],
-                         [x + fx - lx, y + fy - ly]])
+        return box_corners(self.x, self.y, self.yaw, self.length, self.width)
 
     def polygon(self) -> Polygon:
-        return Polygon(self.corners())
+        return box_polygon(self.x, self.y, self.yaw, self.length, self.width)
 
     @property
     def reach(self) -> float:
         """Half the box's diagonal (m): no point of the box is farther from its centre."""
-        return 0.5 * math.hypot(self.length, self.width)
+        return box_reach(self.length, self.width)
 
 
 def centre_distance(a: VehicleBox, b: VehicleBox) -> float:

@@ -11,7 +11,7 @@ from pathlib import Path
 
 import numpy as np
 
-from riskplan.data.sample import frame_to_world
+from riskplan.geometry import box_corners, frame_to_world
 from riskplan.maps.lane_graph import LaneGraph
 from riskplan.prediction.trtp.paths import PathConfig, PathSet, generate_paths
 from riskplan.prediction.trtp.pieces import lane_pieces
@@ -56,9 +56,8 @@ def plot_paths(
     for k, w in enumerate(world):
         ax.plot(w[:, 0], w[:, 1], color="tab:green" if k == gt else "tab:blue", lw=2.5 if k == gt else 0.8,
                 alpha=0.9 if k == gt else 0.5, zorder=4 if k == gt else 3)
-    c, s = np.cos(pose[2]), np.sin(pose[2])
-    box = np.array([[2.25, 0.9], [-2.25, 0.9], [-2.25, -0.9], [2.25, -0.9], [2.25, 0.9]])
-    ax.plot(x0 + c * box[:, 0] - s * box[:, 1], y0 + s * box[:, 0] + c * box[:, 1], "k-", lw=1.5, zorder=6)
+    box = box_corners(x0, y0, float(pose[2]), 4.5, 1.8)
+    ax.plot(*np.vstack([box, box[:1]]).T, "k-", lw=1.5, zorder=6)
     ax.set_title(f"{len(paths)} paths, v = {speed:.1f} m/s, reach [{paths.d_min:.0f}, {paths.d_max:.0f}] m"
                  + (f", gt path {gt}" if future_world is not None else ""))
     ax.set_aspect("equal")

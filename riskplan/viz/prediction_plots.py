@@ -16,8 +16,9 @@ from matplotlib.lines import Line2D
 from matplotlib.patches import PathPatch, Polygon as PolygonPatch
 from matplotlib.path import Path as MplPath
 
-from riskplan.data.sample import Sample, world_to_frame
+from riskplan.data.sample import Sample
 from riskplan.experiments.prediction_eval.metrics import ModeSet
+from riskplan.geometry import box_corners, world_to_frame
 from riskplan.maps.lane_graph import LaneGraph
 from riskplan.viz.style import in_default_style
 
@@ -42,12 +43,6 @@ def _draw_area(ax: plt.Axes, geom: shapely.Geometry) -> None:
             ax.add_patch(PathPatch(_polygon_path(poly), facecolor="0.90", edgecolor="0.70", lw=0.5, zorder=0))
         elif hasattr(poly, "geoms"):
             _draw_area(ax, poly)
-
-
-def _box(x: float, y: float, yaw: float, length: float, width: float) -> np.ndarray:
-    c, s = math.cos(yaw), math.sin(yaw)
-    corners = np.array([[1, 1], [1, -1], [-1, -1], [-1, 1]]) * [length / 2, width / 2]
-    return corners @ np.array([[c, s], [-s, c]]) + [x, y]
 
 
 def view_extent(sample: Sample, modes: np.ndarray, min_size: float = 30.0, margin: float = 6.0) -> tuple[float, ...]:
@@ -79,8 +74,8 @@ def plot_prediction(
     length, width = float(sample.meta.get("length", 4.5)), float(sample.meta.get("width", 1.8))
     for nb, ok in zip(sample.neighbours, sample.neighbour_valid):
         if ok[-1]:
-            ax.add_patch(PolygonPatch(_box(*nb[-1, :3], 4.5, 1.8), fc="gold", ec="darkgoldenrod", lw=0.6, zorder=2))
-    ax.add_patch(PolygonPatch(_box(0.0, 0.0, 0.0, length, width), fc="red", ec="darkred", lw=0.8, zorder=5))
+            ax.add_patch(PolygonPatch(box_corners(*nb[-1, :3], 4.5, 1.8), fc="gold", ec="darkgoldenrod", lw=0.6, zorder=2))
+    ax.add_patch(PolygonPatch(box_corners(0.0, 0.0, 0.0, length, width), fc="red", ec="darkred", lw=0.8, zorder=5))
     ax.plot(sample.history[:, 0], sample.history[:, 1], "o-", color="black", ms=2.5, lw=1.5, zorder=6, label="history")
     valid = np.asarray(sample.future_valid, dtype=bool)
     gt = np.vstack([sample.history[-1:, :2], sample.future[valid, :2]])

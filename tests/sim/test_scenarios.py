@@ -9,7 +9,7 @@ import pytest
 import yaml
 
 from riskplan.errors import UserError
-from riskplan.maps.lane_graph import wrap_angle
+from riskplan.geometry import wrap_angle
 from riskplan.maps.sumo_adapter import load_sumo_net
 from riskplan.maps.netconvert import build_plain
 from riskplan.sim.scenario import SCENARIO_ROOT, list_scenarios, load_scenario

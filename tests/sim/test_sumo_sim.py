@@ -6,7 +6,7 @@ import libsumo
 import numpy as np
 import pytest
 
-from riskplan.maps.lane_graph import wrap_angle
+from riskplan.geometry import wrap_angle
 from riskplan.sim.scenario import load_scenario
 from riskplan.sim.sumo_sim import SumoSimulation, sumo_angle, yaw_from_sumo
 from riskplan.sim.traffic import draw_traffic

@@ -19,7 +19,8 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from riskplan.errors import UserError
-from riskplan.maps.lane_graph import LaneGraph, wrap_angle
+from riskplan.geometry import wrap_angle
+from riskplan.maps.lane_graph import LaneGraph
 
 # How far (m) a position may lie beyond a lane's first/last point and still count as on that lane: closes the gap
 # on the outer side of a kink where one lane ends and its successor begins.
