@@ -8,7 +8,6 @@ each slice becomes a ``Recording`` in our conventions: box-centre positions, yaw
 
 from __future__ import annotations
 
-import math
 import os
 import shutil
 from collections.abc import Callable
@@ -24,6 +23,7 @@ from riskplan.data.lane_cleanup import clean_lane_graph
 from riskplan.data.recording import Recording, Track
 from riskplan.errors import UserError
 from riskplan.maps.netconvert import import_opendrive, run_sumo_tool
+from riskplan.sumo import close_running, start_sumo, vehicle_pose, vehicle_size
 
 NetworkKind = Literal["grid", "spider", "rand", "file", "opendrive"]
 
@@ -134,13 +134,6 @@ def _netgenerate_args(spec: NetworkSpec) -> list[str]:
     return shape + common
 
 
-def sumo_to_pose(front_x: float, front_y: float, angle_deg: float, length: float) -> tuple[float, float, float]:
-    """Box-centre (x, y) and yaw (rad, CCW from +x) from SUMO's front-bumper position and compass angle."""
-    yaw = math.radians(90.0 - angle_deg)
-    yaw = (yaw + math.pi) % (2.0 * math.pi) - math.pi
-    return front_x - 0.5 * length * math.cos(yaw), front_y - 0.5 * length * math.sin(yaw), yaw
-
-
 class TrafficRecorder:
     """Reads every vehicle of the running libsumo simulation once per step and keeps our-convention rows.
 
@@ -165,9 +158,8 @@ class TrafficRecorder:
             seg = self._segment.get(vid, 0)
             tid = vid if seg == 0 else f"{vid}~{seg}"
             if tid not in self.sizes:
-                self.sizes[tid] = (float(veh.getLength(vid)), float(veh.getWidth(vid)))
-            fx, fy = veh.getPosition(vid)
-            x, y, yaw = sumo_to_pose(fx, fy, veh.getAngle(vid), self.sizes[tid][0])
+                self.sizes[tid] = vehicle_size(vid)
+            x, y, yaw = vehicle_pose(vid, self.sizes[tid][0])
             self.rows.setdefault(tid, []).append((self.step, x, y, yaw, veh.getSpeed(vid), veh.getAcceleration(vid)))
         self.step += 1
 
@@ -249,7 +241,8 @@ def simulate_network(
     per_slice = int(round(cfg.slice_s / dt))
     total_steps = warm + cfg.slices * per_slice
 
-    _start_sumo(net_path, cfg, seed)
+    close_running()  # libsumo runs one simulation at a time
+    start_sumo(net_path, cfg.step_length, seed=seed, flags=traffic_flags(cfg))
     try:
         vtypes = _add_vehicle_types(cfg, rng)
         recorder = TrafficRecorder()
@@ -294,20 +287,12 @@ def simulate_network(
     return recordings
 
 
-def _start_sumo(net_path: Path, cfg: SumoTrafficConfig, seed: int) -> None:
-    """Start the process-wide libsumo simulation (one at a time: close any earlier one first)."""
-    import libsumo
-
-    try:
-        libsumo.close()
-    except Exception:  # no simulation was running
-        pass
-    libsumo.start([
-        "sumo", "-n", str(net_path), "--step-length", str(cfg.step_length), "--seed", str(seed),
-        "--no-step-log", "true", "--no-warnings", "true", "--collision.action", "warn",
-        "--time-to-teleport", str(cfg.time_to_teleport), "--lanechange.duration", str(cfg.lanechange_duration),
-        "--default.speeddev", "0.1",
-    ])
+def traffic_flags(cfg: SumoTrafficConfig) -> list[str]:
+    """SUMO options of a traffic run beyond net, step and seed: no logs, collisions only warned about, stuck
+    vehicles teleported, lane changes over ``lanechange_duration`` and a small speed spread."""
+    return ["--no-step-log", "true", "--no-warnings", "true", "--collision.action", "warn",
+            "--time-to-teleport", str(cfg.time_to_teleport), "--lanechange.duration", str(cfg.lanechange_duration),
+            "--default.speeddev", "0.1"]  # fmt: skip
 
 
 def _add_vehicle_types(cfg: SumoTrafficConfig, rng: np.random.Generator) -> list[str]:

@@ -30,6 +30,7 @@ from riskplan.maps.lane_graph import LaneGraph
 from riskplan.maps.netconvert import convert_network
 from riskplan.maps.sumo_adapter import edge_of, load_sumo_net, route_edges
 from riskplan.sim.scenario import SCENARIO_FILE, load_scenario
+from riskplan.sumo import start_sumo
 
 Manoeuvre = Literal["left", "right", "straight", "merge"]
 # SUMO connection directions per manoeuvre (l/r: turn, L/R: partial turn, s: straight).
@@ -97,6 +98,8 @@ def lane_route_for_edges(lane_graph: LaneGraph, edges: list[str]) -> list[str]:
 
 PLATOON_SPACING_M = (18.0, 28.0)  # front-to-front distance between the vehicles of a platoon
 ARRIVAL_RADIUS_M = 2.5  # a vehicle "reaches" a conflict point when its front bumper comes this close
+PROBE_STEP_S = 0.05  # SUMO step of the lone arrival-time runs
+PROBE_FLAGS = ("--no-step-log", "true", "--no-warnings", "true", "--duration-log.disable", "true")
 
 
 def lone_arrival_time(net_path: Path, edges: list[str], depart_pos: float, start_speed: float, point: tuple[float, float],
@@ -117,8 +120,7 @@ def lone_arrival_time(net_path: Path, edges: list[str], depart_pos: float, start
     with tempfile.TemporaryDirectory(prefix="riskplan_builder_") as tmp:
         routes = Path(tmp) / "probe.rou.xml"
         routes.write_text(ET.tostring(root, encoding="unicode"))
-        libsumo.start(["sumo", "-n", str(net_path), "-r", str(routes), "--step-length", "0.05", "--no-step-log",
-                       "true", "--no-warnings", "true", "--duration-log.disable", "true"])  # fmt: skip
+        start_sumo(net_path, PROBE_STEP_S, routes, flags=PROBE_FLAGS)
         try:
             libsumo.simulationStep()
             while libsumo.simulation.getTime() < horizon_s and "probe" in libsumo.vehicle.getIDList():

@@ -2,8 +2,8 @@
 we integrate ourselves with the kinematic bicycle and place in SUMO each step so that traffic sees and reacts to it.
 
 Conventions: our states use the ego's rear axle (planner state) or box centres (other vehicles), yaw in radians
-counter-clockwise from +x. SUMO positions are FRONT bumper centres and angles degrees clockwise from north; all
-conversions live in this module. libsumo is a process-wide singleton: one ``SumoSimulation`` at a time.
+counter-clockwise from +x. SUMO positions are FRONT bumper centres and angles degrees clockwise from north; the
+conversions are ``riskplan.sumo``'s. libsumo is a process-wide singleton: one ``SumoSimulation`` at a time.
 """
 
 from __future__ import annotations
@@ -17,7 +17,8 @@ import numpy as np
 from shapely.geometry import LineString, Point
 
 from riskplan.errors import UserError
-from riskplan.maps.lane_graph import arc_lengths, wrap_angle
+from riskplan.geometry import offset_along, wrap_angle
+from riskplan.maps.lane_graph import arc_lengths
 from riskplan.maps.reference_path import ReferencePath, project_on_polyline
 from riskplan.maps.sumo_adapter import load_sumo_net, route_edges
 from riskplan.planning.bicycle import rk4_step
@@ -26,6 +27,7 @@ from riskplan.sim.collision import Collision, VehicleBox, find_collision
 from riskplan.sim.fault import RightOfWay, classify_collision
 from riskplan.sim.scenario import ScenarioSpec
 from riskplan.sim.traffic import EGO_ID, INSERTION_TOLERANCE_S, Insertion, TrafficVehicle, draw_traffic, route_file_xml
+from riskplan.sumo import start_sumo, sumo_angle, vehicle_pose, vehicle_size, yaw_from_sumo
 
 SPEED_MODE_DEFAULT = 31  # every check on: safe speed, max accel/decel, right of way, red lights
 SAFE_SPEED_BIT = 1  # keep a safe speed w.r.t. leaders and junction foes
@@ -33,6 +35,10 @@ RIGHT_OF_WAY_BIT = 8  # yield to foes approaching the junction (vehicles already
 REFERENCE_BACKOFF = 5.0  # the reference path starts this many metres behind the ego's rear axle
 MAX_HISTORY_S = 10.0
 LEADER_LOOKAHEAD = 100.0  # m: how far ahead a vehicle looks for the ego as its leader
+# SUMO options of an episode beyond net, routes, step and seed: SUMO's own collision handling and teleporting off
+# (our collision check judges contacts), no logs.
+EPISODE_FLAGS = ("--collision.action", "none", "--time-to-teleport", "-1", "--no-step-log", "true", "--no-warnings",
+                 "true", "--duration-log.disable", "true")
 
 
 class TrackHistory:
@@ -56,16 +62,6 @@ class TrackHistory:
         """A copy of the kept rows with ``t >= t0``."""
         kept = self._rows[max(0, self._n - self.capacity) : self._n]
         return kept[np.searchsorted(kept[:, 0], t0, side="left") :].copy()
-
-
-def sumo_angle(yaw: float) -> float:
-    """Our yaw (rad, CCW from +x) as a SUMO angle (deg, clockwise from north), in [0, 360)."""
-    return float((90.0 - np.degrees(yaw)) % 360.0)
-
-
-def yaw_from_sumo(angle_deg: float) -> float:
-    """A SUMO angle (deg, clockwise from north) as our yaw (rad, CCW from +x), wrapped to [-pi, pi)."""
-    return float(wrap_angle(np.radians(90.0 - angle_deg)))
 
 
 @dataclass(frozen=True)
@@ -108,7 +104,7 @@ class SumoSimulation:
         front_s = ego.pos if ego.pos >= 0 else start_lane.length + ego.pos
         fx, fy, yaw = start_lane.pose_at(front_s)
         back = ego.length - ego.rear_overhang
-        self._state = np.array([fx - back * np.cos(yaw), fy - back * np.sin(yaw), yaw, 0.0, ego.speed])
+        self._state = np.array([*offset_along(fx, fy, yaw, -back), yaw, 0.0, ego.speed])
         self._build_reference()
         self._ego_edges = tuple(route_edges(self.ego_route))
         self.traffic = draw_traffic(spec, self.seed)
@@ -159,11 +155,7 @@ class SumoSimulation:
         routes = Path(self._tmp.name) / "episode.rou.xml"
         routes.write_text(route_file_xml(self.spec, edges, ego_front_s, self.traffic, first_lane_speed))
         try:
-            libsumo.start([
-                "sumo", "-n", str(self.spec.net_path), "-r", str(routes), "--step-length", str(self.dt),
-                "--seed", str(self.seed % 2**31), "--collision.action", "none", "--time-to-teleport", "-1",
-                "--no-step-log", "true", "--no-warnings", "true", "--duration-log.disable", "true",
-            ])  # fmt: skip
+            start_sumo(self.spec.net_path, self.dt, routes, self.seed % 2**31, EPISODE_FLAGS)
         except Exception as exc:  # libsumo raises its own exception types for load errors
             self._tmp.cleanup()
             raise UserError(f"SUMO could not load scenario {self.spec.name!r}: {exc}") from exc
@@ -231,7 +223,7 @@ class SumoSimulation:
     def ego_box(self) -> VehicleBox:
         x, y, yaw, _, v = self._state
         half = self.ego_length / 2 - self.spec.ego.rear_overhang
-        cx, cy = x + half * np.cos(yaw), y + half * np.sin(yaw)
+        cx, cy = offset_along(x, y, yaw, half)
         return VehicleBox(EGO_ID, cx, cy, yaw, v, self.ego_length, self.ego_width)
 
     def vehicles(self) -> list[VehicleBox]:
@@ -322,14 +314,14 @@ class SumoSimulation:
         front = self.ego_length - self.spec.ego.rear_overhang
         yaw_rate = float(wrap_angle(yaw - old[2])) / self.dt
         delta = float(np.arctan(yaw_rate * self.wheelbase / v)) if v > 0.1 else old[3]
-        self._state = np.array([fx - front * np.cos(yaw), fy - front * np.sin(yaw), yaw, delta, v])
+        self._state = np.array([*offset_along(fx, fy, yaw, -front), yaw, delta, v])
         return np.array([(delta - old[3]) / self.dt, (v - old[4]) / self.dt])
 
     def _place_ego(self) -> None:
         """Put the SUMO ego where our bicycle is (front bumper centre, SUMO angle); applied in the next SUMO step."""
         x, y, yaw = self._state[:3]
         front = self.ego_length - self.spec.ego.rear_overhang
-        fx, fy = x + front * np.cos(yaw), y + front * np.sin(yaw)
+        fx, fy = offset_along(x, y, yaw, front)
         if EGO_ID in libsumo.vehicle.getIDList():
             # keepRoute bits: 1 = map onto the ego's own route (the right junction lane), 2 = keep x, y exactly.
             libsumo.vehicle.moveToXY(EGO_ID, "", -1, fx, fy, sumo_angle(yaw), keepRoute=3)
@@ -349,12 +341,10 @@ class SumoSimulation:
             if vid == EGO_ID:
                 continue
             if vid not in self._sizes:
-                self._sizes[vid] = (libsumo.vehicle.getLength(vid), libsumo.vehicle.getWidth(vid))
+                self._sizes[vid] = vehicle_size(vid)
             length, width = self._sizes[vid]
-            fx, fy = libsumo.vehicle.getPosition(vid)
-            yaw = yaw_from_sumo(libsumo.vehicle.getAngle(vid))
+            cx, cy, yaw = vehicle_pose(vid, length)
             speed = libsumo.vehicle.getSpeed(vid)
-            cx, cy = fx - length / 2 * np.cos(yaw), fy - length / 2 * np.sin(yaw)
             history = self._history.get(vid)
             yaw_rate = 0.0 if history is None else float(wrap_angle(yaw - history.last()[3])) / self.dt
             self._push(vid, [self.t, cx, cy, yaw, speed, libsumo.vehicle.getAcceleration(vid), yaw_rate])

@@ -9,17 +9,7 @@ import numpy as np
 import pytest
 import sumolib
 
-from riskplan.data.sumo_traffic import SumoTrafficConfig, TrafficRecorder, simulate_network, sumo_to_pose
-
-
-def test_pose_conversion_hand_cases():
-    # Compass 90 deg (east): yaw 0, centre 2 m behind (west of) the front bumper of a 4 m car.
-    assert sumo_to_pose(10.0, 5.0, 90.0, 4.0) == pytest.approx((8.0, 5.0, 0.0))
-    # Compass 0 deg (north): yaw +pi/2, centre south of the bumper.
-    assert sumo_to_pose(0.0, 0.0, 0.0, 4.0) == pytest.approx((0.0, -2.0, math.pi / 2))
-    # Compass 225 deg (south-west): yaw -3pi/4.
-    x, y, yaw = sumo_to_pose(0.0, 0.0, 225.0, 2.0 * math.sqrt(2))
-    assert (x, y, yaw) == pytest.approx((1.0, 1.0, -3 * math.pi / 4))
+from riskplan.data.sumo_traffic import SumoTrafficConfig, TrafficRecorder, simulate_network
 
 
 def _drive_and_record(net_path, steps=250, dt=0.1):

@@ -8,8 +8,9 @@ import pytest
 
 from riskplan.geometry import wrap_angle
 from riskplan.sim.scenario import load_scenario
-from riskplan.sim.sumo_sim import SumoSimulation, sumo_angle, yaw_from_sumo
+from riskplan.sim.sumo_sim import SumoSimulation
 from riskplan.sim.traffic import draw_traffic
+from riskplan.sumo import sumo_angle, yaw_from_sumo
 
 BRAKE = np.array([0.0, -3.0])
 
