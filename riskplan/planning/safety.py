@@ -47,6 +47,7 @@ from numba import njit
 from pydantic import Field
 
 from riskplan.config import StrictModel
+from riskplan.geometry import offset_along
 from riskplan.maps.reference_path import ReferencePath
 from riskplan.planning.base import AgentState, EgoGeometry, Plan, PlanningContext
 from riskplan.planning.tracking import constant_accelerations, follow_reference, refine_theta, stopping_accelerations
@@ -228,7 +229,7 @@ def ego_boxes(states: np.ndarray, ego: EgoGeometry, margin_front: float, margin_
     """The ego's boxes ``[C, S]`` along plans ``states [C, S, >=3]`` (rear axle poses), grown by the margins."""
     yaw = states[..., 2]
     shift = ego.length / 2 - ego.rear_overhang + margin_front / 2
-    centres = states[..., :2] + shift * np.stack([np.cos(yaw), np.sin(yaw)], axis=-1)
+    centres = np.stack(offset_along(states[..., 0], states[..., 1], yaw, shift), axis=-1)
     return BoxSet(centres, yaw, np.full(yaw.shape, ego.length / 2 + margin_front / 2),
                   np.full(yaw.shape, ego.width / 2 + margin_side), ["ego"] * len(states))
 

@@ -17,6 +17,7 @@ import numpy as np
 import sumolib
 from shapely.geometry import LineString
 
+from riskplan.geometry import world_to_frame
 from riskplan.sim.collision import MOVING_SPEED, VehicleBox
 
 COLLISION_KINDS = ("ego_stopped", "other_stopped", "front", "rear", "lateral")
@@ -44,7 +45,7 @@ def classify_collision(ego: VehicleBox, other: VehicleBox, ego_in_junction: bool
         return Fault("other_stopped", True)
     if front_bumper(ego).intersects(other.polygon()):
         return Fault("front", True)
-    ahead = (other.x - ego.x) * np.cos(ego.yaw) + (other.y - ego.y) * np.sin(ego.yaw)
+    ahead = world_to_frame(np.array([other.x, other.y]), np.array([ego.x, ego.y, ego.yaw]))[0]
     if ahead < 0 and front_bumper(other).intersects(ego.polygon()):
         return Fault("rear", False)
     return Fault("lateral", ego_in_junction and other_has_priority)

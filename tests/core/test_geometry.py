@@ -60,3 +60,12 @@ def test_box_polygons_overlap_and_touch():
     # A 2 x 2 square turned 45 deg: its corner points back along -x, sqrt(2) = 1.414 m from its centre.
     assert a.intersects(box_polygon(3.3, 0.0, np.pi / 4, 2.0, 2.0))  # corner at x = 1.886 < 2
     assert not a.intersects(box_polygon(3.5, 0.0, np.pi / 4, 2.0, 2.0))  # corner at x = 2.086 > 2
+
+
+def test_offset_along_on_arrays_is_the_stacked_formula_bit_for_bit():
+    """The safety layer shifted plan poses by ``xy + d * [cos, sin]``: the same bits through ``offset_along``."""
+    rng = np.random.default_rng(2)
+    xy, yaw = rng.uniform(-500, 500, (30, 40, 2)), rng.uniform(-7, 7, (30, 40))
+    for d in rng.uniform(-3, 5, 50):
+        stacked = xy + d * np.stack([np.cos(yaw), np.sin(yaw)], axis=-1)
+        assert np.stack(offset_along(xy[..., 0], xy[..., 1], yaw, d), axis=-1).tobytes() == stacked.tobytes()
