@@ -23,7 +23,7 @@ from riskplan.data.lane_cleanup import clean_lane_graph
 from riskplan.data.recording import Recording, Track
 from riskplan.errors import UserError
 from riskplan.maps.netconvert import import_opendrive, run_sumo_tool
-from riskplan.sumo import close_running, start_sumo, vehicle_pose, vehicle_size
+from riskplan.sumo import close_running, start_sumo, vehicle_size, vehicle_state
 
 NetworkKind = Literal["grid", "spider", "rand", "file", "opendrive"]
 
@@ -159,8 +159,7 @@ class TrafficRecorder:
             tid = vid if seg == 0 else f"{vid}~{seg}"
             if tid not in self.sizes:
                 self.sizes[tid] = vehicle_size(vid)
-            x, y, yaw = vehicle_pose(vid, self.sizes[tid][0])
-            self.rows.setdefault(tid, []).append((self.step, x, y, yaw, veh.getSpeed(vid), veh.getAcceleration(vid)))
+            self.rows.setdefault(tid, []).append((self.step, *vehicle_state(vid, self.sizes[tid][0])))
         self.step += 1
 
     def tracks(self, dt: float, start: int = 0, stop: int | None = None, min_steps: int = 2) -> dict[str, Track]:

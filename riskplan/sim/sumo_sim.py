@@ -27,7 +27,7 @@ from riskplan.sim.collision import Collision, VehicleBox, find_collision
 from riskplan.sim.fault import RightOfWay, classify_collision
 from riskplan.sim.scenario import ScenarioSpec
 from riskplan.sim.traffic import EGO_ID, INSERTION_TOLERANCE_S, Insertion, TrafficVehicle, draw_traffic, route_file_xml
-from riskplan.sumo import start_sumo, sumo_angle, vehicle_pose, vehicle_size, yaw_from_sumo
+from riskplan.sumo import start_sumo, sumo_angle, vehicle_size, vehicle_state, yaw_from_sumo
 
 SPEED_MODE_DEFAULT = 31  # every check on: safe speed, max accel/decel, right of way, red lights
 SAFE_SPEED_BIT = 1  # keep a safe speed w.r.t. leaders and junction foes
@@ -343,11 +343,10 @@ class SumoSimulation:
             if vid not in self._sizes:
                 self._sizes[vid] = vehicle_size(vid)
             length, width = self._sizes[vid]
-            cx, cy, yaw = vehicle_pose(vid, length)
-            speed = libsumo.vehicle.getSpeed(vid)
+            cx, cy, yaw, speed, accel = vehicle_state(vid, length)
             history = self._history.get(vid)
             yaw_rate = 0.0 if history is None else float(wrap_angle(yaw - history.last()[3])) / self.dt
-            self._push(vid, [self.t, cx, cy, yaw, speed, libsumo.vehicle.getAcceleration(vid), yaw_rate])
+            self._push(vid, [self.t, cx, cy, yaw, speed, accel, yaw_rate])
             boxes.append(VehicleBox(vid, cx, cy, yaw, speed, length, width))
         self._boxes = boxes
 

@@ -6,7 +6,7 @@ below the data sources, the closed loop and the scenario builder that drive libs
 
 from riskplan.sumo.conventions import pose_from_sumo, sumo_angle, yaw_from_sumo
 from riskplan.sumo.start import close_running, start_sumo
-from riskplan.sumo.vehicles import vehicle_pose, vehicle_size
+from riskplan.sumo.vehicles import vehicle_size, vehicle_state
 
-__all__ = ["close_running", "pose_from_sumo", "start_sumo", "sumo_angle", "vehicle_pose", "vehicle_size",
+__all__ = ["close_running", "pose_from_sumo", "start_sumo", "sumo_angle", "vehicle_size", "vehicle_state",
            "yaw_from_sumo"]
