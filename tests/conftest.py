@@ -6,7 +6,7 @@ from pathlib import Path
 
 import pytest
 
-from riskplan.maps.netconvert import build_plain
+from riskplan.sumo.netconvert import build_plain
 
 
 def build_net(tmp: Path, nodes: str, edges: str, name: str = "net") -> Path:

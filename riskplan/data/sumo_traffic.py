@@ -22,8 +22,8 @@ from riskplan.data.build import DatasetConfig, recordings_job
 from riskplan.data.lane_cleanup import clean_lane_graph
 from riskplan.data.recording import Recording, Track
 from riskplan.errors import UserError
-from riskplan.maps.netconvert import import_opendrive, run_sumo_tool
 from riskplan.sumo import close_running, start_sumo, vehicle_size, vehicle_state
+from riskplan.sumo.netconvert import import_opendrive, run_sumo_tool
 
 NetworkKind = Literal["grid", "spider", "rand", "file", "opendrive"]
 

@@ -10,7 +10,7 @@ import sys
 from pathlib import Path
 
 from riskplan.errors import UserError
-from riskplan.maps.netconvert import build_plain
+from riskplan.sumo.netconvert import build_plain
 
 SCENARIO_ROOT = Path(__file__).resolve().parent.parent / "scenarios"
 

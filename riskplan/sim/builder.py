@@ -27,10 +27,10 @@ from shapely.geometry import LineString, Point
 from riskplan.config import StrictModel
 from riskplan.errors import UserError
 from riskplan.maps.lane_graph import LaneGraph
-from riskplan.maps.netconvert import convert_network
 from riskplan.maps.sumo_adapter import edge_of, load_sumo_net, route_edges
 from riskplan.sim.scenario import SCENARIO_FILE, load_scenario
 from riskplan.sumo import start_sumo
+from riskplan.sumo.netconvert import convert_network
 
 Manoeuvre = Literal["left", "right", "straight", "merge"]
 # SUMO connection directions per manoeuvre (l/r: turn, L/R: partial turn, s: straight).

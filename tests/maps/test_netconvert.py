@@ -10,7 +10,7 @@ import pytest
 import sumolib
 
 from riskplan.errors import UserError
-from riskplan.maps.netconvert import import_opendrive, run_sumo_tool
+from riskplan.sumo.netconvert import import_opendrive, run_sumo_tool
 
 TOWN01 = Path(__file__).resolve().parents[2] / "data" / "maps" / "carla" / "Town01.xodr"
 

@@ -11,8 +11,8 @@ import yaml
 from riskplan.errors import UserError
 from riskplan.geometry import wrap_angle
 from riskplan.maps.sumo_adapter import load_sumo_net
-from riskplan.maps.netconvert import build_plain
 from riskplan.sim.scenario import SCENARIO_ROOT, list_scenarios, load_scenario
+from riskplan.sumo.netconvert import build_plain
 
 
 def test_built_in_scenarios_are_listed_and_load():
