@@ -1,7 +1,8 @@
-"""The SUMO layer: starting libsumo, SUMO's conventions as ours, and reading vehicle states.
+"""The SUMO layer: starting libsumo, SUMO's conventions as ours, reading vehicle states, and SUMO's command-line
+tools (netconvert, netgenerate).
 
-It sits above ``riskplan.maps`` (which reads SUMO nets and runs netconvert without importing this package) and
-below the data sources, the closed loop and the scenario builder that drive libsumo.
+Floors: it imports only ``riskplan.geometry`` and ``riskplan.errors``; ``riskplan.maps`` (which reads SUMO nets
+into lane graphs) never imports it, and the data sources, the closed loop and the scenario builder sit above both.
 """
 
 from riskplan.sumo.conventions import pose_from_sumo, sumo_angle, yaw_from_sumo
