@@ -10,7 +10,6 @@ from riskplan.geometry import wrap_angle
 from riskplan.sim.scenario import load_scenario
 from riskplan.sim.sumo_sim import SumoSimulation
 from riskplan.sim.traffic import draw_traffic
-from riskplan.sumo import sumo_angle, yaw_from_sumo
 
 BRAKE = np.array([0.0, -3.0])
 
@@ -19,14 +18,6 @@ def single_vehicle(**group):
     """Overrides for a scenario with one traffic group of one vehicle."""
     base = {"name": "car", "routes": [{"edges": ["W2C", "C2E"]}], "speed": [12.0, 12.0]}
     return {"traffic": [base | group]}
-
-
-@pytest.mark.parametrize(
-    "yaw, angle", [(0.0, 90.0), (np.pi / 2, 0.0), (np.pi, 270.0), (-np.pi / 2, 180.0), (np.pi / 4, 45.0)]
-)
-def test_angle_conventions(yaw, angle):
-    assert sumo_angle(yaw) == pytest.approx(angle)
-    assert float(wrap_angle(yaw_from_sumo(angle) - yaw)) == pytest.approx(0.0, abs=1e-12)
 
 
 def test_ego_starts_where_the_spec_says_and_sumo_reports_our_placement():

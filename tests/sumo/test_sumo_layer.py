@@ -25,6 +25,12 @@ def test_yaw_to_compass_degrees_hand_values(yaw, angle):
     assert sumo_angle(yaw) == pytest.approx(angle, abs=1e-9)
 
 
+def test_angle_round_trip():
+    for yaw in np.linspace(-np.pi, np.pi, 37, endpoint=False):
+        assert 0.0 <= sumo_angle(yaw) < 360.0
+        assert yaw_from_sumo(sumo_angle(yaw)) == pytest.approx(yaw, abs=1e-12)
+
+
 def test_pose_from_sumo_hand_cases():
     # Compass 90 deg (east): yaw 0, centre 2 m behind (west of) the front bumper of a 4 m car.
     assert pose_from_sumo(10.0, 5.0, 90.0, 4.0) == pytest.approx((8.0, 5.0, 0.0))
