@@ -9,7 +9,7 @@ import pytest
 from typer.testing import CliRunner
 
 from riskplan.data.cache import load_lane_graph, load_samples, read_manifest
-from riskplan.data.commands import data_app
+from riskplan.cli.data import data_app
 from riskplan.errors import UserError
 
 TINY = """

@@ -9,7 +9,7 @@ from typing import Any, Optional
 
 import typer
 
-from riskplan.cli_options import RAY_ADDRESS, WORKERS
+from riskplan.cli.options import RAY_ADDRESS, WORKERS
 
 
 def _simulation_config(config: Optional[Path], **flags: Any):

@@ -22,14 +22,14 @@ app = typer.Typer(
 
 # (module, attribute, command name): commands are plain functions registered here; sub-apps are typer.Typer objects.
 _COMMANDS = [
-    ("riskplan.experiments.commands", "simulate", "simulate"),
-    ("riskplan.experiments.commands", "render", "render"),
-    ("riskplan.experiments.commands", "demo", "demo"),
-    ("riskplan.experiments.commands", "campaign", "campaign"),
-    ("riskplan.prediction.trtp.commands", "train", "train"),
-    ("riskplan.experiments.prediction_eval.commands", "eval_prediction", "eval-prediction"),
+    ("riskplan.cli.simulate", "simulate", "simulate"),
+    ("riskplan.cli.simulate", "render", "render"),
+    ("riskplan.cli.simulate", "demo", "demo"),
+    ("riskplan.cli.simulate", "campaign", "campaign"),
+    ("riskplan.cli.train", "train", "train"),
+    ("riskplan.cli.eval_prediction", "eval_prediction", "eval-prediction"),
 ]
-_SUB_APPS = [("riskplan.data.commands", "data_app", "data"), ("riskplan.sim.commands", "scenario_app", "scenario")]
+_SUB_APPS = [("riskplan.cli.data", "data_app", "data"), ("riskplan.cli.scenario", "scenario_app", "scenario")]
 
 
 def _register() -> None:

@@ -7,7 +7,7 @@ from typing import Optional
 
 import typer
 
-from riskplan.cli_options import RAY_ADDRESS, WORKERS
+from riskplan.cli.options import RAY_ADDRESS, WORKERS
 
 data_app = typer.Typer(help="Build and inspect TRTP dataset caches.", no_args_is_help=True, add_completion=False)
 

@@ -1,0 +1,5 @@
+"""``python -m riskplan.cli``."""
+
+from riskplan.cli.app import main
+
+main()
