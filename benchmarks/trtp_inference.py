@@ -28,7 +28,7 @@ from riskplan.data.recording import Recording
 from riskplan.data.sumo_traffic import NetworkSpec, SumoTrafficConfig, build_network, simulate_network
 from riskplan.data.windows import SampleConfig, samples_from_scene
 from riskplan.prediction.base import AgentTrack, Scene
-from riskplan.prediction.trtp import reach
+from riskplan.maps import reach
 from riskplan.prediction.trtp.inference import predict_samples
 from riskplan.prediction.trtp.predictor import TRTPPredictor
 

@@ -20,8 +20,8 @@ import numpy as np
 from riskplan.data.windows import SampleConfig, sample_from_scene, samples_from_scene
 from riskplan.maps.sumo_adapter import load_sumo_net
 from riskplan.prediction.base import AgentTrack, Scene
-from riskplan.prediction.trtp.paths import PathConfig, generate_paths
-from riskplan.prediction.trtp.pieces import lane_pieces
+from riskplan.maps.lane_paths import PathConfig, generate_paths
+from riskplan.maps.lane_pieces import lane_pieces
 
 
 def build_grid(folder: Path, number: int, lanes: int) -> Path:

@@ -18,7 +18,7 @@ from riskplan.data.sample import Sample, world_to_frame
 from riskplan.errors import UserError
 from riskplan.maps.lane_graph import LaneGraph, wrap_angle
 from riskplan.prediction.base import AgentTrack, Scene
-from riskplan.prediction.trtp.paths import PathConfig, PathSet, generate_paths, generate_paths_many, path_containing
+from riskplan.maps.lane_paths import PathConfig, PathSet, generate_paths, generate_paths_many, path_containing
 
 
 class SampleConfig(StrictModel):

@@ -13,8 +13,8 @@ import numpy as np
 
 from riskplan.data.sample import frame_to_world
 from riskplan.maps.lane_graph import LaneGraph
-from riskplan.prediction.trtp.paths import PathConfig, PathSet, generate_paths
-from riskplan.prediction.trtp.pieces import lane_pieces
+from riskplan.maps.lane_paths import PathConfig, PathSet, generate_paths
+from riskplan.maps.lane_pieces import lane_pieces
 from riskplan.viz.style import in_default_style
 
 
@@ -30,7 +30,7 @@ def plot_paths(
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from riskplan.prediction.trtp.paths import path_containing
+    from riskplan.maps.lane_paths import path_containing
 
     cfg = cfg or PathConfig()
     pieces = lane_pieces(lane_graph, cfg.piece_length, cfg.piece_points)

@@ -16,7 +16,7 @@ from riskplan.maps.lane_graph import Lane, LaneGraph
 from riskplan.prediction.base import AgentTrack, Predictor, Scene
 from riskplan.prediction.trtp.checkpoint import load_checkpoint, save_checkpoint
 from riskplan.prediction.trtp.model import TRTP, TRTPConfig
-from riskplan.prediction.trtp.paths import generate_paths
+from riskplan.maps.lane_paths import generate_paths
 from riskplan.prediction.trtp.predictor import TRTPPredictor
 
 LANE_Y = (0.0, 3.5)

@@ -12,8 +12,8 @@ import torch
 
 from riskplan.data.windows import SampleConfig, _grid_states, sample_from_scene, samples_from_scene
 from riskplan.prediction.base import AgentTrack, Scene
-from riskplan.prediction.trtp.paths import generate_paths, generate_paths_many
-from riskplan.prediction.trtp.pieces import lane_pieces
+from riskplan.maps.lane_paths import generate_paths, generate_paths_many
+from riskplan.maps.lane_pieces import lane_pieces
 from riskplan.prediction.trtp.inference import predict_samples
 from riskplan.prediction.trtp.predictor import TRTPPredictor
 from riskplan.prediction.trtp.model import TRTP, TRTPConfig

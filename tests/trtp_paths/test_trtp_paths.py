@@ -5,8 +5,8 @@ import numpy as np
 import pytest
 
 from riskplan.maps.lane_graph import Lane, LaneGraph
-from riskplan.prediction.trtp.paths import PathConfig, generate_paths, path_containing, start_pieces, travel_range
-from riskplan.prediction.trtp.pieces import lane_pieces
+from riskplan.maps.lane_paths import PathConfig, generate_paths, path_containing, start_pieces, travel_range
+from riskplan.maps.lane_pieces import lane_pieces
 
 CFG = PathConfig(piece_length=3.0, a_max=2.0, b_max=4.0, v_max=25.0, horizon=6.0)
 

@@ -3,7 +3,7 @@
 import numpy as np
 
 from riskplan.maps.lane_graph import Lane, LaneGraph
-from riskplan.prediction.trtp.paths import PathConfig, generate_paths
+from riskplan.maps.lane_paths import PathConfig, generate_paths
 from riskplan.viz.paths_plot import plot_paths
 
 

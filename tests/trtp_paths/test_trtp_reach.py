@@ -7,9 +7,9 @@ import networkx as nx
 import numpy as np
 import pytest
 
-from riskplan.prediction.trtp import reach
-from riskplan.prediction.trtp.paths import generate_paths, start_pieces, travel_range
-from riskplan.prediction.trtp.pieces import lane_pieces
+from riskplan.maps import reach
+from riskplan.maps.lane_paths import generate_paths, start_pieces, travel_range
+from riskplan.maps.lane_pieces import lane_pieces
 
 from test_trtp_paths import CFG, cross
 

@@ -22,8 +22,8 @@ from pydantic import Field
 from riskplan.config import StrictModel
 from riskplan.data.sample import world_to_frame
 from riskplan.maps.lane_graph import LaneGraph
-from riskplan.prediction.trtp.pieces import LanePieces, PieceMatch, lane_pieces
-from riskplan.prediction.trtp.reach import reach_trees
+from riskplan.maps.lane_pieces import LanePieces, PieceMatch, lane_pieces
+from riskplan.maps.reach import reach_trees
 
 
 class PathConfig(StrictModel):

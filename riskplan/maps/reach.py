@@ -17,7 +17,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from riskplan.prediction.trtp.pieces import LanePieces
+from riskplan.maps.lane_pieces import LanePieces
 
 # Trees kept per map (a few KB each): enough for every piece that traffic occupies on a town-sized map at once.
 MAX_TREES = 4096
