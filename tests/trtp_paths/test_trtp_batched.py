@@ -10,7 +10,8 @@ from __future__ import annotations
 import numpy as np
 import torch
 
-from riskplan.data.windows import SampleConfig, _grid_states, sample_from_scene, samples_from_scene
+from riskplan.data.windows import SampleConfig
+from riskplan.prediction.trtp.scene_samples import _grid_states, sample_from_scene, samples_from_scene
 from riskplan.prediction.base import AgentTrack, Scene
 from riskplan.maps.lane_paths import generate_paths, generate_paths_many
 from riskplan.maps.lane_pieces import lane_pieces

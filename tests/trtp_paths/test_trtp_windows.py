@@ -5,17 +5,11 @@ import pytest
 
 from riskplan.data.recording import Recording, Track
 from riskplan.data.sample import frame_to_world, world_to_frame
-from riskplan.data.windows import (
-    SampleConfig,
-    build_sample,
-    frame_neighbours,
-    sample_from_scene,
-    samples_from_recording,
-    samples_from_scene,
-)
+from riskplan.data.windows import SampleConfig, build_sample, frame_neighbours, samples_from_recording
 from riskplan.errors import UserError
 from riskplan.maps.lane_graph import Lane, LaneGraph
 from riskplan.prediction.base import AgentTrack, Scene
+from riskplan.prediction.trtp.scene_samples import sample_from_scene, samples_from_scene
 
 
 def two_lane_road() -> LaneGraph:

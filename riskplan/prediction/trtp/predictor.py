@@ -1,6 +1,6 @@
 """TRTP as a ``Predictor``: one mode per candidate path for the agents near the ego, in the world frame.
 
-Per call: a sample per agent (``windows.samples_from_scene``: history on the model's grid, neighbours, paths), one
+Per call: a sample per agent (``scene_samples.samples_from_scene``: history on the model's grid, neighbours, paths), one
 batched forward pass of the traced network (``inference.TracedTRTP``), and the trajectories mapped back to the
 world. An agent TRTP cannot serve (beyond the radius, a track shorter than the model's history, no candidate path)
 gets one constant-velocity mode.
@@ -59,7 +59,7 @@ class TRTPPredictor:
         return [a for a in others if np.hypot(*(scene.agents[a].current[:2] - ego)) <= self.radius]
 
     def predict(self, scene: Scene) -> dict[str, AgentPrediction]:
-        from riskplan.data.windows import samples_from_scene
+        from riskplan.prediction.trtp.scene_samples import samples_from_scene
 
         steps = self.sample_config.future_steps
         targets = self._targets(scene)
