@@ -15,7 +15,8 @@ from pydantic import Field, model_validator
 
 from riskplan.config import StrictModel
 from riskplan.data.recording import Recording
-from riskplan.data.sample import Sample, world_to_frame
+from riskplan.data.sample import Sample
+from riskplan.geometry import world_to_frame
 from riskplan.errors import UserError
 from riskplan.maps.lane_graph import LaneGraph
 from riskplan.maps.lane_paths import PathConfig, PathSet, generate_paths, path_containing

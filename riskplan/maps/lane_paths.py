@@ -20,7 +20,7 @@ import numpy as np
 from pydantic import Field
 
 from riskplan.config import StrictModel
-from riskplan.data.sample import world_to_frame
+from riskplan.geometry import world_to_frame
 from riskplan.maps.lane_graph import LaneGraph
 from riskplan.maps.lane_pieces import LanePieces, PieceMatch, lane_pieces
 from riskplan.maps.reach import reach_trees

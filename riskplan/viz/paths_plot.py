@@ -11,7 +11,7 @@ from pathlib import Path
 
 import numpy as np
 
-from riskplan.data.sample import frame_to_world
+from riskplan.geometry import frame_to_world
 from riskplan.maps.lane_graph import LaneGraph
 from riskplan.maps.lane_paths import PathConfig, PathSet, generate_paths
 from riskplan.maps.lane_pieces import lane_pieces

@@ -16,7 +16,8 @@ from matplotlib.lines import Line2D
 from matplotlib.patches import PathPatch, Polygon as PolygonPatch
 from matplotlib.path import Path as MplPath
 
-from riskplan.data.sample import Sample, world_to_frame
+from riskplan.data.sample import Sample
+from riskplan.geometry import world_to_frame
 from riskplan.experiments.prediction_eval.metrics import ModeSet
 from riskplan.maps.lane_graph import LaneGraph
 from riskplan.viz.style import in_default_style

@@ -14,7 +14,7 @@ import shapely
 from typer.testing import CliRunner
 
 from riskplan.cli import app
-from riskplan.data.sample import frame_to_world
+from riskplan.geometry import frame_to_world
 
 REPO = Path(__file__).resolve().parents[2]
 RISKPLAN = str(Path(sys.executable).parent / "riskplan")

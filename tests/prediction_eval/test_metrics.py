@@ -10,7 +10,7 @@ from nuscenes.eval.prediction import metrics as devkit
 from nuscenes.eval.prediction.data_classes import Prediction
 from pred_eval_fixtures import l_road, make_sample, straight_road
 
-from riskplan.data.sample import frame_to_world
+from riskplan.geometry import frame_to_world
 from riskplan.experiments.prediction_eval.metrics import (
     ModeSet,
     RankedBatch,

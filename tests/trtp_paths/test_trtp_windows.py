@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from riskplan.data.recording import Recording, Track
-from riskplan.data.sample import frame_to_world, world_to_frame
+from riskplan.geometry import frame_to_world, world_to_frame
 from riskplan.data.windows import SampleConfig, build_sample, frame_neighbours, samples_from_recording
 from riskplan.errors import UserError
 from riskplan.maps.lane_graph import Lane, LaneGraph
