@@ -102,7 +102,7 @@ def render(
 
     The episode is re-simulated from its seed with the run's config and checked against the stored one.
     """
-    from riskplan.experiments.render import render_episode
+    from riskplan.experiments.replay import render_episode
 
     result = render_episode(run, episode, out)
     if result.reproduced is False:
@@ -132,7 +132,7 @@ def demo(
     """
     from riskplan.experiments.experiment import run_experiment
     from riskplan.experiments.predictors import default_predictor_name, method_label
-    from riskplan.experiments.render import render_episode, write_pictures
+    from riskplan.experiments.replay import render_episode, write_pictures
     from riskplan.experiments.results import RunFolder, markdown_table
     from riskplan.sim.scenario import list_scenarios, load_scenario
 

@@ -15,7 +15,7 @@ from riskplan.data.windows import SampleConfig
 from riskplan.experiments.closed_loop import ClosedLoop
 from riskplan.experiments.config import SimulationConfig
 from riskplan.experiments.experiment import run_experiment
-from riskplan.experiments.render import render_episode
+from riskplan.experiments.replay import render_episode
 from riskplan.experiments.results import RunFolder
 from riskplan.prediction.trtp.checkpoint import save_checkpoint
 from riskplan.prediction.trtp.model import TRTP, TRTPConfig
