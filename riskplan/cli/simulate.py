@@ -102,13 +102,16 @@ def render(
 
     The episode is re-simulated from its seed with the run's config and checked against the stored one.
     """
-    from riskplan.experiments.replay import render_episode
+    from riskplan.experiments.replay import pictures_folder, replay_episode
+    from riskplan.viz.animation import write_episode_pictures
 
-    result = render_episode(run, episode, out)
-    if result.reproduced is False:
+    replay = replay_episode(run, episode)
+    out = out if out is not None else pictures_folder(run, episode)
+    key_frames, animation = write_episode_pictures(replay.record, out, replay.config.render, replay.method)
+    if replay.reproduced is False:
         typer.secho("warning: the re-simulated episode differs from the stored one (solver time limit hit?)",
                     fg="yellow", err=True)  # fmt: skip
-    typer.echo(f"{result.record.outcome} at {result.record.t_end:.2f} s: {result.key_frames}, {result.animation}")
+    typer.echo(f"{replay.record.outcome} at {replay.record.t_end:.2f} s: {key_frames}, {animation}")
 
 
 def demo(
@@ -132,9 +135,10 @@ def demo(
     """
     from riskplan.experiments.experiment import run_experiment
     from riskplan.experiments.predictors import default_predictor_name, method_label
-    from riskplan.experiments.replay import render_episode, write_pictures
+    from riskplan.experiments.replay import pictures_folder, replay_episode
     from riskplan.experiments.results import RunFolder, markdown_table
     from riskplan.sim.scenario import list_scenarios, load_scenario
+    from riskplan.viz.animation import write_episode_pictures
 
     name = predictor or default_predictor_name()
     why = "chosen" if predictor else ("shipped checkpoint found" if name == "trtp" else "no TRTP checkpoint shipped")
@@ -149,14 +153,14 @@ def demo(
     for scenario in scenarios:
         cfg = _simulation_config(config, scenario=scenario, predictor=name, episodes=episodes, seed=seed)
         run_dir = out / scenario
-        pictures = run_dir / "render" / "episode_000"
         kept = []
         rows.append(run_experiment(cfg, run_dir, detail_seeds=frozenset({cfg.seed}), on_record=kept.append))
         if kept:
-            files = write_pictures(kept[0], pictures, cfg.render, method_label(cfg))
+            record, render, method = kept[0], cfg.render, method_label(cfg)
         else:  # resumed: the first episode was simulated earlier
-            result = render_episode(run_dir, 0, pictures)
-            files = (result.key_frames, result.animation)
+            replay = replay_episode(run_dir, 0)
+            record, render, method = replay.record, replay.config.render, replay.method
+        files = write_episode_pictures(record, pictures_folder(run_dir, 0), render, method)
         typer.echo(f"{scenario}: pictures {files[0]}, {files[1]}")
     RunFolder(out).path.mkdir(parents=True, exist_ok=True)
     (out / "summary.md").write_text(markdown_table(rows))

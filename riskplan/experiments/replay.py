@@ -1,5 +1,5 @@
-"""Pictures of one episode of a run: re-simulate its seed with details kept (the loop is deterministic), check
-the outcome against the stored one, and write the key-frame strip and the animation."""
+"""One episode of a run again: re-simulate its seed with details kept (the loop is deterministic) and check the
+outcome against the stored one; the record then goes to ``riskplan.viz`` to be drawn."""
 
 from __future__ import annotations
 
@@ -9,7 +9,7 @@ from pathlib import Path
 
 from riskplan.errors import UserError
 from riskplan.experiments.closed_loop import ClosedLoop
-from riskplan.experiments.config import RenderConfig
+from riskplan.experiments.config import SimulationConfig
 from riskplan.experiments.metrics import EpisodeMetrics
 from riskplan.experiments.predictors import method_label
 from riskplan.experiments.records import EpisodeRecord
@@ -17,12 +17,13 @@ from riskplan.experiments.results import RunFolder
 
 
 @dataclass
-class RenderResult:
-    """The files written and whether the re-simulation reproduced the stored episode (None: nothing stored)."""
+class Replay:
+    """The re-simulated episode, the run's config and method label, and whether the episode reproduced the stored
+    one (None: nothing stored)."""
 
-    key_frames: Path
-    animation: Path
     record: EpisodeRecord
+    config: SimulationConfig
+    method: str
     reproduced: bool | None
 
 
@@ -33,26 +34,18 @@ def matches(stored: EpisodeMetrics, record: EpisodeRecord) -> bool:
     )
 
 
-def write_pictures(record: EpisodeRecord, out: Path, render: RenderConfig, method: str) -> tuple[Path, Path]:
-    """``out/keyframes.png`` and ``out/episode.gif`` (or .mp4) of a record made with ``keep_details=True``."""
-    from riskplan.viz.animation import write_animation
-    from riskplan.viz.frames import key_frame_strip
-
-    return key_frame_strip(record, out / "keyframes.png", render, method), write_animation(
-        record, out / "episode", render, method
-    )
+def pictures_folder(run: str | Path, episode: int) -> Path:
+    """Where the pictures of episode ``episode`` of the run in ``run`` go by default."""
+    return RunFolder(run).path / "render" / f"episode_{episode:03d}"
 
 
-def render_episode(run: str | Path, episode: int, out: str | Path | None = None) -> RenderResult:
-    """Draw episode ``episode`` (seed = run seed + episode) of the run in ``run`` into ``out``."""
+def replay_episode(run: str | Path, episode: int) -> Replay:
+    """Re-simulate episode ``episode`` (seed = run seed + episode) of the run in ``run``."""
     folder = RunFolder(run)
     config = folder.read_config()
     if not 0 <= episode < config.episodes:
         raise UserError(f"episode {episode} is not in run {folder.path} (it has episodes 0..{config.episodes - 1})")
     seed = config.seed + episode
-    loop = ClosedLoop(config)
-    record = loop.run(seed, keep_details=True)
+    record = ClosedLoop(config).run(seed, keep_details=True)
     stored = {e.seed: e for e in folder.episodes()}.get(seed)
-    out = Path(out) if out is not None else folder.path / "render" / f"episode_{episode:03d}"
-    key_frames, animation = write_pictures(record, out, config.render, method_label(config))
-    return RenderResult(key_frames, animation, record, None if stored is None else matches(stored, record))
+    return Replay(record, config, method_label(config), None if stored is None else matches(stored, record))

@@ -14,7 +14,7 @@ import numpy as np
 from riskplan.errors import UserError
 from riskplan.experiments.config import RenderConfig
 from riskplan.experiments.records import EpisodeRecord
-from riskplan.viz.frames import episode_title, draw_map, draw_step, episode_view, panel_size
+from riskplan.viz.frames import episode_title, draw_map, draw_step, episode_view, key_frame_strip, panel_size
 from riskplan.viz.style import in_default_style
 
 
@@ -72,3 +72,10 @@ def write_animation(record: EpisodeRecord, path: str | Path, render: RenderConfi
     else:
         iio.imwrite(path, np.stack(frames), extension=".mp4", fps=render.fps)
     return path
+
+
+def write_episode_pictures(record: EpisodeRecord, out: Path, render: RenderConfig, method: str) -> tuple[Path, Path]:
+    """``out/keyframes.png`` and ``out/episode.gif`` (or .mp4) of a record made with ``keep_details=True``."""
+    return key_frame_strip(record, out / "keyframes.png", render, method), write_animation(
+        record, out / "episode", render, method
+    )

@@ -15,10 +15,11 @@ from riskplan.data.windows import SampleConfig
 from riskplan.experiments.closed_loop import ClosedLoop
 from riskplan.experiments.config import SimulationConfig
 from riskplan.experiments.experiment import run_experiment
-from riskplan.experiments.replay import render_episode
+from riskplan.experiments.replay import replay_episode
 from riskplan.experiments.results import RunFolder
 from riskplan.prediction.trtp.checkpoint import save_checkpoint
 from riskplan.prediction.trtp.model import TRTP, TRTPConfig
+from riskplan.viz.animation import write_episode_pictures
 
 from .records_fixture import episode_line
 
@@ -87,13 +88,15 @@ def test_rerun_skips_finished_seeds(resumed_run):
 
 def test_render_writes_key_frames_and_gif(resumed_run, tmp_path):
     out, _ = resumed_run
-    result = render_episode(out, 1, tmp_path / "pictures")
-    assert result.reproduced is True  # re-simulation equals the stored episode of seed 1
-    strip = iio.imread(result.key_frames)
+    replay = replay_episode(out, 1)
+    assert replay.reproduced is True  # re-simulation equals the stored episode of seed 1
+    key_frames, animation = write_episode_pictures(replay.record, tmp_path / "pictures", replay.config.render,
+                                                   replay.method)
+    strip = iio.imread(key_frames)
     assert strip.ndim == 3 and strip.shape[1] > 2 * strip.shape[0]  # a row of panels
-    frames = iio.imread(result.animation, index=None)
+    frames = iio.imread(animation, index=None)
     # 20 steps drawn every 2nd step: steps 0, 2, ..., 18 and the last step 19.
-    assert result.animation.suffix == ".gif" and frames.shape[0] == 11
+    assert animation.suffix == ".gif" and frames.shape[0] == 11
     assert frames[0].std() > 0 and not np.array_equal(frames[0], frames[-1])
 
 
