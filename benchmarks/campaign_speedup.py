@@ -26,6 +26,7 @@ from mpcc_solve_time import machine
 import riskplan.experiments.campaign as campaign_module
 from riskplan.experiments.campaign import run_campaign
 from riskplan.parallel import ParallelConfig
+from riskplan.viz import campaign_figures
 
 CONFIGS = Path(__file__).resolve().parents[1] / "configs"
 
@@ -79,7 +80,7 @@ def main() -> None:
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(tmp)
         path = campaign_file(folder, args.episodes, args.methods, args.scenario)
-        run_campaign(path, folder / "warmup", show_progress=False, episodes=1)  # solver builds, kernels, maps
+        run_campaign(path, folder / "warmup", campaign_figures, show_progress=False, episodes=1)  # solver builds, kernels, maps
         walls, parallel_parts = {}, {}
         for name, parallel in settings.items():
             tail_start = []
@@ -91,7 +92,7 @@ def main() -> None:
 
             campaign_module.free_flow_time = timed_free_flow
             start = time.perf_counter()
-            run_campaign(path, folder / name.replace(" ", "_"), parallel, show_progress=False)
+            run_campaign(path, folder / name.replace(" ", "_"), campaign_figures, parallel, show_progress=False)
             walls[name] = time.perf_counter() - start
             campaign_module.free_flow_time = free_flow_time
             parallel_parts[name] = tail_start[0] - start

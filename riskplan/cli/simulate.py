@@ -189,10 +189,11 @@ def campaign(
     """
     from riskplan.experiments.campaign import load_campaign, run_campaign
     from riskplan.parallel import ParallelConfig
+    from riskplan.viz import campaign_figures
 
     labels = [methods] if methods else None  # split against the campaign's own labels (they may hold commas)
     name = load_campaign(config, episodes, labels)[0].name  # every cell validated: bad input fails before anything runs
     out = out or Path("runs") / f"campaign_{name}"
-    run_campaign(config, out, ParallelConfig(workers=workers, ray_address=ray_address), show_progress=not quiet,
-                 episodes=episodes, methods=labels)
+    run_campaign(config, out, campaign_figures, ParallelConfig(workers=workers, ray_address=ray_address),
+                 show_progress=not quiet, episodes=episodes, methods=labels)
     typer.echo(f"report in {out / 'report' / 'report.md'}")

@@ -26,7 +26,7 @@ from riskplan.experiments.config import SimulationConfig, merge_overrides
 from riskplan.experiments.experiment import (FREE_FLOW_FILE, free_flow_time, measure_free_flow, run_episode,
                                              write_free_flow)
 from riskplan.experiments.metrics import RunSummary, summarize
-from riskplan.experiments.report import key_frame_path, key_frame_png, write_report
+from riskplan.experiments.report import ReportDrawings, key_frame_path, key_frame_png, write_report
 from riskplan.experiments.results import RunFolder, git_commit, machine_info, slug
 from riskplan.parallel import ParallelConfig, ray_session, run_jobs
 
@@ -130,7 +130,7 @@ def load_campaign(path: str | Path, episodes: int | None = None, methods: list[s
     return campaign, cells
 
 
-def _job(cells: dict[tuple[str, str], SimulationConfig]):
+def _job(cells: dict[tuple[str, str], SimulationConfig], drawings: ReportDrawings):
     """A job ``(kind, scenario, label, seed)``: an ``episode``, the cell's ``free_flow`` run or its ``key_frames``."""
     def run(job: tuple[str, str, str, int]):
         kind, scenario, label, seed = job
@@ -139,23 +139,24 @@ def _job(cells: dict[tuple[str, str], SimulationConfig]):
             return run_episode(config, seed)
         if kind == "free_flow":
             return measure_free_flow(config)
-        return key_frame_png(config, seed, label)
+        return key_frame_png(config, seed, label, drawings)
 
     return run
 
 
-def run_campaign(path: str | Path, out: str | Path, parallel: ParallelConfig = ParallelConfig(),
-                 show_progress: bool = True, episodes: int | None = None, methods: list[str] | None = None
-                 ) -> dict[tuple[str, str], RunSummary]:
+def run_campaign(path: str | Path, out: str | Path, drawings: ReportDrawings,
+                 parallel: ParallelConfig = ParallelConfig(), show_progress: bool = True, episodes: int | None = None,
+                 methods: list[str] | None = None) -> dict[tuple[str, str], RunSummary]:
     """Run every episode of the campaign at ``path`` (``episodes`` per cell, only ``methods`` when given) not yet
-    in ``out``, then write its report; returns the summary of every (scenario, method) cell."""
+    in ``out``, then write its report with ``drawings`` (``riskplan.viz.campaign_figures``); returns the summary
+    of every (scenario, method) cell."""
     campaign, cells = load_campaign(path, episodes, methods)
     with ray_session(parallel):  # an unreachable cluster fails before anything is written
-        return _run(campaign, cells, Path(out), parallel, show_progress)
+        return _run(campaign, cells, Path(out), drawings, parallel, show_progress)
 
 
 def _run(campaign: CampaignConfig, cells: dict[tuple[str, str], SimulationConfig], out: Path,
-         parallel: ParallelConfig, show_progress: bool) -> dict[tuple[str, str], RunSummary]:
+         drawings: ReportDrawings, parallel: ParallelConfig, show_progress: bool) -> dict[tuple[str, str], RunSummary]:
     folders = {key: RunFolder(out / "runs" / key[0] / slug(key[1])) for key in cells}
     for key, folder in folders.items():  # a changed cell config fails here, before anything is written
         if (folder.path / "run.json").is_file():
@@ -175,7 +176,7 @@ def _run(campaign: CampaignConfig, cells: dict[tuple[str, str], SimulationConfig
                TimeElapsedColumn(), TimeRemainingColumn()]  # fmt: skip
     with Progress(*columns, disable=not show_progress) as progress:
         task = progress.add_task(campaign.name, total=total, completed=total - len(jobs), last="")
-        for (kind, scenario, label, seed), result in run_jobs(_job(cells), jobs, parallel):
+        for (kind, scenario, label, seed), result in run_jobs(_job(cells, drawings), jobs, parallel):
             folder = folders[(scenario, label)]
             if kind == "episode":
                 folder.append(result)
@@ -194,7 +195,7 @@ def _run(campaign: CampaignConfig, cells: dict[tuple[str, str], SimulationConfig
         episodes = [e for e in folder.episodes() if e.seed in set(campaign.seeds)]
         summaries[key] = summarize(episodes, free_flow_time(cells[key], folder))
         folder.write_summary([summaries[key]])
-    write_report(out / "report", campaign, folders, summaries)
+    write_report(out / "report", campaign, folders, summaries, drawings)
     return summaries
 
 

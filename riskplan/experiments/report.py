@@ -10,14 +10,31 @@ import io
 import math
 from collections import defaultdict
 from pathlib import Path
+from typing import Protocol
 
 import numpy as np
 from scipy import stats
 
-from riskplan.experiments.config import SimulationConfig
+from riskplan.experiments.config import RenderConfig, SimulationConfig
 from riskplan.experiments.metrics import EpisodeMetrics, RunSummary, valid_episodes
+from riskplan.experiments.records import EpisodeRecord
 from riskplan.experiments.results import TABLE_HEADER, RunFolder, markdown_table, slug, table_cells
-from riskplan.viz.style import in_default_style
+
+
+class ReportDrawings(Protocol):
+    """How the report draws, handed in from above (the module ``riskplan.viz.campaign_figures``): this module
+    computes the numbers, these functions draw them."""
+
+    def key_frames(self, record: EpisodeRecord, render: RenderConfig, label: str) -> bytes:
+        """The key-frame strip of a record made with ``keep_details=True``, as PNG bytes."""
+
+    def speed_curves(self, path: Path, scenario: str, speeds: dict[str, list[list[float]]]) -> Path:
+        """Write speed over time per method label (one speed series per episode) to ``path``."""
+
+    def box_plots(self, path: Path, scenario: str, times: dict[str, list[float]],
+                  gaps: dict[str, list[float]]) -> Path:
+        """Write box plots of times to goal and closest gaps per method label to ``path``."""
+
 
 EXTRA_HEADER = ["method", "progress", "min TTC (s)", "TTC < 0.95 s", "comfortable", "planner ms (median / p95 / p99)"]
 
@@ -54,7 +71,7 @@ def _p(value: float) -> str:
 
 
 def write_report(out: Path, campaign, folders: dict[tuple[str, str], RunFolder],
-                 summaries: dict[tuple[str, str], RunSummary]) -> Path:
+                 summaries: dict[tuple[str, str], RunSummary], drawings: ReportDrawings) -> Path:
     """Write ``out/`` (``report.md`` indexes the rest); returns the path of ``report.md``."""
     out.mkdir(parents=True, exist_ok=True)
     episodes = {key: valid_episodes([e for e in folder.episodes() if e.seed in set(campaign.seeds)])
@@ -78,13 +95,24 @@ def write_report(out: Path, campaign, folders: dict[tuple[str, str], RunFolder],
                 p = comparisons(reference, episodes[(scenario, label)])
                 lines.append(f"| {label} | {_p(p['collisions'])} | {_p(p['at_fault'])} | {_p(p['success'])} | "
                              f"{_p(p['time'])} |")
-        figures = [_speed_curves(out, scenario, labels, episodes), _box_plots(out, scenario, labels, episodes)]
+        figures = _figures(out, scenario, labels, episodes, drawings)
         figures += [key_frame_path(out, scenario, label, campaign.frame_seed) for label in labels]  # campaign's jobs
         lines += [""] + [f"![{f.stem}]({f.name})" for f in figures] + [""]
     lines += ["## Worker memory", "", worker_memory_table(episodes), ""]
     report = out / "report.md"
     report.write_text("\n".join(lines))
     return report
+
+
+def _figures(out: Path, scenario: str, labels: list[str], episodes: dict[tuple[str, str], list[EpisodeMetrics]],
+             drawings: ReportDrawings) -> list[Path]:
+    """Speed over time (episodes with a speed series) and box plots (times of successful episodes, closest gaps)."""
+    cells = {label: episodes[(scenario, label)] for label in labels}
+    speeds = {label: [e.speeds_mps for e in runs if e.speeds_mps] for label, runs in cells.items()}
+    times = {label: [e.time_s for e in runs if e.success] for label, runs in cells.items()}
+    gaps = {label: [e.min_distance_m for e in runs if e.min_distance_m is not None] for label, runs in cells.items()}
+    return [drawings.speed_curves(out / f"{scenario}_speed.png", scenario, speeds),
+            drawings.box_plots(out / f"{scenario}_boxes.png", scenario, times, gaps)]
 
 
 def _csv(rows: list[RunSummary]) -> str:
@@ -96,74 +124,18 @@ def _csv(rows: list[RunSummary]) -> str:
     return buf.getvalue()
 
 
-@in_default_style
-def _speed_curves(out: Path, scenario: str, labels: list[str], episodes) -> Path:
-    """Mean ego speed over time per method with its 25-75 % band (episodes that ended hold no value)."""
-    import matplotlib.pyplot as plt
-
-    fig, ax = plt.subplots(figsize=(7, 3.5))
-    for label in labels:
-        runs = [e.speeds_mps for e in episodes[(scenario, label)] if e.speeds_mps]
-        if not runs:
-            continue
-        length = max(map(len, runs))
-        table = np.full((len(runs), length), np.nan)
-        for i, run in enumerate(runs):
-            table[i, : len(run)] = run
-        t = 0.05 * np.arange(length)
-        counts = np.sum(np.isfinite(table), axis=0)
-        keep = counts >= max(1, len(runs) // 4)  # drop the tail that only a few long episodes reach
-        with np.errstate(all="ignore"):
-            mean = np.nanmean(table, axis=0)
-            low, high = np.nanpercentile(table, 25, axis=0), np.nanpercentile(table, 75, axis=0)
-        ax.plot(t[keep], mean[keep], label=label)
-        ax.fill_between(t[keep], low[keep], high[keep], alpha=0.2)
-    ax.set(xlabel="time (s)", ylabel="ego speed (m/s)", title=f"{scenario}: speed over time (mean, 25-75 %)")
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    path = out / f"{scenario}_speed.png"
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
-    return path
-
-
-@in_default_style
-def _box_plots(out: Path, scenario: str, labels: list[str], episodes) -> Path:
-    """Time of the successful episodes and closest gap of all episodes, per method."""
-    import matplotlib.pyplot as plt
-
-    fig, axes = plt.subplots(1, 2, figsize=(10, 3.8))
-    times = [[e.time_s for e in episodes[(scenario, m)] if e.success] or [np.nan] for m in labels]
-    gaps = [[e.min_distance_m for e in episodes[(scenario, m)] if e.min_distance_m is not None] or [np.nan]
-            for m in labels]
-    for ax, data, title in ((axes[0], times, "time to goal (s), successful"), (axes[1], gaps, "closest gap (m)")):
-        ax.boxplot(data, tick_labels=labels)
-        ax.set_title(title, fontsize=10)
-        ax.tick_params(axis="x", labelsize=7, rotation=20)
-    fig.suptitle(scenario)
-    fig.tight_layout()
-    path = out / f"{scenario}_boxes.png"
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
-    return path
-
-
 def key_frame_path(out: Path, scenario: str, label: str, seed: int) -> Path:
     """Where the report keeps the key-frame strip of ``label`` on ``scenario``, episode ``seed``."""
     return out / f"{scenario}_{slug(label)}_seed{seed}.png"
 
 
-def key_frame_png(config: SimulationConfig, seed: int, label: str) -> bytes:
+def key_frame_png(config: SimulationConfig, seed: int, label: str, drawings: ReportDrawings) -> bytes:
     """The key-frame strip of episode ``seed`` of ``config`` (re-simulated with details kept) as PNG bytes, so that
     a worker process or a Ray worker on another machine can send it back."""
-    import tempfile
-
     from riskplan.experiments.experiment import closed_loop_for
-    from riskplan.viz.frames import key_frame_strip
 
     record = closed_loop_for(config).run(seed, keep_details=True)
-    with tempfile.TemporaryDirectory() as tmp:
-        return key_frame_strip(record, Path(tmp) / "strip.png", config.render, label).read_bytes()
+    return drawings.key_frames(record, config.render, label)
 
 
 def worker_memory_table(episodes: dict[tuple[str, str], list[EpisodeMetrics]]) -> str:

@@ -14,6 +14,7 @@ from scipy import stats
 from riskplan.experiments.campaign import run_campaign
 from riskplan.experiments.metrics import CollisionSummary
 from riskplan.experiments.report import comparisons
+from riskplan.viz import campaign_figures
 from tests.experiments.records_fixture import episode_line
 
 CONFIGS = Path(__file__).resolve().parents[2] / "configs"
@@ -42,7 +43,7 @@ def test_campaign_resumes_after_a_crash_with_identical_tables(tmp_path):
     path = tmp_path / "campaign.yaml"
     path.write_text(CAMPAIGN)
     out = tmp_path / "out"
-    run_campaign(path, out, show_progress=False)
+    run_campaign(path, out, campaign_figures, show_progress=False)
     table = outcome_columns(out / "report" / "left_turn.csv")
     episodes = out / "runs" / "left_turn" / "csp_pdm_closed" / "episodes.jsonl"
     lines = episodes.read_text().splitlines(keepends=True)
@@ -51,7 +52,7 @@ def test_campaign_resumes_after_a_crash_with_identical_tables(tmp_path):
     episodes.write_text(lines[0] + lines[1][: len(lines[1]) // 2])
     for file in (out / "report").iterdir():
         file.unlink()
-    run_campaign(path, out, show_progress=False)
+    run_campaign(path, out, campaign_figures, show_progress=False)
     again = episodes.read_text().splitlines()
     assert sorted(json.loads(line)["seed"] for line in again) == [7, 8, 9]  # nothing lost, nothing twice
     assert outcome_columns(out / "report" / "left_turn.csv") == table  # wall-time columns aside, the same table
@@ -73,7 +74,7 @@ def test_a_campaign_on_two_workers_gives_the_serial_tables_free_flow_and_key_fra
     runs = {}
     for workers in (1, 2):
         out = tmp_path / f"workers{workers}"
-        run_campaign(path, out, ParallelConfig(workers=workers), show_progress=False)
+        run_campaign(path, out, campaign_figures, ParallelConfig(workers=workers), show_progress=False)
         cell = out / "runs" / "left_turn" / "sumo_driver"
         runs[workers] = (outcome_columns(out / "report" / "left_turn.csv"), (cell / "free_flow.json").read_text(),
                          iio.imread(out / "report" / "left_turn_sumo_driver_seed7.png"))
