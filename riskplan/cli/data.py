@@ -7,9 +7,11 @@ from typing import Optional
 
 import typer
 
+from riskplan.cli.app import app
 from riskplan.cli.options import RAY_ADDRESS, WORKERS
 
 data_app = typer.Typer(help="Build and inspect TRTP dataset caches.", no_args_is_help=True, add_completion=False)
+app.add_typer(data_app, name="data")
 
 
 @data_app.command("build")

@@ -9,6 +9,8 @@ from typing import Optional
 
 import typer
 
+from riskplan.cli.app import app
+
 PATH_BASED_METHODS = ("TRTP", "CS-paths")  # one mode per candidate path: their off-road modes can be classified
 
 
@@ -58,6 +60,7 @@ def _write_offroad_breakdown(samples, scores, eval_data, out: Path) -> None:
         (out / "offroad_breakdown.md").write_text(markdown(results))
 
 
+@app.command("eval-prediction")
 def eval_prediction(
     data: Path = typer.Option(..., "--data", help="dataset cache folder (from `riskplan data build`) or dataset root"),
     split: str = typer.Option("test", "--split", help="split of the dataset to score"),

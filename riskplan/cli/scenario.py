@@ -7,8 +7,11 @@ from typing import Optional
 
 import typer
 
+from riskplan.cli.app import app
+
 scenario_app = typer.Typer(help="Build, list and draw closed-loop scenarios.", no_args_is_help=True,
                            add_completion=False)  # fmt: skip
+app.add_typer(scenario_app, name="scenario")
 
 
 @scenario_app.command("new")

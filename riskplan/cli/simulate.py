@@ -1,5 +1,6 @@
 """CLI commands of the closed loop: ``simulate`` (seeded episodes into a run folder), ``render`` (pictures of one
-episode) and ``demo`` (a few episodes of every scenario, table and pictures). Heavy imports stay in the bodies."""
+episode), ``demo`` (a few episodes of every scenario, table and pictures) and ``campaign`` (methods x scenarios x
+seeds and a report). Heavy imports stay in the bodies."""
 
 from __future__ import annotations
 
@@ -9,6 +10,7 @@ from typing import Any, Optional
 
 import typer
 
+from riskplan.cli.app import app
 from riskplan.cli.options import RAY_ADDRESS, WORKERS
 
 
@@ -42,6 +44,7 @@ def _print_table(rows) -> None:
     console.print(TABLE_NOTE, style="dim")
 
 
+@app.command("simulate")
 def simulate(
     scenario: Optional[str] = typer.Option(
         None, "--scenario", "-s", help="Scenario name (left_turn, merge) or a scenario YAML file. (default: left_turn)"
@@ -89,6 +92,7 @@ def simulate(
     typer.echo(f"results in {out}/ (summary.md, summary.csv, episodes.jsonl, run.json)")
 
 
+@app.command("render")
 def render(
     run: Path = typer.Option(..., "--run", "-r", help="Run folder written by `riskplan simulate`."),
     episode: int = typer.Option(
@@ -114,6 +118,7 @@ def render(
     typer.echo(f"{replay.record.outcome} at {replay.record.t_end:.2f} s: {key_frames}, {animation}")
 
 
+@app.command("demo")
 def demo(
     out: Path = typer.Option(Path("runs/demo"), "--out", "-o", help="Folder for every scenario's run and pictures."),
     episodes: int = typer.Option(3, "--episodes", "-n", min=1, help="Episodes per scenario."),
@@ -168,6 +173,7 @@ def demo(
     typer.echo(f"table in {out / 'summary.md'}")
 
 
+@app.command("campaign")
 def campaign(
     config: Path = typer.Option(..., "--config", "-c", help="Campaign YAML: scenarios, methods, seeds "
                                 "(example: configs/campaign_paper.yaml)."),

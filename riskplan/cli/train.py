@@ -1,4 +1,4 @@
-"""``riskplan train``: fit TRTP on a dataset cache and write the best checkpoint (registered in riskplan/cli.py)."""
+"""``riskplan train``: fit TRTP on a dataset cache and write the best checkpoint."""
 
 from __future__ import annotations
 
@@ -7,7 +7,10 @@ from pathlib import Path
 
 import typer
 
+from riskplan.cli.app import app
 
+
+@app.command("train")
 def train(
     config: Path = typer.Option(
         Path("configs/trtp_sumo.yaml"), "--config", help="YAML with 'model' (TRTPConfig) and 'train' (TrainConfig)."
