@@ -6,16 +6,19 @@ GIF via imageio's pillow plugin always works; MP4 needs the optional ``imageio-f
 from __future__ import annotations
 
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import imageio.v3 as iio
 import matplotlib.pyplot as plt
 import numpy as np
 
 from riskplan.errors import UserError
-from riskplan.experiments.config import RenderConfig
-from riskplan.experiments.records import EpisodeRecord
 from riskplan.viz.frames import episode_title, draw_map, draw_step, episode_view, key_frame_strip, panel_size
 from riskplan.viz.style import in_default_style
+
+if TYPE_CHECKING:  # the records and options come in as data; viz needs no experiments code
+    from riskplan.experiments.config import RenderConfig
+    from riskplan.experiments.records import EpisodeRecord
 
 
 def mp4_available() -> bool:
@@ -74,7 +77,8 @@ def write_animation(record: EpisodeRecord, path: str | Path, render: RenderConfi
     return path
 
 
-def write_episode_pictures(record: EpisodeRecord, out: Path, render: RenderConfig, method: str) -> tuple[Path, Path]:
+def write_episode_pictures(record: EpisodeRecord, out: Path, render: RenderConfig, method: str
+                           ) -> tuple[Path, Path]:
     """``out/keyframes.png`` and ``out/episode.gif`` (or .mp4) of a record made with ``keep_details=True``."""
     return key_frame_strip(record, out / "keyframes.png", render, method), write_animation(
         record, out / "episode", render, method

@@ -6,14 +6,19 @@ from __future__ import annotations
 
 import tempfile
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from riskplan.viz.frames import key_frame_strip
 from riskplan.viz.style import in_default_style
 
+if TYPE_CHECKING:  # the records and options come in as data; viz needs no experiments code
+    from riskplan.experiments.config import RenderConfig
+    from riskplan.experiments.records import EpisodeRecord
 
-def key_frames(record, render, label: str) -> bytes:
+
+def key_frames(record: EpisodeRecord, render: RenderConfig, label: str) -> bytes:
     """The key-frame strip of an episode record (made with ``keep_details=True``) as PNG bytes."""
     with tempfile.TemporaryDirectory() as tmp:
         return key_frame_strip(record, Path(tmp) / "strip.png", render, label).read_bytes()

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import matplotlib
 
@@ -23,12 +24,14 @@ from matplotlib.colors import LinearSegmentedColormap  # noqa: E402
 from matplotlib.lines import Line2D  # noqa: E402
 from matplotlib.patches import Polygon as PolygonPatch  # noqa: E402
 
-from riskplan.experiments.config import RenderConfig  # noqa: E402
-from riskplan.experiments.records import EpisodeRecord, StepRecord  # noqa: E402
 from riskplan.maps.lane_graph import LaneGraph  # noqa: E402
 from riskplan.risk.field import RiskParameters, evaluate_field_grid  # noqa: E402
 from riskplan.sim.collision import VehicleBox  # noqa: E402
 from riskplan.viz.style import in_default_style  # noqa: E402
+
+if TYPE_CHECKING:  # the records and options come in as data; viz needs no experiments code
+    from riskplan.experiments.config import RenderConfig
+    from riskplan.experiments.records import EpisodeRecord, StepRecord
 
 BACKGROUND = "#e9ecef"
 ROAD = "#c3c7cc"

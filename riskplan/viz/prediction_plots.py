@@ -7,6 +7,7 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import matplotlib.pyplot as plt
 import numpy as np
@@ -18,9 +19,11 @@ from matplotlib.path import Path as MplPath
 
 from riskplan.data.sample import Sample
 from riskplan.geometry import world_to_frame
-from riskplan.experiments.prediction_eval.metrics import ModeSet
 from riskplan.maps.lane_graph import LaneGraph
 from riskplan.viz.style import in_default_style
+
+if TYPE_CHECKING:  # the predictions come in as data; viz needs no experiments code
+    from riskplan.experiments.prediction_eval.metrics import ModeSet
 
 PROBABILITY_NORM = PowerNorm(gamma=0.5, vmin=0.0, vmax=1.0)
 MODE_CMAP = plt.get_cmap("plasma_r")
