@@ -9,6 +9,7 @@ inside one floor runs against the flow as much as a climb does.
 from __future__ import annotations
 
 import ast
+import functools
 from pathlib import Path
 
 import pytest
@@ -38,12 +39,13 @@ FLOORS: dict[str, int] = {
     "riskplan.cli": 11,
 }
 
-# Imports that still climb, each (file, imported module), to be fixed in their own areas and then removed from here:
-# the solver back end and the planner import each other, and the nuScenes reader builds the evaluation's data type.
+# Known exceptions, fixed elsewhere: empty these once those fixes are in (test_known_exceptions_still_exist says
+# when an entry no longer occurs). Imports that still climb, each (file, imported module): the nuScenes reader
+# builds the prediction evaluation's data type.
 KNOWN_CLIMBS: set[tuple[str, str]] = {
     ("riskplan/data/nuscenes_eval.py", "riskplan.experiments.prediction_eval.sources"),
 }
-# Loops of modules that import each other (sorted module names), likewise to be opened in their own area.
+# Loops of modules that import each other (sorted module names): the MPCC planner and its acados back end.
 KNOWN_CYCLES: set[tuple[str, ...]] = {
     ("riskplan.planning.mpcc", "riskplan.planning.mpcc_acados"),
 }
@@ -81,22 +83,29 @@ def imported_modules(source: str, module: str, is_package: bool) -> list[tuple[i
     return found
 
 
-def climbs(files: dict[str, str]) -> list[str]:
-    """``file:line -> module`` for each import of a higher floor; ``files`` maps repo-relative paths to sources."""
+def climbs(files: dict[str, str], allowed: set[tuple[str, str]] = KNOWN_CLIMBS) -> list[str]:
+    """``file:line -> module`` for each import of a higher floor that ``allowed`` does not hold; ``files`` maps
+    repo-relative paths to sources (their modules and riskplan's own are known by name)."""
+    modules = {module_name(Path(rel), Path(".")) for rel in files} | package_modules()
     out = []
     for rel, source in sorted(files.items()):
         module = module_name(Path(rel), Path("."))
         own = floor_of(module)
         for line, target in imported_modules(source, module, rel.endswith("__init__.py")):
+            target = owner(target, modules)
             floor = floor_of(target)
-            if floor is not None and own is not None and floor > own and (rel, _known(target)) not in KNOWN_CLIMBS:
-                out.append(f"{rel}:{line} -> {target}")
+            entry = f"{rel}:{line} -> {target}"
+            if floor is not None and own is not None and floor > own and (rel, target) not in allowed:
+                out += [] if entry in out else [entry]
     return out
 
 
-def _known(target: str) -> str:
-    """The module part of an imported name as ``KNOWN_CLIMBS`` spells it (``a.b.Name`` -> ``a.b``)."""
-    return target if target.split(".")[-1][:1].islower() else target.rsplit(".", 1)[0]
+def owner(target: str, modules: set[str]) -> str:
+    """The module an imported name lives in (``a.b.Name`` -> ``a.b``); the name itself when no module is known."""
+    name = target
+    while name and name not in modules:
+        name = name.rpartition(".")[0]
+    return name or target
 
 
 def cycles(files: dict[str, str]) -> list[tuple[str, ...]]:
@@ -104,13 +113,9 @@ def cycles(files: dict[str, str]) -> list[tuple[str, ...]]:
     modules = {module_name(Path(rel), Path(".")): (rel, src) for rel, src in files.items()}
     graph: dict[str, set[str]] = {}
     for module, (rel, source) in modules.items():
-        targets = set()
-        for _, target in imported_modules(source, module, rel.endswith("__init__.py")):
-            while target and target not in modules:  # a plain name: the module that defines it
-                target = target.rpartition(".")[0]
-            if target and target != module:
-                targets.add(target)
-        graph[module] = targets
+        targets = {owner(target, set(modules)) for _, target in imported_modules(source, module,
+                                                                             rel.endswith("__init__.py"))}
+        graph[module] = {t for t in targets if t in modules and t != module}
     index: dict[str, int] = {}
     low: dict[str, int] = {}
     stack: list[str] = []
@@ -141,8 +146,14 @@ def cycles(files: dict[str, str]) -> list[tuple[str, ...]]:
     return sorted(found)
 
 
+@functools.cache
 def package_files() -> dict[str, str]:
     return {p.relative_to(ROOT).as_posix(): p.read_text() for p in sorted(PACKAGE.rglob("*.py"))}
+
+
+@functools.cache
+def package_modules() -> frozenset[str]:
+    return frozenset(module_name(Path(rel), Path(".")) for rel in package_files())
 
 
 def test_every_module_stands_on_a_floor():
@@ -163,13 +174,8 @@ def test_no_import_loops():
 def test_known_exceptions_still_exist():
     """An entry of KNOWN_CLIMBS / KNOWN_CYCLES that no longer occurs is to be removed."""
     files = package_files()
-    saved = set(KNOWN_CLIMBS)
-    KNOWN_CLIMBS.clear()
-    try:
-        raw = {(line.split(":")[0], _known(line.split(" -> ")[1])) for line in climbs(files)}
-    finally:
-        KNOWN_CLIMBS.update(saved)
-    assert saved <= raw, f"no longer climbing: {saved - raw}"
+    raw = {(line.split(":")[0], line.split(" -> ")[1]) for line in climbs(files, allowed=set())}
+    assert KNOWN_CLIMBS <= raw, f"no longer climbing: {KNOWN_CLIMBS - raw}"
     assert KNOWN_CYCLES <= set(cycles(files)), f"no longer a loop: {KNOWN_CYCLES - set(cycles(files))}"
 
 
@@ -177,7 +183,7 @@ def test_known_exceptions_still_exist():
     ("rel", "source", "expected"),
     [
         # maps (2) reaching data (4) at module level, and experiments (9) inside a function
-        ("riskplan/maps/x.py", "from riskplan.data.sample import Sample\n", ["riskplan/maps/x.py:1 -> riskplan.data.sample.Sample"]),
+        ("riskplan/maps/x.py", "from riskplan.data.sample import Sample\n", ["riskplan/maps/x.py:1 -> riskplan.data.sample"]),
         ("riskplan/maps/x.py", "def f():\n    import riskplan.experiments.results\n",
          ["riskplan/maps/x.py:2 -> riskplan.experiments.results"]),
         # a submodule named in the import list: from riskplan import cli
