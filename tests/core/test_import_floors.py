@@ -51,9 +51,9 @@ KNOWN_CYCLES: set[tuple[str, ...]] = {
 }
 
 
-def module_name(path: Path, root: Path = ROOT) -> str:
+def module_name(rel: str) -> str:
     """``riskplan/maps/lane_graph.py`` -> ``riskplan.maps.lane_graph``; a package's ``__init__`` is the package."""
-    parts = list(path.relative_to(root).with_suffix("").parts)
+    parts = list(Path(rel).with_suffix("").parts)
     return ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
 
 
@@ -86,10 +86,10 @@ def imported_modules(source: str, module: str, is_package: bool) -> list[tuple[i
 def climbs(files: dict[str, str], allowed: set[tuple[str, str]] = KNOWN_CLIMBS) -> list[str]:
     """``file:line -> module`` for each import of a higher floor that ``allowed`` does not hold; ``files`` maps
     repo-relative paths to sources (their modules and riskplan's own are known by name)."""
-    modules = {module_name(Path(rel), Path(".")) for rel in files} | package_modules()
+    modules = {module_name(rel) for rel in files} | package_modules()
     out = []
     for rel, source in sorted(files.items()):
-        module = module_name(Path(rel), Path("."))
+        module = module_name(rel)
         own = floor_of(module)
         for line, target in imported_modules(source, module, rel.endswith("__init__.py")):
             target = owner(target, modules)
@@ -110,7 +110,7 @@ def owner(target: str, modules: set[str]) -> str:
 
 def cycles(files: dict[str, str]) -> list[tuple[str, ...]]:
     """Sorted module names of every loop (strongly connected set of two or more modules) of the import graph."""
-    modules = {module_name(Path(rel), Path(".")): (rel, src) for rel, src in files.items()}
+    modules = {module_name(rel): (rel, src) for rel, src in files.items()}
     graph: dict[str, set[str]] = {}
     for module, (rel, source) in modules.items():
         targets = {owner(target, set(modules)) for _, target in imported_modules(source, module,
@@ -153,11 +153,11 @@ def package_files() -> dict[str, str]:
 
 @functools.cache
 def package_modules() -> frozenset[str]:
-    return frozenset(module_name(Path(rel), Path(".")) for rel in package_files())
+    return frozenset(module_name(rel) for rel in package_files())
 
 
 def test_every_module_stands_on_a_floor():
-    missing = [rel for rel in package_files() if floor_of(module_name(Path(rel), Path("."))) is None]
+    missing = [rel for rel in package_files() if floor_of(module_name(rel)) is None]
     assert not missing, f"modules on no floor (add their prefix to FLOORS): {missing}"
 
 
