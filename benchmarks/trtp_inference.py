@@ -26,7 +26,8 @@ import torch
 
 from riskplan.data.recording import Recording
 from riskplan.data.sumo_traffic import NetworkSpec, SumoTrafficConfig, build_network, simulate_network
-from riskplan.data.windows import SampleConfig, samples_from_scene
+from riskplan.data.windows import SampleConfig
+from riskplan.prediction.trtp.scene_samples import samples_from_scene
 from riskplan.prediction.base import AgentTrack, Scene
 from riskplan.maps import reach
 from riskplan.prediction.trtp.inference import predict_samples

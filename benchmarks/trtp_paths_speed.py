@@ -17,7 +17,8 @@ from pathlib import Path
 
 import numpy as np
 
-from riskplan.data.windows import SampleConfig, sample_from_scene, samples_from_scene
+from riskplan.data.windows import SampleConfig
+from riskplan.prediction.trtp.scene_samples import sample_from_scene, samples_from_scene
 from riskplan.maps.sumo_adapter import load_sumo_net
 from riskplan.prediction.base import AgentTrack, Scene
 from riskplan.maps.lane_paths import PathConfig, generate_paths
