@@ -1,4 +1,4 @@
-"""Dataset building: data sources (a registry), build jobs, and the resumable write into a cache directory.
+"""Dataset building: the data-source protocol, build jobs, and the resumable write into a cache directory.
 
 A source turns its config into a list of ``BuildJob``s (one SUMO run, one ScenarioNet file, ...). Each job lands
 whole in one split (splits are by scene or network, never by window) and is written as one shard; a rerun skips
@@ -6,7 +6,7 @@ the jobs already written.
 
 Adding a source (e.g. nuScenes): write a module with an object ``SOURCE`` that has ``config_model`` (a
 ``DatasetConfig`` subclass) and ``jobs(config, seed, input_dir, work_dir) -> list[BuildJob]``, then register a
-factory that imports and returns it in ``DATA_SOURCES`` below. A job either wraps recordings
+factory that imports and returns it in ``riskplan.data.sources.DATA_SOURCES``. A job either wraps recordings
 (``recordings_job``) or returns samples itself (``BuildJob(job_id, split, run)`` with ``run(sample_config) ->
 JobOutput``).
 """
@@ -28,7 +28,6 @@ from riskplan.data.sample import Sample
 from riskplan.errors import UserError
 from riskplan.maps.lane_graph import LaneGraph
 from riskplan.parallel import ParallelConfig, run_jobs
-from riskplan.registry import Registry
 
 
 class DatasetConfig(StrictModel):
@@ -60,36 +59,6 @@ class DataSource(Protocol):
     config_model: type[DatasetConfig]
 
     def jobs(self, config: Any, seed: int, input_dir: Path | None, work_dir: Path) -> list[BuildJob]: ...
-
-
-# The sources of ``riskplan data build --source``; each factory imports its module only when chosen.
-DATA_SOURCES = Registry[DataSource]("data source")
-
-
-@DATA_SOURCES.register("sumo", label="SUMO traffic")
-def _sumo() -> DataSource:
-    from riskplan.data.sumo_traffic import SOURCE
-
-    return SOURCE
-
-
-@DATA_SOURCES.register("scenarionet", label="ScenarioNet")
-def _scenarionet() -> DataSource:
-    from riskplan.data.scenarionet import SOURCE
-
-    return SOURCE
-
-
-@DATA_SOURCES.register("nuscenes", label="nuScenes")
-def _nuscenes() -> DataSource:
-    from riskplan.data.nuscenes_source import SOURCE
-
-    return SOURCE
-
-
-def get_source(name: str) -> DataSource:
-    """The registered source ``name``; an unknown name is a UserError listing the known ones."""
-    return DATA_SOURCES.build(name)
 
 
 def map_id_of(recording: Recording) -> str:

@@ -105,7 +105,7 @@ def test_our_metrics_equal_the_devkit_on_hand_made_modes(trainval_root, helper):
     from riskplan.data.nuscenes_submission import devkit_config, devkit_metrics, submission
     from riskplan.experiments.prediction_eval.evaluate import PredictionEvalConfig, score_predictions
     from riskplan.prediction.base import AgentPrediction
-    from riskplan.experiments.prediction_eval.sources import SourceRequest
+    from riskplan.experiments.prediction_eval.eval_data import SourceRequest
 
     request = SourceRequest(trainval_root.path, "val", {"version": "v1.0-trainval"})
     shared_reader(str(trainval_root.path), "v1.0-trainval")._helper = helper
@@ -138,7 +138,7 @@ def test_devkit_off_road_rate_is_one_for_modes_beside_the_road(trainval_root, he
     from riskplan.data.nuscenes_submission import devkit_config, devkit_metrics, submission
     from riskplan.experiments.prediction_eval.evaluate import PredictionEvalConfig, score_predictions
     from riskplan.prediction.base import AgentPrediction
-    from riskplan.experiments.prediction_eval.sources import SourceRequest
+    from riskplan.experiments.prediction_eval.eval_data import SourceRequest
 
     request = SourceRequest(trainval_root.path, "val", {"version": "v1.0-trainval"})
     shared_reader(str(trainval_root.path), "v1.0-trainval")._helper = helper

@@ -14,7 +14,7 @@ from pred_eval_fixtures import DT, STEPS, make_sample, poses, straight_history, 
 import riskplan
 from riskplan.experiments.prediction_eval.evaluate import PredictionEvalConfig, evaluate
 from riskplan.prediction.base import AgentPrediction
-from riskplan.experiments.prediction_eval.sources import EvalData
+from riskplan.experiments.prediction_eval.eval_data import EvalData
 
 T = DT * np.arange(1, STEPS + 1)
 

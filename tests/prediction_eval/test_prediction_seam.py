@@ -13,8 +13,9 @@ import torch
 from nuscenes.prediction.models import physics
 from pred_eval_fixtures import make_sample, straight_history
 
-from riskplan.data.build import DATA_SOURCES
-from riskplan.data.windows import SampleConfig, samples_from_scene
+from riskplan.data.sources import DATA_SOURCES
+from riskplan.data.windows import SampleConfig
+from riskplan.prediction.trtp.scene_samples import samples_from_scene
 from riskplan.errors import UserError
 from riskplan.experiments.config import PredictorConfig
 from riskplan.experiments.prediction_eval.evaluate import predict_all

@@ -20,7 +20,7 @@ from riskplan.data.sample import Sample
 from riskplan.errors import UserError
 from riskplan.experiments.prediction_eval.methods import EvalMethod
 from riskplan.experiments.prediction_eval.metrics import RankedBatch, off_road_rate, prediction_metrics
-from riskplan.experiments.prediction_eval.sources import EvalData
+from riskplan.experiments.prediction_eval.eval_data import EvalData
 from riskplan.maps.lane_graph import LaneGraph
 from riskplan.prediction.base import AgentPrediction, Scene
 from riskplan.prediction.trtp.path_projection import TRTPDecodeConfig

@@ -19,7 +19,7 @@ from riskplan.data.nuscenes_source import NuScenesReader, check_request, iter_sp
 from riskplan.data.nuscenes_submission import compare_metrics, devkit_metrics, submission, write_submission
 from riskplan.data.sample import Sample
 from riskplan.errors import UserError
-from riskplan.experiments.prediction_eval.sources import EvalData
+from riskplan.experiments.prediction_eval.eval_data import EvalData
 
 OFFROAD_ATOL = 0.02  # ours checks polygons, the devkit a 10 px/m raster of the same polygons: edges may differ
 

@@ -1,6 +1,6 @@
 """TRTP as a ``Predictor``: one mode per candidate path, for the closed loop and the prediction evaluation.
 
-Per call: a sample per agent (the scene's prepared Samples, else ``windows.samples_from_scene``: history on the
+Per call: a sample per agent (the scene's prepared Samples, else ``scene_samples.samples_from_scene``: history on the
 model's grid, neighbours, paths), one batched forward pass of the traced network (``inference.TracedTRTP``), the
 optional inference-time decoding of ``TRTPDecodeConfig`` (snapping to the mode's path, merging near-duplicates),
 and the trajectories mapped back to the world (a prepared Sample's agent stays in its Sample's frame). An agent
@@ -75,7 +75,7 @@ class TRTPPredictor:
 
     def _samples(self, scene: Scene) -> dict[str, Sample]:
         """Model inputs by agent id: the scene's prepared Samples, else built for ``_targets`` from the lane graph."""
-        from riskplan.data.windows import samples_from_scene
+        from riskplan.prediction.trtp.scene_samples import samples_from_scene
 
         if scene.samples:
             return scene.samples

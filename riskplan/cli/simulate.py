@@ -1,5 +1,6 @@
 """CLI commands of the closed loop: ``simulate`` (seeded episodes into a run folder), ``render`` (pictures of one
-episode) and ``demo`` (a few episodes of every scenario, table and pictures). Heavy imports stay in the bodies."""
+episode), ``demo`` (a few episodes of every scenario, table and pictures) and ``campaign`` (methods x scenarios x
+seeds and a report). Heavy imports stay in the bodies."""
 
 from __future__ import annotations
 
@@ -9,7 +10,8 @@ from typing import Any, Optional
 
 import typer
 
-from riskplan.cli_options import RAY_ADDRESS, WORKERS
+from riskplan.cli.app import app
+from riskplan.cli.options import RAY_ADDRESS, WORKERS
 
 
 def _simulation_config(config: Optional[Path], **flags: Any):
@@ -42,6 +44,7 @@ def _print_table(rows) -> None:
     console.print(TABLE_NOTE, style="dim")
 
 
+@app.command("simulate")
 def simulate(
     scenario: Optional[str] = typer.Option(
         None, "--scenario", "-s", help="Scenario name (left_turn, merge) or a scenario YAML file. (default: left_turn)"
@@ -89,6 +92,7 @@ def simulate(
     typer.echo(f"results in {out}/ (summary.md, summary.csv, episodes.jsonl, run.json)")
 
 
+@app.command("render")
 def render(
     run: Path = typer.Option(..., "--run", "-r", help="Run folder written by `riskplan simulate`."),
     episode: int = typer.Option(
@@ -102,15 +106,19 @@ def render(
 
     The episode is re-simulated from its seed with the run's config and checked against the stored one.
     """
-    from riskplan.experiments.render import render_episode
+    from riskplan.experiments.replay import pictures_folder, replay_episode
+    from riskplan.viz.animation import write_episode_pictures
 
-    result = render_episode(run, episode, out)
-    if result.reproduced is False:
+    replay = replay_episode(run, episode)
+    out = out if out is not None else pictures_folder(run, episode)
+    key_frames, animation = write_episode_pictures(replay.record, out, replay.config.render, replay.method)
+    if replay.reproduced is False:
         typer.secho("warning: the re-simulated episode differs from the stored one (solver time limit hit?)",
                     fg="yellow", err=True)  # fmt: skip
-    typer.echo(f"{result.record.outcome} at {result.record.t_end:.2f} s: {result.key_frames}, {result.animation}")
+    typer.echo(f"{replay.record.outcome} at {replay.record.t_end:.2f} s: {key_frames}, {animation}")
 
 
+@app.command("demo")
 def demo(
     out: Path = typer.Option(Path("runs/demo"), "--out", "-o", help="Folder for every scenario's run and pictures."),
     episodes: int = typer.Option(3, "--episodes", "-n", min=1, help="Episodes per scenario."),
@@ -132,9 +140,10 @@ def demo(
     """
     from riskplan.experiments.experiment import run_experiment
     from riskplan.experiments.predictors import default_predictor_name, method_label
-    from riskplan.experiments.render import render_episode, write_pictures
+    from riskplan.experiments.replay import pictures_folder, replay_episode
     from riskplan.experiments.results import RunFolder, markdown_table
     from riskplan.sim.scenario import list_scenarios, load_scenario
+    from riskplan.viz.animation import write_episode_pictures
 
     name = predictor or default_predictor_name()
     why = "chosen" if predictor else ("shipped checkpoint found" if name == "trtp" else "no TRTP checkpoint shipped")
@@ -149,14 +158,14 @@ def demo(
     for scenario in scenarios:
         cfg = _simulation_config(config, scenario=scenario, predictor=name, episodes=episodes, seed=seed)
         run_dir = out / scenario
-        pictures = run_dir / "render" / "episode_000"
         kept = []
         rows.append(run_experiment(cfg, run_dir, detail_seeds=frozenset({cfg.seed}), on_record=kept.append))
         if kept:
-            files = write_pictures(kept[0], pictures, cfg.render, method_label(cfg))
+            record, render, method = kept[0], cfg.render, method_label(cfg)
         else:  # resumed: the first episode was simulated earlier
-            result = render_episode(run_dir, 0, pictures)
-            files = (result.key_frames, result.animation)
+            replay = replay_episode(run_dir, 0)
+            record, render, method = replay.record, replay.config.render, replay.method
+        files = write_episode_pictures(record, pictures_folder(run_dir, 0), render, method)
         typer.echo(f"{scenario}: pictures {files[0]}, {files[1]}")
     RunFolder(out).path.mkdir(parents=True, exist_ok=True)
     (out / "summary.md").write_text(markdown_table(rows))
@@ -164,6 +173,7 @@ def demo(
     typer.echo(f"table in {out / 'summary.md'}")
 
 
+@app.command("campaign")
 def campaign(
     config: Path = typer.Option(..., "--config", "-c", help="Campaign YAML: scenarios, methods, seeds "
                                 "(example: configs/campaign_paper.yaml)."),
@@ -185,10 +195,11 @@ def campaign(
     """
     from riskplan.experiments.campaign import load_campaign, run_campaign
     from riskplan.parallel import ParallelConfig
+    from riskplan.viz import campaign_figures
 
     labels = [methods] if methods else None  # split against the campaign's own labels (they may hold commas)
     name = load_campaign(config, episodes, labels)[0].name  # every cell validated: bad input fails before anything runs
     out = out or Path("runs") / f"campaign_{name}"
-    run_campaign(config, out, ParallelConfig(workers=workers, ray_address=ray_address), show_progress=not quiet,
-                 episodes=episodes, methods=labels)
+    run_campaign(config, out, campaign_figures, ParallelConfig(workers=workers, ray_address=ray_address),
+                 show_progress=not quiet, episodes=episodes, methods=labels)
     typer.echo(f"report in {out / 'report' / 'report.md'}")

@@ -7,9 +7,11 @@ from typing import Optional
 
 import typer
 
-from riskplan.cli_options import RAY_ADDRESS, WORKERS
+from riskplan.cli.app import app
+from riskplan.cli.options import RAY_ADDRESS, WORKERS
 
 data_app = typer.Typer(help="Build and inspect TRTP dataset caches.", no_args_is_help=True, add_completion=False)
+app.add_typer(data_app, name="data")
 
 
 @data_app.command("build")
@@ -31,7 +33,8 @@ def build(
 ) -> None:
     """Build (or resume) a dataset cache: samples per split as compressed shards, lane graphs, manifest.json."""
     from riskplan.config import load_config
-    from riskplan.data.build import get_source, write_cache
+    from riskplan.data.build import write_cache
+    from riskplan.data.sources import get_source
     from riskplan.parallel import ParallelConfig
 
     src = get_source(source)
