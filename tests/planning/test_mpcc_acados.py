@@ -14,10 +14,10 @@ import pytest
 from riskplan.config import build_config
 from riskplan.errors import UserError
 from riskplan.maps.reference_path import ReferencePath
-from riskplan.planning import mpcc_acados
+from riskplan.planning.mpcc import acados as mpcc_acados
 from riskplan.planning.bicycle import rk4_step
 from riskplan.planning.mpcc import MPCCConfig, MPCCPlanner, SolverOptions
-from riskplan.planning.mpcc_acados import COLD_STEP_TOL, AcadosMPCC, AcadosOptions, AcadosResult, acados_available, \
+from riskplan.planning.mpcc.acados import COLD_STEP_TOL, AcadosMPCC, AcadosOptions, AcadosResult, acados_available, \
     solver_digest
 from riskplan.prediction.base import AgentPrediction
 from riskplan.risk.field import risk_parameters

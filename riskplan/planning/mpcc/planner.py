@@ -30,7 +30,7 @@ from riskplan.errors import UserError
 from riskplan.maps.reference_path import ReferencePath
 from riskplan.planning.base import AgentState, Plan
 from riskplan.planning.bicycle import rk4_step
-from riskplan.planning.mpcc_acados import AcadosMPCC, AcadosOptions, acados_template
+from riskplan.planning.mpcc.acados import AcadosMPCC, AcadosOptions, acados_template
 from riskplan.risk import field as field_module
 from riskplan.prediction.base import AgentPrediction
 from riskplan.risk.field import SLOT_FIELDS, RiskFieldConfig, RiskParameters, casadi_gaussian_terms, risk_parameters

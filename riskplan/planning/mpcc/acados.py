@@ -42,7 +42,7 @@ from riskplan.config import StrictModel
 from riskplan.errors import UserError
 
 if TYPE_CHECKING:
-    from riskplan.planning.mpcc import MPCCPlanner
+    from riskplan.planning.mpcc.planner import MPCCPlanner
 
 PACKAGE = "comma-deps-acados"
 LIBRARIES = ("libblasfeo.so", "libhpipm.so", "libqpOASES_e.so", "libacados.so")  # dependency order
@@ -120,7 +120,8 @@ def acados_template() -> Any:
 def solver_digest(planner: MPCCPlanner) -> str:
     """Hash of everything a generated solver depends on (``MPCCPlanner.problem_digest``: model, reference tables,
     the code that builds the functions) plus the acados options compiled in and the acados / CasADi versions."""
-    from riskplan.planning import bicycle, mpcc
+    from riskplan.planning import bicycle
+    from riskplan.planning.mpcc import planner as mpcc
     from riskplan.risk import field
 
     generated = planner.config.solver.acados.model_dump(mode="json", exclude={"cold_iterations"})  # compiled in
@@ -163,7 +164,7 @@ class AcadosMPCC:
     def _ocp(self, template: Any) -> Any:
         """The OCP: states ``[x, y, yaw, delta, v, theta]``, inputs ``[delta_dot, a, v_theta]``, parameters the risk
         stage vector; bounds are placeholders (``solve`` sets them per stage)."""
-        from riskplan.planning.mpcc import NU, NX
+        from riskplan.planning.mpcc.planner import NU, NX
 
         cfg, opts, planner = self.config, self.options, self.planner
         x, u, p = ca.SX.sym("x", NX), ca.SX.sym("u", NU), ca.SX.sym("p", planner.stage_dim)
