@@ -22,12 +22,13 @@ from pathlib import Path
 
 import numpy as np
 import torch
-from mpcc_solve_time import machine
+from mpcc_solve_time import TIMED_CONFIG, context, machine
 from trtp_inference import HISTORY_S, NUM_AGENTS, SHIPPED, traffic_recording
 
 from riskplan.data.recording import Recording
 from riskplan.maps.reference_path import ReferencePath
-from riskplan.planning.mpcc import MPCCConfig, MPCCPlanner, SolverOptions
+from riskplan.planning.mpcc.config import SolverOptions
+from riskplan.planning.mpcc.planner import MPCCPlanner
 from riskplan.prediction.base import AgentTrack, Scene
 from riskplan.prediction.trtp.predictor import TRTPPredictor
 
@@ -102,7 +103,8 @@ def main() -> None:
     print(f"scenes: {len(scenes)} instants {rec.dt:g} s apart, ego {ego} at {speeds[0]:.1f}..{max(speeds):.1f} m/s, "
           f"{len(scenes[0].agents) - 1} vehicles predicted, reference {reference.theta[-1]:.0f} m")
     for backend in args.backend:
-        planner = MPCCPlanner(MPCCConfig(solver=SolverOptions(backend=backend)), reference)
+        config = TIMED_CONFIG.model_copy(update={"solver": SolverOptions(backend=backend)})
+        planner = MPCCPlanner(config, context(reference))
         times: dict[str, list[float]] = {k: [] for k in ("cycle wall", "cycle cpu", "predict cpu", "plan cpu")}
         statuses, answered = Counter(), Counter()
         for i, scene in enumerate(scenes):

@@ -27,10 +27,21 @@ import numpy as np
 from riskplan.maps.lane_graph import arc_lengths
 from riskplan.maps.reference_path import ReferencePath
 from riskplan.planning.bicycle import rk4_step
-from riskplan.planning.mpcc import MPCCConfig, MPCCPlanner, SolverOptions
+from riskplan.planning.base import PlanningContext
+from riskplan.planning.mpcc.config import MPCCConfig, SolverOptions
+from riskplan.planning.mpcc.planner import MPCCPlanner
 from riskplan.prediction.base import AgentPrediction
+from riskplan.risk.field import RiskFieldConfig
 
 LANE = 1.75  # lane centre offset from the road axis [m]; right-hand traffic, junction centred at the origin
+TS, WHEELBASE = 0.05, 2.7  # planner step [s] and wheelbase [m] of the scenarios' ego
+# The planner these timings were measured with (the weights and risk field before the closed-loop tuning).
+TIMED_CONFIG = MPCCConfig(q_c=2.0, q_r=60.0, risk=RiskFieldConfig(a=4.0, time_gap_s=0.0))
+
+
+def context(reference: ReferencePath) -> PlanningContext:
+    """The planning context of ``reference`` with the scenarios' step, wheelbase and vehicle limits."""
+    return PlanningContext(reference, Ts=TS, wheelbase=WHEELBASE)
 
 
 def _arc(center: tuple[float, float], radius: float, start: float, end: float) -> np.ndarray:
@@ -116,14 +127,14 @@ def drive(planner: MPCCPlanner, steps: int, scenario: str = "left_turn", speed_l
         cars = {"car1": [30.0, 10.0], "car2": [48.0, 10.0], "car3": [70.0, 9.0]}  # y, speed (southbound)
     else:  # a car stopped on the path 30 m ahead
         ego, cars = np.array([5.0, 0.0, 0.0, 0.0, 6.0]), {}
-    dt = planner.config.Ts
+    dt = TS
     inputs, plans = [], []
     for _ in range(steps):
         predictions = {cid: oncoming_prediction(cid, y, v) for cid, (y, v) in cars.items()} or STOPPED_CAR
         plan = timed_plan(planner, ego, predictions, speed_limit)
         inputs.append((ego.copy(), predictions))
         plans.append(plan)
-        ego = rk4_step(ego, plan.controls[0, :2], dt, planner.config.wheelbase)
+        ego = rk4_step(ego, plan.controls[0, :2], dt, WHEELBASE)
         for car in cars.values():
             car[0] -= car[1] * dt
     return inputs, plans
@@ -196,8 +207,8 @@ def main() -> None:
         reference = left_turn_reference()
     else:
         reference = ReferencePath.from_polyline(np.array([[0.0, 0.0], [300.0, 0.0]]))
-    config = MPCCConfig()
-    inputs, plans = drive(MPCCPlanner(config, reference), args.steps + 1, args.scenario)
+    config = TIMED_CONFIG
+    inputs, plans = drive(MPCCPlanner(config, context(reference)), args.steps + 1, args.scenario)
     ego_path = np.array([ego for ego, _ in inputs])
     print(f"{args.scenario}: ego from {ego_path[0, :2].round(1)} to {ego_path[-1, :2].round(1)}, "
           f"speed {ego_path[:, 4].min():.1f}..{ego_path[:, 4].max():.1f} m/s, N={config.N}, "
@@ -206,7 +217,7 @@ def main() -> None:
     for name in variants:
         start = time.perf_counter()
         solver = SolverOptions.model_validate({**config.solver.model_dump(), **VARIANTS[name]})
-        planner = MPCCPlanner(config.model_copy(update={"solver": solver}), reference)
+        planner = MPCCPlanner(config.model_copy(update={"solver": solver}), context(reference))
         built = time.perf_counter() - start
         other = replay(planner, inputs)
         other_med, other_p99 = summary(name, other)

@@ -125,10 +125,9 @@ class ClosedLoop:
         from riskplan.sim.sumo_sim import SumoSimulation
 
         config = self.config
-        sumo_drives_ego = getattr(config.planner, "sumo_drives_ego", False)
         if hasattr(self.predictor, "begin_episode"):  # e.g. the replay oracle records the ego-less run first
             self.predictor.begin_episode(self.spec, seed)
-        with SumoSimulation(self.spec, seed, sumo_drives_ego=sumo_drives_ego) as sim:
+        with SumoSimulation(self.spec, seed, ego_controller=config.ego_controller) as sim:
             planner = self._planner_for(sim)
             schedule = PredictionSchedule(self.predictor, config.predictor.period_s, sim.dt)
             steps: list[StepRecord] = []

@@ -6,17 +6,18 @@ the file.
 
 from __future__ import annotations
 
-from typing import Annotated, Any, Literal
+from typing import Annotated, Any, Literal, Union
 
 from pydantic import Field, field_validator, model_validator
 
 from riskplan.config import StrictModel, deep_merge
-from riskplan.planning.gpir_st import GPIRConfig
-from riskplan.planning.mpcc import MPCCConfig
-from riskplan.planning.pdm_closed import PDMClosedConfig
+from riskplan.planning.mpcc.config import MPCCConfig
+from riskplan.planning.registry import PLANNERS
 from riskplan.planning.safety import SafetyConfig
-from riskplan.planning.sumo_driver import SumoDriverConfig
-from riskplan.risk.field import RiskFieldConfig
+from riskplan.sim.ego_controller import EgoController
+
+# The options of any registered planner, told apart by their ``name``.
+PlannerConfig = Annotated[Union[tuple(entry.config for entry in PLANNERS)], Field(discriminator="name")]
 
 
 class PredictorConfig(StrictModel):
@@ -52,31 +53,6 @@ class RenderConfig(StrictModel):
     context_m: float = Field(40.0, ge=0.0, description="view also holds vehicles that came this close to the ego")
 
 
-class ClosedLoopRisk(RiskFieldConfig):
-    """The risk field of the closed loop: its length along the heading grows with the predicted speed (a time gap:
-    0.4 s at 3 m, about 8 m at 12 m/s, where a fixed 6 m was too short), and around a standing vehicle it is short,
-    so the ego can pass in front of a car that waits for it (a fixed 6 m froze both: timeouts)."""
-
-    a: float = Field(3.0, gt=0.0, description="Gaussian length scale along the agent's predicted heading [m]")
-    time_gap_s: float = Field(0.4, ge=0.0, description="the length grows by this times the predicted speed [s]")
-
-
-class ClosedLoopPlanner(MPCCConfig):
-    """MPCC weights tuned in closed loop on tuning seeds 1000+ (README "Closed-loop results"). ``q_v / (2 R[2])`` is
-    the speed the progress term alone asks for (1.0 / 0.06 = 17 m/s: the road's limit binds). ``q_r`` = 100: with
-    the safety layer doing the yielding, the soft risk only shapes the path; 300 (the setting without the layer)
-    made the ego creep behind crossing traffic (left turn 10.2 -> 8.5 s mean over seeds 1000-1029, no collision
-    either way). With ``q_v`` = 0.2 it crawled at 3.3 m/s. ``q_c`` = 10 (planner default 2) keeps it in its lane:
-    with 2 it swerved metres sideways around predicted vehicles, into a left-turning car's path or until it faced
-    away from its route and stood still."""
-
-    name: Literal["mpcc"] = "mpcc"
-    q_c: float = Field(10.0, ge=0.0, description="contouring error weight")
-    q_r: float = Field(100.0, ge=0.0, description="risk weight")
-    q_v: float = Field(1.0, ge=0.0, description="progress reward")
-    risk: ClosedLoopRisk = ClosedLoopRisk()
-
-
 class SimulationConfig(StrictModel):
     """One closed-loop experiment: ``episodes`` runs of ``scenario``; episode i uses seed ``seed + i``."""
 
@@ -84,8 +60,7 @@ class SimulationConfig(StrictModel):
     episodes: int = Field(20, ge=1)
     seed: int = Field(0, ge=0)
     predictor: PredictorConfig = PredictorConfig()
-    planner: Annotated[ClosedLoopPlanner | PDMClosedConfig | GPIRConfig | SumoDriverConfig,
-                       Field(discriminator="name")] = ClosedLoopPlanner()
+    planner: PlannerConfig = MPCCConfig()
     safety: SafetyConfig = Field(SafetyConfig(), description="on by default for mpcc, off for the baselines "
                                  "(they stay as their sources define them) unless safety.enabled is given")
     method: str | None = Field(None, description="label of the results' method column (default: from predictor, "
@@ -110,6 +85,12 @@ class SimulationConfig(StrictModel):
                 data = {**data, "safety": {**safety, "enabled": False}}
             data = {**data, "planner": planner}
         return data
+
+    @property
+    def ego_controller(self) -> EgoController:
+        """Who drives the ego in the simulation: SUMO's own driver model for the ``sumo_driver`` reference (its
+        planner only reports what SUMO did), otherwise the planner's controls through our bicycle."""
+        return "sumo" if self.planner.name == "sumo_driver" else "planner"
 
     @field_validator("scenario")
     @classmethod

@@ -1,47 +1,42 @@
-"""Planner registry: the closed loop asks for a planner by its config's ``name``; each name maps to a factory
-``(config, context) -> Planner``. Every planner can be wrapped by the safety layer (``riskplan.planning.safety``)."""
+"""Planner registry: the closed loop asks for a planner by its config's ``name``; each entry owns its factory
+``(config, context) -> Planner``, its config model and its label in result tables. Every planner can be wrapped by
+the safety layer (``riskplan.planning.safety``). Step, wheelbase and vehicle limits reach a planner only through
+the ``PlanningContext``."""
 
 from __future__ import annotations
 
-from collections.abc import Callable
-
-from riskplan.errors import UserError
 from riskplan.planning.base import Planner, PlanningContext
+from riskplan.planning.gpir_st import GPIRConfig, GPIRPlanner
+from riskplan.planning.mpcc.config import MPCCConfig
+from riskplan.planning.pdm_closed import PDMClosedConfig, PDMClosedPlanner
+from riskplan.planning.sumo_driver import SumoDriverConfig, SumoDriverPlanner
+from riskplan.registry import Registry
+
+PLANNERS = Registry[Planner]("planner")
 
 
-def _make_mpcc(config, context: PlanningContext) -> Planner:
-    from riskplan.planning.mpcc import MPCCPlanner
+@PLANNERS.register("mpcc", label="MPCC", config=MPCCConfig)
+def _make_mpcc(config: MPCCConfig, context: PlanningContext) -> Planner:
+    from riskplan.planning.mpcc.planner import MPCCPlanner  # the solver modules load only when one is built
 
-    return MPCCPlanner(config.model_copy(update={"wheelbase": context.wheelbase, "Ts": context.Ts}), context.reference)
+    return MPCCPlanner(config, context)
 
 
-def _make_pdm_closed(config, context: PlanningContext) -> Planner:
-    from riskplan.planning.pdm_closed import PDMClosedPlanner
-
+@PLANNERS.register("pdm_closed", label="PDM-Closed", config=PDMClosedConfig)
+def _make_pdm_closed(config: PDMClosedConfig, context: PlanningContext) -> Planner:
     return PDMClosedPlanner(config, context)
 
 
-def _make_sumo_driver(config, context: PlanningContext) -> Planner:
-    from riskplan.planning.sumo_driver import SumoDriverPlanner
-
-    return SumoDriverPlanner(config, context)
-
-
-def _make_gpir_st(config, context: PlanningContext) -> Planner:
-    from riskplan.planning.gpir_st import GPIRPlanner
-
+@PLANNERS.register("gpir_st", label="GPIR s-t", config=GPIRConfig)
+def _make_gpir_st(config: GPIRConfig, context: PlanningContext) -> Planner:
     return GPIRPlanner(config, context)
 
 
-PLANNERS: dict[str, Callable[..., Planner]] = {
-    "mpcc": _make_mpcc, "pdm_closed": _make_pdm_closed, "gpir_st": _make_gpir_st, "sumo_driver": _make_sumo_driver,
-}
+@PLANNERS.register("sumo_driver", label="SUMO driver", config=SumoDriverConfig)
+def _make_sumo_driver(config: SumoDriverConfig, context: PlanningContext) -> Planner:
+    return SumoDriverPlanner(config, context)
 
 
 def make_planner(config, context: PlanningContext) -> Planner:
-    """The planner ``config.name`` names, built for ``context``."""
-    try:
-        factory = PLANNERS[config.name]
-    except KeyError:
-        raise UserError(f"unknown planner {config.name!r}: choose one of {', '.join(sorted(PLANNERS))}") from None
-    return factory(config, context)
+    """The planner ``config.name`` names, built for ``context`` (an unknown name is a UserError)."""
+    return PLANNERS.build(config.name, config, context)

@@ -1,6 +1,7 @@
 """The "human driver" reference: SUMO's own car-following (Krauss) and junction model drives the ego along the same
-route and obeys right of way (speed mode 31). The planner side only reports what SUMO did; the simulator is started
-with ``sumo_drives_ego`` so that ``step`` ignores the control (``riskplan.sim.sumo_sim``)."""
+route and obeys right of way (speed mode 31). The planner side only reports what SUMO did; the closed loop's config
+(``SimulationConfig.ego_controller``) then starts the simulator with ``ego_controller="sumo"``, so that ``step``
+ignores the control (``riskplan.sim.sumo_sim``)."""
 
 from __future__ import annotations
 
@@ -18,10 +19,6 @@ class SumoDriverConfig(StrictModel):
     """No options: the ego's vType is the scenario's (``vehicle_type``, capped at ``ego.max_speed``)."""
 
     name: Literal["sumo_driver"] = "sumo_driver"
-
-    @property
-    def sumo_drives_ego(self) -> bool:
-        return True
 
 
 class SumoDriverPlanner(StatelessPlanner):

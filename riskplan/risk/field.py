@@ -24,12 +24,15 @@ SLOT_FIELDS = ("x", "y", "yaw", "p", "a")
 
 
 class RiskFieldConfig(StrictModel):
-    """Shape and discount of the field: ``a`` along the predicted heading, ``b`` across it (metres)."""
+    """Shape and discount of the field: ``a`` along the predicted heading, ``b`` across it (metres). The length
+    along the heading grows with the predicted speed (a time gap: 0.4 s at 3 m, about 8 m at 12 m/s, where a fixed
+    6 m was too short), and around a standing vehicle it is short, so the ego can pass in front of a car that waits
+    for it (a fixed 6 m froze both: timeouts)."""
 
-    a: float = Field(4.0, gt=0.0, description="Gaussian length scale along the agent's predicted heading [m]")
+    a: float = Field(3.0, gt=0.0, description="Gaussian length scale along the agent's predicted heading [m]")
     b: float = Field(1.6, gt=0.0, description="Gaussian length scale across the agent's heading [m]")
     gamma: float = Field(0.98, gt=0.0, le=1.0, description="discount per planner step: stage k is scaled by gamma^k")
-    time_gap_s: float = Field(0.0, ge=0.0, description="the field length grows by this times the predicted speed [s]")
+    time_gap_s: float = Field(0.4, ge=0.0, description="the field length grows by this times the predicted speed [s]")
 
 
 @dataclass

@@ -23,6 +23,7 @@ from riskplan.maps.sumo_adapter import load_sumo_net, route_edges
 from riskplan.planning.bicycle import rk4_step
 from riskplan.prediction.base import AgentTrack, Scene
 from riskplan.sim.collision import Collision, VehicleBox, find_collision
+from riskplan.sim.ego_controller import EGO_CONTROLLERS, EgoController
 from riskplan.sim.fault import RightOfWay, classify_collision
 from riskplan.sim.scenario import ScenarioSpec
 from riskplan.sim.traffic import EGO_ID, INSERTION_TOLERANCE_S, Insertion, TrafficVehicle, draw_traffic, route_file_xml
@@ -93,13 +94,17 @@ class SumoSimulation:
 
     _open: "SumoSimulation | None" = None
 
-    def __init__(self, spec: ScenarioSpec, seed: int, sumo_drives_ego: bool = False):
-        """``sumo_drives_ego``: SUMO's own car-following and junction model drives the ego on its route (the
-        human-driver reference) and ``step`` ignores the control; otherwise our bicycle does."""
+    def __init__(self, spec: ScenarioSpec, seed: int, ego_controller: EgoController = "planner"):
+        """``ego_controller`` (``riskplan.sim.ego_controller``): ``sumo``: SUMO's own car-following and junction
+        model drives the ego on its route (the human-driver reference) and ``step`` ignores the control;
+        ``planner``: our bicycle applies it."""
+        if ego_controller not in EGO_CONTROLLERS:
+            raise ValueError(f"ego_controller {ego_controller!r}: choose one of {', '.join(EGO_CONTROLLERS)}")
         if SumoSimulation._open is not None:
             raise RuntimeError("another SumoSimulation is still open (libsumo runs one at a time): close it first")
         self.spec, self.seed, self.dt = spec, int(seed), float(spec.dt)
-        self.sumo_drives_ego = sumo_drives_ego
+        self.ego_controller = ego_controller
+        self.sumo_drives_ego = ego_controller == "sumo"
         ego = spec.ego
         self.wheelbase, self.ego_length, self.ego_width = ego.wheelbase, ego.length, ego.width
         self.lane_graph = load_sumo_net(spec.net_path)

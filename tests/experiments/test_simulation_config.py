@@ -6,8 +6,7 @@ from pathlib import Path
 
 from riskplan.config import load_config
 from riskplan.experiments.config import SimulationConfig
-from riskplan.planning.mpcc import MPCCConfig
-from riskplan.risk.field import RiskFieldConfig
+from riskplan.planning.mpcc.config import MPCCConfig
 
 CONFIGS = Path(__file__).resolve().parents[2] / "configs"
 
@@ -15,13 +14,12 @@ CONFIGS = Path(__file__).resolve().parents[2] / "configs"
 def test_partial_planner_override_keeps_the_closed_loop_defaults(tmp_path):
     path = tmp_path / "sim.yaml"
     path.write_text("planner:\n  q_v: 0.5\n  risk:\n    b: 2.0\n")
-    defaults = SimulationConfig().planner
     cfg = load_config(SimulationConfig, path)
-    assert cfg.planner.q_v == 0.5 and cfg.planner.risk.b == 2.0
-    assert cfg.planner.q_r == defaults.q_r and cfg.planner.risk.a == defaults.risk.a
-    # Defaults of the closed loop differ from the planner's generic ones (which stay the planner's own).
-    assert (defaults.q_r, defaults.risk.a) != (MPCCConfig().q_r, RiskFieldConfig().a)
     assert isinstance(cfg.planner, MPCCConfig)
+    assert cfg.planner.q_v == 0.5 and cfg.planner.risk.b == 2.0
+    # The tuned closed-loop values stay in place around the two keys set.
+    assert (cfg.planner.q_c, cfg.planner.q_r, cfg.planner.risk.a, cfg.planner.risk.time_gap_s) == (10.0, 100.0, 3.0, 0.4)
+    assert SimulationConfig().planner == MPCCConfig()  # one set of planner defaults
 
 
 def test_shipped_configs_state_the_defaults_of_the_plain_command():

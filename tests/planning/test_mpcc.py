@@ -8,11 +8,17 @@ import numpy as np
 import pytest
 
 from riskplan.maps.reference_path import ReferencePath
+from riskplan.planning.base import PlanningContext, VehicleLimits
 from riskplan.planning.bicycle import rk4_step
-from riskplan.planning.mpcc import MPCCConfig, MPCCPlanner, SolverOptions
+from riskplan.planning.mpcc.config import MPCCConfig, SolverOptions
+from riskplan.planning.mpcc.planner import MPCCPlanner
 from riskplan.prediction.base import AgentPrediction
+from riskplan.risk.field import RiskFieldConfig
 
-CONFIG = MPCCConfig(N=40)
+# The weights and risk field these cases were worked out with (the closed loop's defaults differ).
+CONFIG = MPCCConfig(N=40, q_c=2.0, q_r=60.0, risk=RiskFieldConfig(a=4.0, time_gap_s=0.0))
+TS, WHEELBASE = 0.05, 2.7
+LIMITS = VehicleLimits()  # steering rate 1.0 rad/s, the plans 0.8 of it
 SPEED_LIMIT = 8.0
 EGO_FRONT = 3.6  # rear axle to front bumper [m] of a 4.5 m car with 0.9 m rear overhang
 CAR_LENGTH = 4.5
@@ -20,6 +26,10 @@ CAR_LENGTH = 4.5
 
 def straight_road() -> ReferencePath:
     return ReferencePath.from_polyline(np.array([[0.0, 0.0], [300.0, 0.0]]))
+
+
+def context(reference: ReferencePath) -> PlanningContext:
+    return PlanningContext(reference, Ts=TS, wheelbase=WHEELBASE, limits=LIMITS)
 
 
 def gentle_curve(radius: float = 50.0) -> ReferencePath:
@@ -32,7 +42,7 @@ def gentle_curve(radius: float = 50.0) -> ReferencePath:
 
 @pytest.fixture(scope="module")
 def straight_planner() -> MPCCPlanner:
-    return MPCCPlanner(CONFIG, straight_road())
+    return MPCCPlanner(CONFIG, context(straight_road()))
 
 
 def drive(planner: MPCCPlanner, ego: np.ndarray, steps: int, predictions=None, speed_limit: float = SPEED_LIMIT):
@@ -42,7 +52,7 @@ def drive(planner: MPCCPlanner, ego: np.ndarray, steps: int, predictions=None, s
     for _ in range(steps):
         plan = planner.plan(states[-1], predictions or {}, speed_limit)
         plans.append(plan)
-        states.append(rk4_step(states[-1], plan.controls[0, :2], CONFIG.Ts, CONFIG.wheelbase))
+        states.append(rk4_step(states[-1], plan.controls[0, :2], TS, WHEELBASE))
     return np.stack(states), plans
 
 
@@ -65,7 +75,7 @@ def test_straight_road_follows_path_and_settles_at_speed_limit(straight_planner)
 
 def test_gentle_curve_follows_path_at_speed_limit():
     reference = gentle_curve()
-    planner = MPCCPlanner(CONFIG, reference)
+    planner = MPCCPlanner(CONFIG, context(reference))
     states, plans = drive(planner, np.array([-15.0, 0.0, 0.0, 0.0, SPEED_LIMIT]), 140)  # 7 s: well into the arc
     assert all(p.status == "solved" for p in plans)
     assert contouring_errors(reference, states).max() < 0.3
@@ -74,7 +84,7 @@ def test_gentle_curve_follows_path_at_speed_limit():
     assert states[:, 4].max() <= SPEED_LIMIT + 1e-3
     assert states[-20:, 4] == pytest.approx(SPEED_LIMIT, abs=0.15)
     # Steady steering on the arc matches the bicycle's geometry: tan(delta) = L / R.
-    assert np.tan(states[-1, 3]) == pytest.approx(CONFIG.wheelbase / 50.0, rel=0.15)
+    assert np.tan(states[-1, 3]) == pytest.approx(WHEELBASE / 50.0, rel=0.15)
 
 
 def stopped_car(x: float) -> AgentPrediction:
@@ -103,11 +113,11 @@ def test_solver_converges_while_approaching_a_stopped_car(straight_planner):
 
 def test_failed_warm_solve_falls_back_to_the_shifted_plan():
     config = CONFIG.model_copy(update={"solver": SolverOptions(max_iter=0)})  # every warm-started solve fails
-    planner = MPCCPlanner(config, straight_road())
+    planner = MPCCPlanner(config, context(straight_road()))
     ego = np.array([5.0, 0.0, 0.0, 0.0, 5.0])
     first = planner.plan(ego, {}, SPEED_LIMIT)
     assert first.status == "solved"  # the first (cold) solve has its own iteration budget
-    ego = rk4_step(ego, first.controls[0, :2], config.Ts, config.wheelbase)
+    ego = rk4_step(ego, first.controls[0, :2], TS, WHEELBASE)
     second = planner.plan(ego, {}, SPEED_LIMIT)
     assert second.status == "shifted" and second.solver_status == "Maximum_Iterations_Exceeded"
     assert second.states[:-1] == pytest.approx(first.states[1:], abs=0.0)
@@ -115,7 +125,7 @@ def test_failed_warm_solve_falls_back_to_the_shifted_plan():
     # The appended tail holds steering and speed and integrates the bicycle one step.
     tail = first.states[-1]
     assert second.states[-1, 4] == pytest.approx(tail[4])
-    assert second.states[-1, 0] == pytest.approx(tail[0] + config.Ts * tail[4], rel=1e-6)
+    assert second.states[-1, 0] == pytest.approx(tail[0] + TS * tail[4], rel=1e-6)
     # After a fallback the next solve is a cold one again, which succeeds.
     assert planner.plan(ego, {}, SPEED_LIMIT).status == "solved"
 
@@ -131,7 +141,7 @@ def test_repeated_failures_shift_max_shifts_times_then_brake(straight_planner):
     assert all(p.solver_status not in ("Solve_Succeeded", "Solved_To_Acceptable_Level", "") for p in statuses)
     brake = statuses[-1]
     # Full braking from the current state, steering held: v_k = max(v0 + a_min k Ts, 0).
-    expected_v = np.maximum(ego[4] + CONFIG.bounds.a_min * CONFIG.Ts * np.arange(CONFIG.N + 1), 0.0)
+    expected_v = np.maximum(ego[4] + LIMITS.a_min * TS * np.arange(CONFIG.N + 1), 0.0)
     assert brake.states[:, 4] == pytest.approx(expected_v, abs=1e-9)
     assert brake.states[0, :5] == pytest.approx(ego)
     assert np.all(brake.controls[:, 0] == 0.0) and np.all(brake.states[:, 1] == 0.0)
@@ -154,8 +164,9 @@ def test_same_inputs_give_the_same_plan(straight_planner):
 def test_stagewise_hessian_equals_casadis_hessian_of_the_whole_lagrangian():
     # The planner assembles IPOPT's Hessian from per-stage blocks; with the exact risk term it must equal CasADi's
     # own Hessian of lam_f f + lam_g' g over the whole problem, at an arbitrary point.
-    config = MPCCConfig(N=6, max_agents=1, max_modes=2, solver=SolverOptions(risk_hessian="exact"))
-    solver = MPCCPlanner(config, straight_road())._warm_solvers[0]
+    config = CONFIG.model_copy(update={"N": 6, "max_agents": 1, "max_modes": 2,
+                                     "solver": SolverOptions(risk_hessian="exact")})
+    solver = MPCCPlanner(config, context(straight_road()))._ipopt.warm_solvers[0]
     oracle = solver.oracle()
     rng = np.random.default_rng(3)
     w = rng.normal(size=oracle.numel_in(0))
@@ -172,12 +183,12 @@ def test_stagewise_hessian_equals_casadis_hessian_of_the_whole_lagrangian():
 def test_psd_risk_hessian_hand_case_and_saddle_behind_a_car():
     # One Gaussian at the origin heading east, one ego circle at the rear axle: Theta = exp(-q), q = x^2/a^2 +
     # y^2/b^2 (discount 1, p = 1). Its PSD stand-in is q_r exp(-q) grad q grad q' in (x, y); nothing on yaw.
-    config = MPCCConfig(N=3, max_agents=1, max_modes=1, ego_circles=(0.0,))
-    planner = MPCCPlanner(config, straight_road())
+    config = CONFIG.model_copy(update={"N": 3, "max_agents": 1, "max_modes": 1, "ego_circles": (0.0,)})
+    planner = MPCCPlanner(config, context(straight_road()))
     a2, b2 = config.risk.a ** 2, config.risk.b ** 2
     stage = [1.0, 0.0, 0.0, 0.0, 1.0, config.risk.a]
     for x, y in ((-3.0, 0.7), (-3.0, 0.0)):
-        terms, psd = (np.array(v) for v in planner._stage_cost()([x, y, 0.3, 0.0, 5.0, 0.0], stage))
+        terms, psd = (np.array(v) for v in planner.problem.stage_cost()([x, y, 0.3, 0.0, 5.0, 0.0], stage))
         value = math.exp(-(x**2 / a2 + y**2 / b2))
         grad_q = np.array([2 * x / a2, 2 * y / b2])
         assert terms[2, 0] == pytest.approx(config.q_r * value, rel=1e-12)
@@ -186,6 +197,6 @@ def test_psd_risk_hessian_hand_case_and_saddle_behind_a_car():
         assert np.linalg.eigvalsh(psd).min() >= -1e-12
     # On the line behind the car the exact lateral curvature is -2 q_r exp(-q) / b^2 < 0 (a saddle), the PSD one 0.
     x = ca.SX.sym("x", 6)
-    exact = ca.Function("h", [x], [ca.hessian(planner._stage_cost()(x, stage)[0][2], x)[0]])([-3.0, 0, 0, 0, 5, 0])
+    exact = ca.Function("h", [x], [ca.hessian(planner.problem.stage_cost()(x, stage)[0][2], x)[0]])([-3.0, 0, 0, 0, 5, 0])
     assert float(exact[1, 1]) == pytest.approx(-2 * config.q_r * math.exp(-9 / a2) / b2, rel=1e-12)
     assert psd[1, 1] == 0.0

@@ -1,4 +1,4 @@
-"""acados backend of the MPCC (riskplan.planning.mpcc_acados) against the IPOPT one on the same inputs: converged
+"""acados backend of the MPCC (riskplan.planning.mpcc.acados) against the IPOPT one on the same inputs: converged
 SQP gives IPOPT's plan, RTI after a warm-up stays near it, a failed acados solve is solved by IPOPT (counted in
 ``plan.meta['backend']``), asking for acados without the package is a one-line config error, and the whole-horizon
 (batched) solver calls store and give exactly what the package's per-stage calls do. A 2 s horizon and 4 risk slots
@@ -14,18 +14,23 @@ import pytest
 from riskplan.config import build_config
 from riskplan.errors import UserError
 from riskplan.maps.reference_path import ReferencePath
-from riskplan.planning.mpcc import acados as mpcc_acados
+from riskplan.planning.base import PlanningContext, VehicleLimits
 from riskplan.planning.bicycle import rk4_step
-from riskplan.planning.mpcc import MPCCConfig, MPCCPlanner, SolverOptions
-from riskplan.planning.mpcc.acados import COLD_STEP_TOL, AcadosMPCC, AcadosOptions, AcadosResult, acados_available, \
-    solver_digest
+from riskplan.planning.mpcc import acados_package
+from riskplan.planning.mpcc.acados import BATCH_MODULE, COLD_STEP_TOL, AcadosMPCC, AcadosResult, solver_digest
+from riskplan.planning.mpcc.acados_package import acados_available
+from riskplan.planning.mpcc.config import AcadosOptions, MPCCConfig, SolverOptions
+from riskplan.planning.mpcc.planner import MPCCPlanner
 from riskplan.prediction.base import AgentPrediction
-from riskplan.risk.field import risk_parameters
+from riskplan.risk.field import RiskFieldConfig, risk_parameters
 
 ROOT = Path(__file__).resolve().parents[2]
 
 needs_acados = pytest.mark.skipif(not acados_available(), reason="comma-deps-acados is not installed (make venv)")
-BASE = MPCCConfig(N=40, max_agents=2, max_modes=2)
+# The weights and risk field these cases were worked out with (the closed loop's defaults differ).
+BASE = MPCCConfig(N=40, max_agents=2, max_modes=2, q_c=2.0, q_r=60.0, risk=RiskFieldConfig(a=4.0, time_gap_s=0.0))
+TS, WHEELBASE = 0.05, 2.7
+LIMITS = VehicleLimits()  # steering rate 1.0 rad/s, the plans 0.8 of it
 SPEED_LIMIT = 8.0
 
 
@@ -38,6 +43,10 @@ def config(backend: str = "ipopt", **acados) -> MPCCConfig:
 
 def straight_road() -> ReferencePath:
     return ReferencePath.from_polyline(np.array([[0.0, 0.0], [300.0, 0.0]]))
+
+
+def context(reference: ReferencePath) -> PlanningContext:
+    return PlanningContext(reference, Ts=TS, wheelbase=WHEELBASE, limits=LIMITS)
 
 
 def slower_car(x: float = 30.0, speed: float = 3.0) -> dict[str, AgentPrediction]:
@@ -54,17 +63,17 @@ def road() -> ReferencePath:
 
 @pytest.fixture(scope="module")
 def ipopt(road) -> MPCCPlanner:
-    return MPCCPlanner(config(), road)
+    return MPCCPlanner(config(), context(road))
 
 
 @pytest.fixture(scope="module")
 def sqp(road) -> MPCCPlanner:
-    return MPCCPlanner(config("acados", nlp_solver="SQP", tol=1e-8, max_iter=100), road)
+    return MPCCPlanner(config("acados", nlp_solver="SQP", tol=1e-8, max_iter=100), context(road))
 
 
 @pytest.fixture(scope="module")
 def rti(road) -> MPCCPlanner:
-    return MPCCPlanner(config("acados"), road)
+    return MPCCPlanner(config("acados"), context(road))
 
 
 def nlp_parameters(planner: MPCCPlanner, ego: np.ndarray, predictions) -> tuple[np.ndarray, np.ndarray]:
@@ -90,18 +99,17 @@ def test_converged_sqp_gives_the_ipopt_plan(ipopt, sqp):
     assert np.abs(plan.controls - reference.controls).max() < 1e-3
     # acados's objective is the IPOPT NLP's objective (stage costs divided by Ts, since acados multiplies by it)
     x0, p = nlp_parameters(ipopt, ego, predictions)
-    terms = np.asarray(ipopt._cost_terms(ipopt._pack(plan.states, plan.controls), p)).ravel()
+    terms = np.asarray(ipopt._ipopt.cost_terms(ipopt.problem.pack(plan.states, plan.controls), p)).ravel()
     assert plan.cost == pytest.approx(terms.sum(), rel=1e-9)
     assert plan.cost == pytest.approx(reference.cost, rel=1e-6)
     # The plan obeys the plant: the numpy bicycle RK4 (plus theta) from x0, and the box bounds.
     assert plan.states[0] == pytest.approx(x0, abs=1e-9)
     for k in range(BASE.N):
-        nxt = np.concatenate([rk4_step(plan.states[k, :5], plan.controls[k, :2], BASE.Ts, BASE.wheelbase),
-                              [plan.states[k, 5] + BASE.Ts * plan.controls[k, 2]]])
+        nxt = np.concatenate([rk4_step(plan.states[k, :5], plan.controls[k, :2], TS, WHEELBASE),
+                              [plan.states[k, 5] + TS * plan.controls[k, 2]]])
         assert plan.states[k + 1] == pytest.approx(nxt, abs=1e-9)
-    b = BASE.bounds
-    assert np.all(np.abs(plan.controls[:, 0]) <= b.delta_dot_max + 1e-6)
-    assert np.all((plan.controls[:, 1] >= b.a_min - 1e-6) & (plan.controls[:, 1] <= b.a_max + 1e-6))
+    assert np.all(np.abs(plan.controls[:, 0]) <= 0.8 * LIMITS.delta_dot_max + 1e-6)
+    assert np.all((plan.controls[:, 1] >= LIMITS.a_min - 1e-6) & (plan.controls[:, 1] <= LIMITS.a_max + 1e-6))
     assert np.all(plan.states[1:, 4] <= SPEED_LIMIT + 1e-6) and np.all(plan.states[:, 4] >= -1e-6)
 
 
@@ -119,8 +127,8 @@ def test_rti_after_warm_up_stays_near_the_converged_plan(ipopt, rti):
             reference = ipopt.plan(ego, predictions, SPEED_LIMIT)
         plan = rti.plan(ego, predictions, SPEED_LIMIT)
         assert plan.status == "solved" and plan.meta["backend"] == "acados" and (plan.iterations == 1 or step == 0)
-        ego = rk4_step(ego, plan.controls[0, :2], BASE.Ts, BASE.wheelbase)
-        car_x += 3.0 * BASE.Ts
+        ego = rk4_step(ego, plan.controls[0, :2], TS, WHEELBASE)
+        car_x += 3.0 * TS
         previous = plan
     plan = previous
     assert reference.status == "solved"
@@ -150,8 +158,8 @@ def test_rti_cold_start_iterates_to_the_converged_plan(ipopt, rti):
 def test_failed_acados_solve_is_solved_by_ipopt_and_counted(road):
     # One SQP iteration cannot reach the tolerance from the braking rollout: acados reports MAXITER, and the step
     # is IPOPT's solve of the same problem, exactly the plan a plain IPOPT planner gives.
-    capped = MPCCPlanner(config("acados", nlp_solver="SQP", max_iter=1), road)
-    plain = MPCCPlanner(BASE, road)
+    capped = MPCCPlanner(config("acados", nlp_solver="SQP", max_iter=1), context(road))
+    plain = MPCCPlanner(BASE, context(road))
     ego, predictions = np.array([5.0, 0.3, 0.02, 0.0, 7.0]), slower_car()
     plan, expected = capped.plan(ego, predictions, SPEED_LIMIT), plain.plan(ego, predictions, SPEED_LIMIT)
     assert plan.status == "solved" and plan.meta["backend"] == "ipopt_fallback"
@@ -178,8 +186,8 @@ def test_nan_inputs_fall_back_to_ipopt_then_the_shifted_plan_and_acados_recovers
 def per_stage_solve(acados: AcadosMPCC, x0: np.ndarray, stages: np.ndarray, bounds, guess) -> AcadosResult:
     """``AcadosMPCC.solve`` as it was before the batched calls: every stage's bounds, parameters and guess set, and
     the solution read, with the package's own per-stage ``set`` / ``get`` (the reference of the batched path)."""
-    planner, solver, N = acados.planner, acados.solver, acados.config.N
-    (lx, lu), (ux, uu) = (planner._unpack(b) for b in bounds)
+    problem, solver, N = acados.problem, acados.solver, acados.config.N
+    (lx, lu), (ux, uu) = (problem.unpack(b) for b in bounds)
     for k in range(N):
         solver.set(k + 1, "lbx", lx[k + 1, 3:])
         solver.set(k + 1, "ubx", ux[k + 1, 3:])
@@ -229,7 +237,7 @@ def test_batched_calls_store_and_read_what_the_per_stage_calls_do(rti):
                 lambda: solver.set_stages("u", 1, np.zeros((N, 3))),  # past the last input stage
                 lambda: solver.set_stages("lbx", 0, np.zeros((2, 3))),  # stage 0 bounds the whole state
                 lambda: solver.set_stages("p", 0, np.zeros((1, 6))),  # parameters go through set_params
-                lambda: solver.set_params(np.zeros((N, rti.stage_dim)))):
+                lambda: solver.set_params(np.zeros((N, rti.problem.stage_dim)))):
         with pytest.raises(ValueError):
             bad()
     rti.reset()
@@ -239,7 +247,7 @@ def test_batched_calls_store_and_read_what_the_per_stage_calls_do(rti):
 def test_batched_solves_give_the_per_stage_solves_bit_for_bit(road, rti):
     # Two planners on the same problem in closed loop (the cold start, then warm real-time iterations) behind the
     # slower car, one of them solving with the per-stage calls: every plan is the same to the last bit.
-    reference = MPCCPlanner(config("acados"), road)
+    reference = MPCCPlanner(config("acados"), context(road))
     reference._acados.solve = lambda *args: per_stage_solve(reference._acados, *args)
     rti.reset()
     ego, car_x = np.array([5.0, 0.3, 0.02, 0.0, 7.0]), 30.0
@@ -250,35 +258,38 @@ def test_batched_solves_give_the_per_stage_solves_bit_for_bit(road, rti):
         assert plan.iterations == expected.iterations and (plan.iterations > 1) == (step == 0)
         assert np.array_equal(plan.states, expected.states) and np.array_equal(plan.controls, expected.controls)
         assert plan.cost == expected.cost
-        ego = rk4_step(ego, plan.controls[0, :2], BASE.Ts, BASE.wheelbase)
-        car_x += 3.0 * BASE.Ts
+        ego = rk4_step(ego, plan.controls[0, :2], TS, WHEELBASE)
+        car_x += 3.0 * TS
 
 
 @needs_acados
 def test_compiled_solver_is_reused_from_the_cache(rti, road):
-    library = next(rti._acados.directory.glob(f"{mpcc_acados.BATCH_MODULE}*.so"))
+    library = next(rti._acados.directory.glob(f"{BATCH_MODULE}*.so"))
     built = library.stat().st_mtime_ns
-    again = MPCCPlanner(config("acados"), road)
+    again = MPCCPlanner(config("acados"), context(road))
     assert again._acados.directory == rti._acados.directory
     assert library.stat().st_mtime_ns == built
-    assert solver_digest(again) == rti._acados.digest
+    assert solver_digest(again.problem) == rti._acados.digest
     for change in ({"q_c": 3.0}, {"N": 41}, {"max_modes": 3}, {"risk": {"a": 5.0}}):  # each is another problem
-        other = MPCCPlanner(BASE.model_validate({**BASE.model_dump(), **change}), road)
-        assert solver_digest(other) != rti._acados.digest
-    other = MPCCPlanner(BASE, ReferencePath.from_polyline(np.array([[0.0, 0.0], [300.0, 1.0]])))
-    assert solver_digest(other) != rti._acados.digest
+        other = MPCCPlanner(BASE.model_validate({**BASE.model_dump(), **change}), context(road))
+        assert solver_digest(other.problem) != rti._acados.digest
+    other = MPCCPlanner(BASE, context(ReferencePath.from_polyline(np.array([[0.0, 0.0], [300.0, 1.0]]))))
+    assert solver_digest(other.problem) != rti._acados.digest
+    for step, wheelbase in ((0.1, WHEELBASE), (TS, 3.0)):  # the context's step and wheelbase are compiled in
+        other = MPCCPlanner(BASE, PlanningContext(road, Ts=step, wheelbase=wheelbase, limits=LIMITS))
+        assert solver_digest(other.problem) != rti._acados.digest
 
 
 def test_acados_backend_without_the_package_is_a_one_line_config_error(monkeypatch, road):
     monkeypatch.setitem(sys.modules, "acados", None)  # the package cannot be imported
-    monkeypatch.setattr(mpcc_acados, "_loaded", None)
+    monkeypatch.setattr(acados_package, "_loaded", None)
     with pytest.raises(UserError) as error:
         build_config(MPCCConfig, {"solver": {"backend": "acados"}}, "planner")
     message = str(error.value)
     assert "\n" not in message and "solver.backend" in message and "comma-deps-acados" in message
     unchecked = BASE.model_copy(update={"solver": BASE.solver.model_copy(update={"backend": "acados"})})
     with pytest.raises(UserError, match="comma-deps-acados"):
-        MPCCPlanner(unchecked, road)
+        MPCCPlanner(unchecked, context(road))
     assert build_config(MPCCConfig, {"solver": {"backend": "ipopt"}}).solver.backend == "ipopt"
 
 
@@ -287,7 +298,7 @@ def test_failed_solver_build_is_a_one_line_error_with_a_log(tmp_path, road):
     broken = config("acados", compile_flags="-fno-such-flag")
     broken = broken.model_copy(update={"solver": broken.solver.model_copy(update={"cache_dir": str(tmp_path)})})
     with pytest.raises(UserError, match="acados solver build failed at 'make'") as error:
-        MPCCPlanner(broken, road)
+        MPCCPlanner(broken, context(road))
     assert "\n" not in str(error.value)
     (log,) = tmp_path.glob("*.log")
     assert "no-such-flag" in log.read_text()

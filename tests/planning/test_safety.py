@@ -9,7 +9,8 @@ import shapely
 from riskplan.maps.reference_path import ReferencePath
 from riskplan.planning.base import AgentState, EgoGeometry, Plan, PlanningContext
 from riskplan.planning.bicycle import rk4_step
-from riskplan.planning.mpcc import MPCCConfig, MPCCPlanner
+from riskplan.planning.mpcc.config import MPCCConfig
+from riskplan.planning.mpcc.planner import MPCCPlanner
 from riskplan.planning.safety import (
     BoxSet,
     SafetyConfig,
@@ -24,6 +25,7 @@ from riskplan.planning.safety import (
 from riskplan.planning.tracking import follow_reference
 from riskplan.prediction.base import AgentPrediction
 from riskplan.sim.collision import VehicleBox
+from riskplan.risk.field import RiskFieldConfig
 
 EGO = EgoGeometry()
 TS = 0.05
@@ -212,7 +214,7 @@ def test_mpcc_with_safety_yields_to_a_crossing_car_then_reaches_the_goal():
     """The closed loop: MPCC + safety layer with a bicycle plant; a car with right of way crosses the ego's road
     at x = 40 m at 10 m/s, timed to arrive with the ego. Predictions: the car's true constant-velocity future."""
     ctx = context()
-    planner = SafetyFilter(MPCCPlanner(MPCCConfig(q_c=10.0, q_r=300.0), ctx.reference), SafetyConfig(), ctx)
+    planner = SafetyFilter(MPCCPlanner(MPCCConfig(q_c=10.0, q_r=300.0, risk=RiskFieldConfig(a=4.0, time_gap_s=0.0)), ctx), SafetyConfig(), ctx)
     planner.reset()
     ego = np.array([0.0, 0.0, 0.0, 0.0, 8.0])
     car_y0, car_v = -40.0, 10.0  # reaches the ego's lane (y = 0) at t = 4 s; the ego at 8 m/s would be at x = 32+

@@ -16,7 +16,7 @@ from riskplan.risk.field import (
     risk_parameters,
 )
 
-CFG = RiskFieldConfig(a=4.0, b=1.6, gamma=0.9)
+CFG = RiskFieldConfig(a=4.0, b=1.6, gamma=0.9, time_gap_s=0.0)
 
 
 def one_mode_params(x: float, y: float, yaw: float, p: float, stages: int = 3, slots: int = 2) -> RiskParameters:

@@ -33,7 +33,7 @@ def test_a_left_turn_on_a_hand_made_cross_meets_every_crossing_or_merging_approa
 def _first_passes(spec, seed: int, points: dict[str, tuple[float, float]], sumo_drives_ego: bool) -> dict[str, float]:
     """Episode time at which each vehicle (ego included) first comes within 3 m of its point (box centre)."""
     reached: dict[str, float] = {}
-    with SumoSimulation(spec, seed, sumo_drives_ego=sumo_drives_ego) as sim:
+    with SumoSimulation(spec, seed, ego_controller="sumo" if sumo_drives_ego else "planner") as sim:
         for _ in range(int(12.0 / spec.dt)):
             sim.step(np.zeros(2))
             boxes = [sim.ego_box(), *sim.vehicles()]

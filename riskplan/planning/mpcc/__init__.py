@@ -1,5 +1,3 @@
-"""The MPCC planner (riskplan.planning.mpcc.planner) and its acados backend (riskplan.planning.mpcc.acados)."""
-
-from riskplan.planning.mpcc.planner import MPCCConfig, MPCCPlanner, SolverOptions
-
-__all__ = ["MPCCConfig", "MPCCPlanner", "SolverOptions"]
+"""Risk-aware MPCC: its options (config), the optimal control problem both backends share (problem), the IPOPT and
+acados backends (ipopt, acados; acados_package loads the optional acados package) and the planner that picks one
+(planner). Imports run one way: config -> problem -> backends -> planner."""

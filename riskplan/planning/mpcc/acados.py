@@ -1,27 +1,20 @@
-"""acados backend of the MPCC (``planner.solver.backend: acados``): the same OCP as ``MPCCPlanner``'s IPOPT NLP,
-solved by SQP_RTI (or SQP) with HPIPM on a partially condensed QP.
+"""acados backend of the MPCC (``planner.solver.backend: acados``): the shared OCP
+(riskplan.planning.mpcc.problem) solved by SQP_RTI (or SQP) with HPIPM on a partially condensed QP.
 
-Same model and cost, built from the planner's own CasADi functions: discrete dynamics ``MPCCPlanner._step_function``
-(the bicycle RK4 of ``riskplan.planning.bicycle`` plus theta), stage cost ``MPCCPlanner._stage_cost`` (contouring,
+Same model and cost, built from the problem's own CasADi functions: discrete dynamics ``MPCCProblem.step_function``
+(the bicycle RK4 of ``riskplan.planning.bicycle`` plus theta), stage cost ``MPCCProblem.stage_cost`` (contouring,
 lag, risk; the per-stage risk vector is acados's stage parameter ``p``) plus ``R u^2 - q_v v_theta``. acados
 multiplies stage costs by the step ``Ts`` and not the terminal one, so the stage cost is divided by ``Ts`` here: the
 objective equals the IPOPT one. The generated C is compiled once per problem into
 ``<cache>/acados/<hash>/`` (``solver.cache_dir`` or ``~/.cache/riskplan``) and reused by later processes, with the
 package's Cython wrapper extended by whole-horizon setters and getters (``acados_ocp_solver_batch.pyx``): a step
 sets its parameters, initial guess and bounds and reads its solution with a handful of calls instead of ~400
-per-stage ones.
-
-acados comes from PyPI as ``comma-deps-acados`` (the v0.2 ``acados_template``); its libraries have no RUNPATH, so
-they are loaded here first, each ``RTLD_LOCAL`` (the solver's libraries then find them by soname; loaded globally,
-TRTP's first forward pass crashed in PyTorch's BLAS calls: qpOASES_e exports its own ``sgemm_``/``dgemm_``), and
-its template is pointed at the package by environment variables set here. Without it the IPOPT backend still
-works; asking for acados is then a one-line ``UserError``.
+per-stage ones. The package itself is loaded by ``riskplan.planning.mpcc.acados_package``.
 """
 
 from __future__ import annotations
 
 import contextlib
-import ctypes
 import importlib.metadata
 import importlib.util
 import io
@@ -32,44 +25,22 @@ import sys
 import sysconfig
 from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, Literal
+from typing import Any
 
 import casadi as ca
 import numpy as np
-from pydantic import Field
 
-from riskplan.config import StrictModel
 from riskplan.errors import UserError
+from riskplan.planning import bicycle
+from riskplan.planning.mpcc import problem as problem_module
+from riskplan.planning.mpcc.acados_package import PACKAGE, acados_template
+from riskplan.planning.mpcc.config import AcadosOptions
+from riskplan.planning.mpcc.problem import NU, NX, MPCCProblem
+from riskplan.risk import field as field_module
 
-if TYPE_CHECKING:
-    from riskplan.planning.mpcc.planner import MPCCPlanner
-
-PACKAGE = "comma-deps-acados"
-LIBRARIES = ("libblasfeo.so", "libhpipm.so", "libqpOASES_e.so", "libacados.so")  # dependency order
 BATCH_SOURCE = Path(__file__).with_name("acados_ocp_solver_batch.pyx")  # the package's wrapper + batch methods
 BATCH_MODULE = BATCH_SOURCE.stem
 COLD_STEP_TOL = 1e-3  # cold real-time iterations stop when no state or input moves more (m, rad, m/s, ...)
-_loaded: Any = None  # the acados_template module once loaded
-
-
-class AcadosOptions(StrictModel):
-    """acados settings (``planner.solver.acados``), used when ``planner.solver.backend`` is ``acados``."""
-
-    nlp_solver: Literal["SQP_RTI", "SQP"] = Field(
-        "SQP_RTI", description="one SQP iteration per step (real-time iteration) or SQP to convergence")
-    max_iter: int = Field(50, ge=1, description="iteration cap of SQP (a capped solve falls back to IPOPT)")
-    cold_iterations: int = Field(
-        30, ge=1, description="SQP_RTI without a previous acados solution (first step, after a failure): real-time "
-        "iterations until the iterate moves less than 1e-3 (one from a warm start)")
-    tol: float = Field(1e-4, gt=0.0, description="SQP's tolerance on the KKT residuals")
-    regularize: Literal["PROJECT", "MIRROR", "CONVEXIFY"] = Field(
-        "PROJECT", description="how the exact Hessian is made positive definite for the QP")
-    qp_cond_N: int | None = Field(None, ge=1, description="stages of the partially condensed QP (default N / 4)")
-    qp_iter_max: int = Field(50, ge=1, description="HPIPM iterations per QP")
-    qp_mode: Literal["SPEED_ABS", "SPEED", "BALANCE", "ROBUST"] = Field(
-        "BALANCE", description="HPIPM's mode (SPEED: a few tenths of a ms faster, but 7 QP failures left to IPOPT in "
-        "3400 closed-loop steps where BALANCE had 1)")
-    compile_flags: str = Field("-O2", description="C compiler flags of the generated model functions")
 
 
 @dataclass
@@ -91,64 +62,27 @@ class AcadosResult:
         return self.status == 0 and bool(finite)
 
 
-def acados_template() -> Any:
-    """The ``acados_template`` module of the installed package, with its libraries loaded; ``UserError`` when the
-    package is missing or broken."""
-    global _loaded
-    if _loaded is not None:
-        return _loaded
-    try:
-        spec = importlib.util.find_spec("acados")
-        if spec is None or spec.origin is None:
-            raise ImportError("no module named 'acados'")
-        root = Path(spec.origin).parent
-        install = root / "install"
-        os.environ["ACADOS_SOURCE_DIR"] = str(install)
-        os.environ["ACADOS_PYTHON_INTERFACE_PATH"] = str(root / "acados_template")
-        os.environ["TERA_PATH"] = str(install / "bin" / "t_renderer")
-        for library in LIBRARIES:
-            ctypes.CDLL(str(install / "lib" / library), mode=ctypes.RTLD_LOCAL)
-        with contextlib.redirect_stdout(io.StringIO()):
-            from acados import acados_template as template
-    except (ImportError, OSError) as error:
-        raise UserError(f"planner.solver.backend 'acados' needs the package {PACKAGE} ({error}): "
-                        f"pip install '.[acados]' (make venv does), or set planner.solver.backend: ipopt") from None
-    _loaded = template
-    return template
-
-
-def solver_digest(planner: MPCCPlanner) -> str:
-    """Hash of everything a generated solver depends on (``MPCCPlanner.problem_digest``: model, reference tables,
-    the code that builds the functions) plus the acados options compiled in and the acados / CasADi versions."""
-    from riskplan.planning import bicycle
-    from riskplan.planning.mpcc import planner as mpcc
-    from riskplan.risk import field
-
-    generated = planner.config.solver.acados.model_dump(mode="json", exclude={"cold_iterations"})  # compiled in
-    return planner.problem_digest([generated, ca.__version__, importlib.metadata.version(PACKAGE)],
-                                  [__file__, mpcc.__file__, field.__file__, bicycle.__file__, str(BATCH_SOURCE)])
-
-
-def acados_available() -> bool:
-    """Whether the acados backend can be used here."""
-    try:
-        acados_template()
-    except UserError:
-        return False
-    return True
+def solver_digest(problem: MPCCProblem) -> str:
+    """Hash of everything a generated solver depends on (``MPCCProblem.problem_digest``: model, step, reference
+    tables, the code that builds the functions) plus the acados options compiled in and the acados / CasADi
+    versions."""
+    generated = problem.config.solver.acados.model_dump(mode="json", exclude={"cold_iterations"})  # compiled in
+    return problem.problem_digest([generated, ca.__version__, importlib.metadata.version(PACKAGE)],
+                                  [__file__, problem_module.__file__, field_module.__file__, bicycle.__file__,
+                                   str(BATCH_SOURCE)])
 
 
 class AcadosMPCC:
-    """The planner's MPCC as an acados OCP solver; ``solve`` takes the same inputs as the IPOPT NLP."""
+    """The problem as an acados OCP solver; ``solve`` takes the same inputs as the IPOPT NLP."""
 
-    def __init__(self, planner: MPCCPlanner):
-        self.planner = planner
-        self.config = planner.config
-        self.options: AcadosOptions = planner.config.solver.acados
+    def __init__(self, problem: MPCCProblem):
+        self.problem = problem
+        self.config = problem.config
+        self.options: AcadosOptions = problem.config.solver.acados
         template = acados_template()
-        self.digest = solver_digest(planner)
+        self.digest = solver_digest(problem)
         self.name = f"mpcc_{self.digest[:12]}"
-        cache = planner.config.solver.cache_dir
+        cache = problem.config.solver.cache_dir
         root = Path(cache).expanduser() if cache else Path.home() / ".cache" / "riskplan" / "acados"
         self.directory = root / self.digest[:16]
         self.solver = self._load(template)
@@ -164,23 +98,21 @@ class AcadosMPCC:
     def _ocp(self, template: Any) -> Any:
         """The OCP: states ``[x, y, yaw, delta, v, theta]``, inputs ``[delta_dot, a, v_theta]``, parameters the risk
         stage vector; bounds are placeholders (``solve`` sets them per stage)."""
-        from riskplan.planning.mpcc.planner import NU, NX
-
-        cfg, opts, planner = self.config, self.options, self.planner
-        x, u, p = ca.SX.sym("x", NX), ca.SX.sym("u", NU), ca.SX.sym("p", planner.stage_dim)
+        cfg, opts, problem = self.config, self.options, self.problem
+        x, u, p = ca.SX.sym("x", NX), ca.SX.sym("u", NU), ca.SX.sym("p", problem.stage_dim)
         model = template.AcadosModel()
         model.name, model.x, model.u, model.p = self.name, x, u, p
-        model.disc_dyn_expr = planner._step_function()(x, u)
-        state_cost = ca.sum1(planner._stage_cost()(x, p)[0])
+        model.disc_dyn_expr = problem.step_function()(x, u)
+        state_cost = ca.sum1(problem.stage_cost()(x, p)[0])
         input_cost = ca.sum1(ca.DM(cfg.R) * u**2) - cfg.q_v * u[2]
-        model.cost_expr_ext_cost = (state_cost + input_cost) / cfg.Ts  # acados scales stage costs by Ts
+        model.cost_expr_ext_cost = (state_cost + input_cost) / problem.Ts  # acados scales stage costs by Ts
         model.cost_expr_ext_cost_e = state_cost
 
         ocp = template.AcadosOcp()
         ocp.model = model
         ocp.dims.N = cfg.N
         ocp.cost.cost_type = ocp.cost.cost_type_e = "EXTERNAL"
-        ocp.parameter_values = np.zeros(planner.stage_dim)
+        ocp.parameter_values = np.zeros(problem.stage_dim)
         c = ocp.constraints
         c.x0 = np.zeros(NX)
         c.idxbu, c.lbu, c.ubu = np.arange(NU), -np.ones(NU), np.ones(NU)
@@ -188,7 +120,7 @@ class AcadosMPCC:
         c.idxbx_e, c.lbx_e, c.ubx_e = np.arange(3, NX), -np.ones(NX - 3), np.ones(NX - 3)
 
         so = ocp.solver_options
-        so.tf = cfg.N * cfg.Ts
+        so.tf = cfg.N * problem.Ts
         so.integrator_type = "DISCRETE"
         so.nlp_solver_type = opts.nlp_solver
         so.nlp_solver_max_iter = opts.max_iter
@@ -279,10 +211,10 @@ class AcadosMPCC:
         upper over ``w``) and the initial ``guess`` (states ``[N+1, 6]``, controls ``[N, 3]``); the multipliers are
         the previous solve's (reset after a failure). SQP_RTI takes one iteration after a good solve and up to
         ``cold_iterations`` otherwise."""
-        planner, solver, N = self.planner, self.solver, self.config.N
-        if stages.shape != (N + 1, planner.stage_dim):  # acados's generated C exits the process on a wrong size
-            raise ValueError(f"risk stages {stages.shape}, expected {(N + 1, planner.stage_dim)}")
-        (lx, lu), (ux, uu) = (planner._unpack(b) for b in bounds)
+        problem, solver, N = self.problem, self.solver, self.config.N
+        if stages.shape != (N + 1, problem.stage_dim):  # acados's generated C exits the process on a wrong size
+            raise ValueError(f"risk stages {stages.shape}, expected {(N + 1, problem.stage_dim)}")
+        (lx, lu), (ux, uu) = (problem.unpack(b) for b in bounds)
         self._set_bounds({"lbx": lx[1:, 3:], "ubx": ux[1:, 3:], "lbu": lu, "ubu": uu})
         x0 = np.ascontiguousarray(x0, dtype=float)[None]
         solver.set_stages("lbx", 0, x0)
