@@ -30,10 +30,10 @@ def test_a_left_turn_on_a_hand_made_cross_meets_every_crossing_or_merging_approa
     assert {g["name"] for g in scenario["traffic"]} == {"from_NC", "from_EC", "from_WC"}
 
 
-def _first_passes(spec, seed: int, points: dict[str, tuple[float, float]], sumo_drives_ego: bool) -> dict[str, float]:
+def _first_passes(spec, seed: int, points: dict[str, tuple[float, float]], ego_controller: str) -> dict[str, float]:
     """Episode time at which each vehicle (ego included) first comes within 3 m of its point (box centre)."""
     reached: dict[str, float] = {}
-    with SumoSimulation(spec, seed, ego_controller="sumo" if sumo_drives_ego else "planner") as sim:
+    with SumoSimulation(spec, seed, ego_controller=ego_controller) as sim:
         for _ in range(int(12.0 / spec.dt)):
             sim.step(np.zeros(2))
             boxes = [sim.ego_box(), *sim.vehicles()]
@@ -60,10 +60,10 @@ def test_built_traffic_reaches_its_conflict_point_when_the_ego_does(cross_net, t
     # The ego alone, driven by SUMO's own driver on its route, gives its arrival at each group's conflict point.
     alone = spec.model_copy(update={"traffic": []})
     alone._folder = spec._folder
-    ego_times = {name: _first_passes(alone, 0, {"ego": p}, True).get("ego") for name, p in first.items()}
+    ego_times = {name: _first_passes(alone, 0, {"ego": p}, "sumo").get("ego") for name, p in first.items()}
     met = 0
     for seed in range(4):
-        times = _first_passes(spec, seed, first, True)
+        times = _first_passes(spec, seed, first, "sumo")
         for vid, t in times.items():
             group = vid.split(".")[0]
             if group in ego_times and ego_times[group] is not None and -2.5 <= t - ego_times[group] <= 2.0:

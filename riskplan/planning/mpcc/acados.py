@@ -63,11 +63,11 @@ class AcadosResult:
 
 
 def solver_digest(problem: MPCCProblem) -> str:
-    """Hash of everything a generated solver depends on (``MPCCProblem.problem_digest``: model, step, reference
+    """Hash of everything a generated solver depends on (``MPCCProblem.digest``: model, step, reference
     tables, the code that builds the functions) plus the acados options compiled in and the acados / CasADi
     versions."""
     generated = problem.config.solver.acados.model_dump(mode="json", exclude={"cold_iterations"})  # compiled in
-    return problem.problem_digest([generated, ca.__version__, importlib.metadata.version(PACKAGE)],
+    return problem.digest([generated, ca.__version__, importlib.metadata.version(PACKAGE)],
                                   [__file__, problem_module.__file__, field_module.__file__, bicycle.__file__,
                                    str(BATCH_SOURCE)])
 

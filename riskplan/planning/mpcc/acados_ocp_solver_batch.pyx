@@ -1,6 +1,6 @@
 # cython: language_level=3
-"""Whole-horizon setters and getters for an acados OCP solver (riskplan.planning.mpcc_acados compiles this file
-next to each generated solver).
+"""Whole-horizon setters and getters for an acados OCP solver (riskplan.planning.mpcc.acados compiles this
+file next to each generated solver).
 
 The installed acados (``comma-deps-acados``, the v0.2 ``acados_template``) sets and reads the iterate, the bounds
 and the parameters one stage per Python call (``AcadosOcpSolverCython.set`` / ``get``: a field-name check, a

@@ -152,7 +152,7 @@ class IpoptMPCC:
         compiler = shutil.which("gcc")
         if compiler is None:
             raise UserError("solver.codegen needs the C compiler 'gcc' on PATH: install it or set solver.codegen: false")
-        digest = self.problem.problem_digest([kind, list(so.compile_flags), ca.__version__],
+        digest = self.problem.digest([kind, list(so.compile_flags), ca.__version__],
                                              [__file__, problem_module.__file__, field_module.__file__])
         cache = Path(so.cache_dir).expanduser() if so.cache_dir else Path.home() / ".cache" / "riskplan" / "mpcc"
         library = cache / f"mpcc_{digest[:16]}.so"

@@ -73,7 +73,7 @@ class MPCCProblem:
         nxt = ca.vertcat(rk4_step(x[:5], u[:2], self.Ts, self.wheelbase, lib=ca), x[5] + self.Ts * u[2])
         return ca.Function("step", [x, u], [nxt])
 
-    def problem_digest(self, extra: list, modules: list[str]) -> str:
+    def digest(self, extra: list, modules: list[str]) -> str:
         """Hex SHA-256 of what compiled code of this problem depends on: the model config (weights, horizon, risk
         shape, slots; not the per-solve bounds or solver settings), the step and wheelbase, ``extra`` (JSON-able:
         compiled-in options, versions), the reference tables and the source files ``modules`` that build the
