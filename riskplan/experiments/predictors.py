@@ -20,6 +20,7 @@ from riskplan.errors import UserError
 from riskplan.experiments.config import PredictorConfig
 from riskplan.prediction.base import Predictor
 from riskplan.prediction.constant_velocity import StepTimes
+from riskplan.planning.registry import PLANNERS
 from riskplan.prediction.trtp.path_projection import TRTPDecodeConfig
 from riskplan.registry import Registry
 
@@ -29,7 +30,6 @@ DEFAULT_TRTP_CHECKPOINT = Path(riskplan.__file__).parent / "checkpoints" / "trtp
 PREDICTORS = Registry[Predictor]("predictor")
 
 # Result tables name a method after its predictor and planner, as the paper does ("TRTP + MPCC").
-PLANNER_LABELS = {"mpcc": "MPCC", "pdm_closed": "PDM-Closed", "gpir_st": "GPIR s-t", "sumo_driver": "SUMO driver"}
 
 
 @dataclass(frozen=True)
@@ -157,5 +157,5 @@ def method_label(config) -> str:
     if config.method:
         return config.method
     planner = config.planner.name
-    label = f"{PREDICTORS.label(config.predictor.name)} + {PLANNER_LABELS.get(planner, planner)}"
+    label = f"{PREDICTORS.label(config.predictor.name)} + {PLANNERS.label(planner)}"
     return label if config.safety.enabled or planner != "mpcc" else f"{label} (no safety layer)"

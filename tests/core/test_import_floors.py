@@ -39,15 +39,6 @@ FLOORS: dict[str, int] = {
     "riskplan.cli": 11,
 }
 
-# Known exceptions, fixed elsewhere: empty these once those fixes are in (test_known_exceptions_still_exist says
-# when an entry no longer occurs). Imports that still climb, each (file, imported module).
-KNOWN_CLIMBS: set[tuple[str, str]] = set()
-# Loops of modules that import each other (sorted module names): the MPCC planner and its acados back end.
-KNOWN_CYCLES: set[tuple[str, ...]] = {
-    ("riskplan.planning.mpcc", "riskplan.planning.mpcc_acados"),
-}
-
-
 def module_name(rel: str) -> str:
     """``riskplan/maps/lane_graph.py`` -> ``riskplan.maps.lane_graph``; a package's ``__init__`` is the package."""
     parts = list(Path(rel).with_suffix("").parts)
@@ -80,8 +71,8 @@ def imported_modules(source: str, module: str, is_package: bool) -> list[tuple[i
     return found
 
 
-def climbs(files: dict[str, str], allowed: set[tuple[str, str]] = KNOWN_CLIMBS) -> list[str]:
-    """``file:line -> module`` for each import of a higher floor that ``allowed`` does not hold; ``files`` maps
+def climbs(files: dict[str, str]) -> list[str]:
+    """``file:line -> module`` for each import of a higher floor; ``files`` maps
     repo-relative paths to sources (their modules and riskplan's own are known by name)."""
     modules = {module_name(rel) for rel in files} | package_modules()
     out = []
@@ -92,7 +83,7 @@ def climbs(files: dict[str, str], allowed: set[tuple[str, str]] = KNOWN_CLIMBS) 
             target = owner(target, modules)
             floor = floor_of(target)
             entry = f"{rel}:{line} -> {target}"
-            if floor is not None and own is not None and floor > own and (rel, target) not in allowed:
+            if floor is not None and own is not None and floor > own:
                 out += [] if entry in out else [entry]
     return out
 
@@ -164,16 +155,8 @@ def test_imports_only_go_down():
 
 
 def test_no_import_loops():
-    found = [c for c in cycles(package_files()) if c not in KNOWN_CYCLES]
+    found = cycles(package_files())
     assert not found, "modules importing each other: " + "; ".join(" <-> ".join(c) for c in found)
-
-
-def test_known_exceptions_still_exist():
-    """An entry of KNOWN_CLIMBS / KNOWN_CYCLES that no longer occurs is to be removed."""
-    files = package_files()
-    raw = {(line.split(":")[0], line.split(" -> ")[1]) for line in climbs(files, allowed=set())}
-    assert KNOWN_CLIMBS <= raw, f"no longer climbing: {KNOWN_CLIMBS - raw}"
-    assert KNOWN_CYCLES <= set(cycles(files)), f"no longer a loop: {KNOWN_CYCLES - set(cycles(files))}"
 
 
 @pytest.mark.parametrize(
