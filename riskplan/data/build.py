@@ -35,6 +35,7 @@ SOURCES: dict[str, str] = {
     "sumo": "riskplan.data.sumo_traffic:SOURCE",
     "scenarionet": "riskplan.data.scenarionet:SOURCE",
     "nuscenes": "riskplan.data.nuscenes_source:SOURCE",
+    "interaction": "riskplan.data.interaction:SOURCE",
 }
 
 
