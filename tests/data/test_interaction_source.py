@@ -285,3 +285,20 @@ def test_tracks_outside_the_map(root):
     with pytest.raises(UserError, match="outside the map") as info:
         load_recording(root, LOC, "005")
     assert "\n" not in str(info.value)
+
+
+def test_cli_build_and_its_one_line_errors(root, tmp_path):
+    from typer.testing import CliRunner
+
+    from riskplan.data.commands import data_app
+
+    (tmp_path / "interpret.yaml").write_text("protocol: interpret\nval_fraction: 0.0\n")
+    args = ["build", "--source", "interaction", "--input", str(root), "--out", str(tmp_path / "cache"), "--quiet",
+            "--config", str(tmp_path / "interpret.yaml")]
+    res = CliRunner().invoke(data_app, args)
+    assert res.exit_code == 0, res.output
+    manifest = json.loads((tmp_path / "cache" / "manifest.json").read_text())
+    assert manifest["splits"]["train"]["samples"] == 2 * 15  # two recordings of 7 + 8 windows
+    assert manifest["map_ids"] == [f"interaction/{LOC}"]
+    res = CliRunner().invoke(data_app, ["build", "--source", "interaction", "--out", str(tmp_path / "x")])
+    assert isinstance(res.exception, UserError) and "needs --input" in str(res.exception)
