@@ -119,9 +119,9 @@ def _pedestrian_yaw(vx: np.ndarray, vy: np.ndarray) -> np.ndarray:
     return np.where(last >= 0, yaw[np.maximum(last, 0)], 0.0)
 
 
-def read_tracks(path: Path, pedestrians: bool = False) -> dict[str, tuple[np.ndarray, np.ndarray, Track]]:
-    """Every track of one file: id -> (frame ids ``[n]``, states ``[n, 6]`` (x, y, yaw, v, a, yaw_rate), a ``Track``
-    holding its size and kind; states and validity are placed on the recording's grid by ``to_recording``).
+def read_tracks(path: Path, pedestrians: bool = False) -> dict[str, tuple[np.ndarray, Track]]:
+    """Every track of one file: id -> (frame ids ``[n]``, its ``Track`` over those frames: states ``[n, 6]`` (x, y,
+    yaw, v, a, yaw_rate), size, kind); ``to_recording`` places them on the recording's grid.
 
     Vehicle files give yaw as ``psi_rad``; pedestrian/bicycle files have none, so it is the velocity's heading."""
     columns = PEDESTRIAN_COLUMNS if pedestrians else VEHICLE_COLUMNS
@@ -142,7 +142,7 @@ def read_tracks(path: Path, pedestrians: bool = False) -> dict[str, tuple[np.nda
         else:
             size = float(values["length"][idx[0]]), float(values["width"][idx[0]])
             track = Track(tid, states, np.ones(len(idx), bool), size[0], size[1], "vehicle")
-        out[tid] = (frames, states, track)
+        out[tid] = (frames, track)
     return out
 
 
@@ -159,19 +159,21 @@ def track_lanes(graph: LaneGraph, track: Track) -> list[str | None]:
     return [lane_of_point(graph, *track.states[i, :3]) for i in rows]
 
 
-def to_recording(scene_id: str, map_id: str, graph: LaneGraph, tracks: dict[str, tuple]) -> Recording:
+def to_recording(
+    scene_id: str, map_id: str, graph: LaneGraph, tracks: dict[str, tuple[np.ndarray, Track]]
+) -> Recording:
     """One recording on the 10 Hz grid from its first frame (time 0); tracks keep their ids (vehicles ``1``, ...,
     pedestrians ``P1``, ...). ``meta['track_lanes']``: each car's most frequent lane (None: off the lanes);
     ``meta['on_map_share']``: share of moving car positions on a lane. Too low a share is a UserError."""
     if not tracks:
         raise UserError(f"recording {scene_id} has no tracks")
-    first = min(int(frames[0]) for frames, _, _ in tracks.values())
-    T = max(int(frames[-1]) for frames, _, _ in tracks.values()) - first + 1
+    first = min(int(frames[0]) for frames, _ in tracks.values())
+    T = max(int(frames[-1]) for frames, _ in tracks.values()) - first + 1
     out: dict[str, Track] = {}
-    for tid, (frames, states, track) in tracks.items():
+    for tid, (frames, track) in tracks.items():
         rows = frames - first
         grid, valid = np.zeros((T, 6)), np.zeros(T, dtype=bool)
-        grid[rows], valid[rows] = states, True
+        grid[rows], valid[rows] = track.states, True
         out[tid] = Track(tid, grid, valid, track.length, track.width, track.kind)
     lanes, on, moving = {}, 0, 0
     for tid, track in out.items():
@@ -286,7 +288,9 @@ class InteractionSource:
 
     config_model = InteractionDatasetConfig
 
-    def jobs(self, config: InteractionDatasetConfig, seed: int, input_dir: Path | None, work_dir: Path) -> list[BuildJob]:
+    def jobs(
+        self, config: InteractionDatasetConfig, seed: int, input_dir: Path | None, work_dir: Path
+    ) -> list[BuildJob]:
         if input_dir is None:
             raise UserError("--source interaction needs --input: the dataset folder holding maps/ and "
                             "recorded_trackfiles/")

@@ -11,15 +11,15 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from riskplan.config import load_config
-from riskplan.data.build import _sample_config, get_source, write_cache
+from riskplan.config import build_config, load_config
+from riskplan.data.build import get_source, write_cache
 from riskplan.data.interaction import (
     InteractionDatasetConfig,
     lane_of_point,
     load_recording,
     read_validation_list,
 )
-from riskplan.data.windows import samples_from_recording
+from riskplan.data.windows import SampleConfig, samples_from_recording
 from riskplan.errors import UserError
 from riskplan.maps.lanelet2_adapter import load_lanelet2_map
 
@@ -97,8 +97,8 @@ def write_recording(folder: Path, number: str, gz: bool = True, dx: float = 0.0)
         path.with_suffix(".csv.gz").write_bytes(gzip.compress(text.encode()))
     else:
         path.write_text(text)
-    ped = [PEDESTRIAN_HEADER] + [f"P1,{f},{f * 100},pedestrian/bicycle,{X0 + dx + 12 + 0.1 * f:.3f},{Y0 + 8:.3f},1.0,0.0"
-                                 for f in range(1, 132)]
+    ped = [PEDESTRIAN_HEADER] + [
+        f"P1,{f},{f * 100},pedestrian/bicycle,{X0 + dx + 12 + 0.1 * f:.3f},{Y0 + 8:.3f},1.0,0.0" for f in range(1, 132)]
     (folder / f"pedestrian_tracks_{number}.csv").write_text("\n".join(ped) + "\n")
 
 
@@ -113,6 +113,10 @@ def make_root(tmp_path: Path, numbers=("000", "001"), validation=(), locations=(
         listing += [f"{loc} ", *[f"vehicle_tracks_{n}" for n in validation], ""]
     (root / "recorded_trackfiles" / "validation-set-list.txt").write_text("\n".join(listing) + "\n")
     return root
+
+
+def _sample_config(config: InteractionDatasetConfig) -> SampleConfig:
+    return build_config(SampleConfig, config.samples)
 
 
 @pytest.fixture
@@ -302,3 +306,30 @@ def test_cli_build_and_its_one_line_errors(root, tmp_path):
     assert manifest["map_ids"] == [f"interaction/{LOC}"]
     res = CliRunner().invoke(data_app, ["build", "--source", "interaction", "--out", str(tmp_path / "x")])
     assert isinstance(res.exception, UserError) and "needs --input" in str(res.exception)
+
+
+def test_pedestrian_heading_is_held_while_standing(tmp_path):
+    from riskplan.data.interaction import read_tracks
+
+    # Walks north-east (45 deg), stands still for two frames, then walks west.
+    velocities = [(1.0, 1.0), (0.0, 0.0), (0.05, -0.05), (-1.0, 0.0)]
+    rows = [PEDESTRIAN_HEADER] + [f"P7,{f},{f * 100},pedestrian/bicycle,0.0,0.0,{vx},{vy}"
+                                  for f, (vx, vy) in enumerate(velocities, start=1)]
+    path = tmp_path / "pedestrian_tracks_000.csv"
+    path.write_text("\n".join(rows) + "\n")
+    frames, track = read_tracks(path, pedestrians=True)["P7"]
+    assert frames.tolist() == [1, 2, 3, 4] and track.kind == "pedestrian"
+    np.testing.assert_allclose(track.states[:, 2], [math.pi / 4, math.pi / 4, math.pi / 4, math.pi])
+
+
+def test_track_file_that_is_not_interaction(tmp_path):
+    from riskplan.data.interaction import read_tracks
+
+    path = tmp_path / "vehicle_tracks_000.csv"
+    path.write_text("id,t,x,y\n1,0,0,0\n")
+    with pytest.raises(UserError, match="lacks the column"):
+        read_tracks(path)
+    path = tmp_path / "vehicle_tracks_001.csv.gz"
+    path.write_bytes(b"not gzip")
+    with pytest.raises(UserError, match="unreadable"):
+        read_tracks(path)
