@@ -16,7 +16,7 @@ app.add_typer(data_app, name="data")
 
 @data_app.command("build")
 def build(
-    source: str = typer.Option(..., "--source", help="Data source: sumo | scenarionet | nuscenes."),
+    source: str = typer.Option(..., "--source", help="Data source: sumo | scenarionet | nuscenes | interaction (INTERACTION drone recordings with Lanelet2 maps)."),
     out: Path = typer.Option(..., "--out", help="Cache directory to write (a rerun resumes it)."),
     config: Optional[Path] = typer.Option(None, "--config", help="Dataset YAML, e.g. configs/data_sumo.yaml."),
     input_dir: Optional[Path] = typer.Option(

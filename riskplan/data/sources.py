@@ -30,6 +30,13 @@ def _nuscenes() -> DataSource:
     return SOURCE
 
 
+@DATA_SOURCES.register("interaction", label="INTERACTION")
+def _interaction() -> DataSource:
+    from riskplan.data.interaction import SOURCE
+
+    return SOURCE
+
+
 def get_source(name: str) -> DataSource:
     """The registered source ``name``; an unknown name is a UserError listing the known ones."""
     return DATA_SOURCES.build(name)

@@ -38,7 +38,7 @@ def test_registry_names_labels_and_options():
     labels = {e.name: e.label for e in PREDICTORS}
     assert labels == {"csp": "CSP", "cv": "CV", "trtp": "TRTP", "oracle": "Replay oracle",
                       "oracle_route": "Route oracle", "cs_paths": "CS-paths", "physics_oracle": "PhysicsOracle (ORACLE)"}
-    assert DATA_SOURCES.names() == ["sumo", "scenarionet", "nuscenes"]
+    assert DATA_SOURCES.names() == ["sumo", "scenarionet", "nuscenes", "interaction"]
     assert EVAL_SOURCES.names() == ["cache", "nuscenes"]
     with pytest.raises(UserError, match="unknown predictor 'moon'"):
         make_predictor(PredictorConfig(name="moon"))
