@@ -23,6 +23,10 @@ def train(
     device: str | None = typer.Option(
         None, "--device", help="override train.device: cpu, cuda, cuda:N or auto (cuda when available)."
     ),
+    tensorboard: bool = typer.Option(
+        False, "--tensorboard", help="also log losses and validation metrics per epoch to --out/tensorboard "
+        "(train.tensorboard; needs the tensorboard package)."
+    ),
     export: Path | None = typer.Option(
         None, "--export", help="also write the best checkpoint here (no resume state) with a JSON card beside it."
     ),
@@ -32,7 +36,8 @@ def train(
     from riskplan.prediction.trtp.train import TRTPTrainFile, train_trtp
     from riskplan.prediction.trtp.training_data import load_training_data
 
-    train_overrides = {k: v for k, v in {"epochs": epochs, "device": device}.items() if v is not None}
+    flags = {"epochs": epochs, "device": device, "tensorboard": tensorboard or None}  # no flag: the config's value
+    train_overrides = {k: v for k, v in flags.items() if v is not None}
     overrides = {"train": train_overrides} if train_overrides else None
     cfg = load_config(TRTPTrainFile, config, overrides)
     dataset = load_training_data(data, val_fraction)

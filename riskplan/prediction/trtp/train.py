@@ -1,5 +1,5 @@
 """Train TRTP: AdamW with cosine learning-rate decay, validation every epoch, best checkpoint by a validation
-metric, resumable from the last epoch, logged to CSV (and TensorBoard when it is installed).
+metric, resumable from the last epoch, logged to CSV (and to TensorBoard with ``train.tensorboard``).
 
 Deterministic for a seed: initial weights from ``torch.manual_seed(seed)``, the shuffle of epoch e from
 ``numpy.random.default_rng([seed, e])``, and one CPU thread by default.
@@ -8,7 +8,6 @@ Deterministic for a seed: initial weights from ``torch.manual_seed(seed)``, the 
 from __future__ import annotations
 
 import csv
-import importlib.util
 import math
 import time
 from dataclasses import dataclass
@@ -50,6 +49,8 @@ class TrainConfig(StrictModel):
     loss: LossConfig = LossConfig()
     start_offset: StartOffsetConfig = StartOffsetConfig()  # targets that start beside their lane (augment.py)
     history_noise: HistoryNoiseConfig = HistoryNoiseConfig()  # noisy history states, as real tracks (augment.py)
+    tensorboard: bool = Field(False, description="also write every epoch's log row as TensorBoard scalars under "
+                              "OUT/tensorboard (needs the tensorboard package: the viz extra)")
 
 
 class TRTPTrainFile(StrictModel):
@@ -112,18 +113,22 @@ def evaluate(model: TRTP, samples: list[Sample], batch_size: int, loss_cfg: Loss
 
 
 class _Log:
-    """Epoch rows in ``log.csv`` (kept up to the resumed epoch) and, when installed, TensorBoard scalars."""
+    """Epoch rows in ``log.csv`` (kept up to the resumed epoch) and, with ``tensorboard``, the same values as
+    TensorBoard scalars (tag = column name, step = epoch) in ``out_dir/tensorboard``."""
 
-    def __init__(self, out_dir: Path, start_epoch: int):
+    def __init__(self, out_dir: Path, start_epoch: int, tensorboard: bool):
         self.path = out_dir / "log.csv"
         self.rows: list[dict[str, Any]] = []
         if start_epoch > 0 and self.path.is_file():
             with self.path.open() as f:
                 self.rows = [r for r in csv.DictReader(f) if int(r["epoch"]) < start_epoch]
         self.tb = None
-        if importlib.util.find_spec("tensorboard") is not None:
-            from torch.utils.tensorboard import SummaryWriter
-
+        if tensorboard:
+            try:
+                from torch.utils.tensorboard import SummaryWriter
+            except ImportError:
+                raise UserError("train.tensorboard needs the tensorboard package: pip install tensorboard "
+                                "(or the viz extra), or leave --tensorboard off") from None
             self.tb = SummaryWriter(str(out_dir / "tensorboard"))
 
     def write(self, row: dict[str, Any]) -> None:
@@ -137,6 +142,10 @@ class _Log:
                 if key != "epoch":
                     self.tb.add_scalar(key, float(value), int(row["epoch"]))
             self.tb.flush()
+
+    def close(self) -> None:
+        if self.tb is not None:
+            self.tb.close()
 
 
 def train_trtp(
@@ -188,7 +197,7 @@ def train_trtp(
         start_epoch, best_epoch, best_value = state["epoch"] + 1, state["best_epoch"], state["best_value"]
         best_metrics, seconds, cpu_seconds = state["best_metrics"], state["seconds"], state["cpu_seconds"]
 
-    log = _Log(out_dir, start_epoch)
+    log = _Log(out_dir, start_epoch, tc.tensorboard)
     record = {"sample_config": sample_config, "train_config": cfg.model_dump(), "seed": seed, "data": data}
     epochs_run = start_epoch
     for epoch in range(start_epoch, tc.epochs):
@@ -239,4 +248,5 @@ def train_trtp(
         log.write(row | {"seconds": round(seconds, 1), "cpu_seconds": round(cpu_seconds, 1)})
         tqdm.write(f"epoch {epoch + 1}: train loss {train_means[0]:.3f}, val {tc.validation_metric} {value:.4f}")
         epochs_run = epoch + 1
+    log.close()
     return TrainResult(best_path, last_path, best_epoch, best_metrics, epochs_run, seconds, cpu_seconds)
