@@ -97,6 +97,10 @@ def render(
     out: Optional[Path] = typer.Option(
         None, "--out", "-o", help="Picture folder. (default: RUN/render/episode_<index>)"
     ),
+    rerun: bool = typer.Option(
+        False, "--rerun", help="Also write OUT/episode.rrd, a Rerun recording (map, vehicles, predicted modes, risk "
+        "field, plan, safety state on a sim_time timeline; open with `rerun FILE`; needs the viz extra)."
+    ),
 ) -> None:
     """Draw one episode of a run: key-frame strip (PNG) and animation (GIF, or MP4 via the run's render config).
 
@@ -104,11 +108,22 @@ def render(
     """
     from riskplan.experiments.render import render_episode
 
+    if rerun:
+        from riskplan.viz.rerun_log import require_rerun
+
+        require_rerun()  # before the re-simulation
     result = render_episode(run, episode, out)
     if result.reproduced is False:
         typer.secho("warning: the re-simulated episode differs from the stored one (solver time limit hit?)",
                     fg="yellow", err=True)  # fmt: skip
     typer.echo(f"{result.record.outcome} at {result.record.t_end:.2f} s: {result.key_frames}, {result.animation}")
+    if rerun:
+        from riskplan.experiments.episode_log import episode_log
+        from riskplan.experiments.results import RunFolder
+        from riskplan.viz.rerun_log import write_rrd
+
+        log = episode_log(result.record, RunFolder(run).read_config().render)
+        typer.echo(f"rerun recording: {write_rrd(log, result.key_frames.parent / 'episode.rrd')}")
 
 
 def demo(

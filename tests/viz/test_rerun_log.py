@@ -1,0 +1,98 @@
+"""The Rerun writer: a hand-built three-step episode written to an .rrd and read back chunk by chunk (entity paths,
+the sim_time values, the risk cells above the floor, mode labels, clears of vehicles that left)."""
+
+from __future__ import annotations
+
+import sys
+from datetime import timedelta
+
+import numpy as np
+import pytest
+
+from riskplan.errors import UserError
+from riskplan.viz.rerun_log import RISK_COLOURS, risk_colours, write_rrd
+
+BOX = np.array([[2.0, 1.0], [-2.0, 1.0], [-2.0, -1.0], [2.0, -1.0]])  # corners of a 4 m x 2 m box at the origin
+TIMES = (0.0, 0.1, 0.25)
+RISK = np.array([[0.0, 0.5, 1.0], [0.005, 0.02, 0.0]])  # rows at y = 0, 1; columns at x = 10, 11, 12
+
+
+def _episode() -> dict:
+    steps = []
+    for k, t in enumerate(TIMES):
+        here = k < 2  # the vehicle "car.1" and its prediction are gone at the last step
+        steps.append({
+            "t": t,
+            "ego": BOX + [k, 0.0],
+            "vehicles": {"car.1": BOX + [20.0, 3.0]} if here else {},
+            "modes": {"car.1": (np.zeros((2, 4, 2)), np.array([0.7, 0.3]))} if here else {},
+            "plan": np.column_stack([np.arange(5.0), np.zeros(5)]) if k != 1 else None,
+            "risk": RISK,
+            "status": ("solved", "yield", "yield")[k],
+            "scalars": {"speed_mps": 2.0 * k, "ttc_s": float("inf") if k == 1 else 3.0},
+        })  # fmt: skip
+    return {"name": "hand-built", "lanes": {"a": np.array([[0.0, 0.0], [30.0, 0.0]])},
+            "road": [np.array([[0.0, -2.0], [30.0, -2.0], [30.0, 2.0], [0.0, 2.0], [0.0, -2.0]])],
+            "reference": np.array([[0.0, 0.0], [30.0, 0.0]]), "risk_xs": np.array([10.0, 11.0, 12.0]),
+            "risk_ys": np.array([0.0, 1.0]), "steps": steps}  # fmt: skip
+
+
+def _read(path) -> dict[str, list]:
+    """Entity path -> the record batches of its chunks."""
+    from rerun.chunk import RrdReader
+
+    chunks: dict[str, list] = {}
+    for chunk in RrdReader(path).stream().to_chunks():
+        chunks.setdefault(chunk.entity_path, []).append(chunk.to_record_batch())
+    return chunks
+
+
+def _times(batches, column: str) -> list[timedelta]:
+    """sim_time of the rows of ``batches`` that hold ``column``."""
+    return sorted(t for b in batches if column in b.schema.names for t in b.column("sim_time").to_pylist())
+
+
+def _column(batches, column: str) -> list:
+    return [v for b in batches if column in b.schema.names for v in b.column(column).to_pylist()]
+
+
+def test_episode_round_trips_through_an_rrd(tmp_path):
+    pytest.importorskip("rerun")
+    path = write_rrd(_episode(), tmp_path / "out" / "episode.rrd")
+    chunks = _read(path)
+    static = {"/map/lanes", "/map/road", "/map/reference", "/ego/track", "/vehicles/car.1/track"}
+    timed = {"/ego/box", "/ego/plan", "/vehicles/car.1/box", "/predictions/car.1", "/risk/field", "/state/status",
+             "/state/speed_mps", "/state/ttc_s"}  # fmt: skip
+    assert set(chunks) - {"/__properties"} == static | timed
+    for entity in static:
+        assert all("sim_time" not in b.schema.names for b in chunks[entity]), entity
+    seconds = [timedelta(seconds=t) for t in TIMES]
+    for entity in ("/ego/box", "/risk/field", "/state/status", "/state/speed_mps"):
+        assert _times(chunks[entity], "sim_time") == seconds, entity
+    assert _times(chunks["/ego/plan"], "LineStrips2D:strips") == [seconds[0], seconds[2]]
+    assert _times(chunks["/ego/plan"], "Clear:is_recursive") == [seconds[1]]  # no plan at the middle step
+    assert _times(chunks["/vehicles/car.1/box"], "LineStrips2D:strips") == seconds[:2]
+    assert _times(chunks["/vehicles/car.1/box"], "Clear:is_recursive") == [seconds[2]]
+    assert _times(chunks["/predictions/car.1"], "Clear:is_recursive") == [seconds[2]]
+    assert _times(chunks["/state/ttc_s"], "Scalars:scalars") == [seconds[0], seconds[2]]  # inf is left out
+    assert _column(chunks["/state/speed_mps"], "Scalars:scalars") == [[0.0], [2.0], [4.0]]
+    assert _column(chunks["/state/status"], "TextLog:text") == [["solved"], ["yield"], ["yield"]]
+    assert _column(chunks["/predictions/car.1"], "LineStrips2D:labels") == [["p=0.70", "p=0.30"]] * 2
+    # Cells at or above 0.01: (11, 0) 0.5, (12, 0) 1.0, (11, 1) 0.02.
+    positions = _column(chunks["/risk/field"], "Points2D:positions")
+    assert positions == [[[11.0, 0.0], [12.0, 0.0], [11.0, 1.0]]] * 3
+    track = _column(chunks["/ego/track"], "LineStrips2D:strips")
+    assert track == [[[[0.0, 0.0], [1.0, 0.0], [2.0, 0.0]]]]  # box centres
+    assert _column(chunks["/vehicles/car.1/box"], "LineStrips2D:labels") == [["car.1"]] * 2
+
+
+def test_risk_colours_span_the_scale():
+    rgba = risk_colours(np.array([0.0, 1.0, 5.0]))
+    assert rgba.dtype == np.uint8
+    np.testing.assert_array_equal(rgba, RISK_COLOURS[[0, -1, -1]])  # clipped above RISK_MAX = 1
+
+
+def test_missing_rerun_is_a_user_error(tmp_path, monkeypatch):
+    monkeypatch.setitem(sys.modules, "rerun", None)  # importing it now raises ImportError
+    with pytest.raises(UserError, match="rerun-sdk"):
+        write_rrd(_episode(), tmp_path / "episode.rrd")
