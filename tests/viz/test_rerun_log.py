@@ -96,3 +96,21 @@ def test_missing_rerun_is_a_user_error(tmp_path, monkeypatch):
     monkeypatch.setitem(sys.modules, "rerun", None)  # importing it now raises ImportError
     with pytest.raises(UserError, match="rerun-sdk"):
         write_rrd(_episode(), tmp_path / "episode.rrd")
+
+
+@pytest.mark.slow
+def test_a_simulated_episode_round_trips(tmp_path):
+    """A real 0.5 s merge episode: every step on the timeline, every vehicle seen with a box and a track."""
+    pytest.importorskip("rerun")
+    from riskplan.experiments.closed_loop import ClosedLoop
+    from riskplan.experiments.config import RenderConfig, SimulationConfig
+    from riskplan.experiments.episode_log import episode_log
+
+    record = ClosedLoop(SimulationConfig(scenario="merge", time_limit_s=0.5)).run(seed=3, keep_details=True)
+    chunks = _read(write_rrd(episode_log(record, RenderConfig()), tmp_path / "episode.rrd"))
+    step_times = [timedelta(seconds=s.t) for s in record.steps]
+    assert len(step_times) == 10
+    assert _times(chunks["/ego/box"], "sim_time") == step_times
+    assert _times(chunks["/risk/field"], "Points2D:positions") == step_times
+    seen = {b.id for s in record.steps for b in s.vehicles}
+    assert seen and {f"/vehicles/{v}/box" for v in seen} | {f"/vehicles/{v}/track" for v in seen} <= set(chunks)
