@@ -98,6 +98,14 @@ def test_missing_rerun_is_a_user_error(tmp_path, monkeypatch):
         write_rrd(_episode(), tmp_path / "episode.rrd")
 
 
+def test_render_checks_for_rerun_before_it_re_simulates(tmp_path, monkeypatch):
+    from riskplan.experiments.commands import render
+
+    monkeypatch.setitem(sys.modules, "rerun", None)
+    with pytest.raises(UserError, match="rerun-sdk"):  # not the missing run folder: nothing was read or simulated
+        render(run=tmp_path / "no_such_run", episode=0, out=None, rerun=True)
+
+
 @pytest.mark.slow
 def test_a_simulated_episode_round_trips(tmp_path):
     """A real 0.5 s merge episode: every step on the timeline, every vehicle seen with a box and a track."""
