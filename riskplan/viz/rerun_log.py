@@ -86,7 +86,7 @@ def require_rerun() -> ModuleType:
     try:
         import rerun
     except ImportError:
-        raise UserError("--rerun needs the rerun-sdk package: pip install 'rerun-sdk[numpy1]' (the viz extra)") from None
+        raise UserError("--rerun needs the rerun-sdk package (the viz extra: pip install -e '.[viz]')") from None
     return rerun
 
 

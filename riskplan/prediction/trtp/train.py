@@ -127,8 +127,8 @@ class _Log:
             try:
                 from torch.utils.tensorboard import SummaryWriter
             except ImportError:
-                raise UserError("train.tensorboard needs the tensorboard package: pip install tensorboard "
-                                "(or the viz extra), or leave --tensorboard off") from None
+                raise UserError("train.tensorboard needs the tensorboard package (the viz extra: pip install -e "
+                                "'.[viz]'), or leave --tensorboard off") from None
             self.tb = SummaryWriter(str(out_dir / "tensorboard"))
 
     def write(self, row: dict[str, Any]) -> None:
