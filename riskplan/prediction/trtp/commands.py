@@ -36,10 +36,11 @@ def train(
     from riskplan.prediction.trtp.train import TRTPTrainFile, train_trtp
     from riskplan.prediction.trtp.training_data import load_training_data
 
-    flags = {"epochs": epochs, "device": device, "tensorboard": tensorboard or None}  # no flag: the config's value
-    train_overrides = {k: v for k, v in flags.items() if v is not None}
+    train_overrides = {k: v for k, v in {"epochs": epochs, "device": device}.items() if v is not None}
     overrides = {"train": train_overrides} if train_overrides else None
     cfg = load_config(TRTPTrainFile, config, overrides)
+    if tensorboard:  # without the flag: the config's train.tensorboard
+        cfg.train.tensorboard = True
     dataset = load_training_data(data, val_fraction)
     typer.echo(f"train {len(dataset.train)} samples, val {len(dataset.val)} samples ({dataset.description['validation_from']})")
     result = train_trtp(
