@@ -56,3 +56,33 @@ def test_missing_tensorboard_is_a_user_error(tmp_path, monkeypatch):
     monkeypatch.setitem(sys.modules, "torch.utils.tensorboard", None)  # importing it now raises ImportError
     with pytest.raises(UserError, match="tensorboard package"):
         _train(tmp_path, True)
+
+
+@pytest.mark.parametrize("flag, in_file, expected", [(False, False, False), (True, False, True), (False, True, True)])
+def test_the_flag_turns_the_config_key_on(tmp_path, monkeypatch, flag, in_file, expected):
+    """``riskplan train --tensorboard`` or ``train.tensorboard: true`` in the YAML; the training itself is stubbed."""
+    from types import SimpleNamespace
+
+    from typer.testing import CliRunner
+
+    from riskplan.cli import app
+    from riskplan.prediction.trtp import train as train_module
+    from riskplan.prediction.trtp import training_data
+    from riskplan.prediction.trtp.train import TrainResult
+
+    seen = []
+
+    def fake_train(train, val, cfg, out, *args, **kwargs):
+        seen.append(cfg.train.tensorboard)
+        out.mkdir(parents=True)
+        return TrainResult(tmp_path / "best.pt", tmp_path / "last.pt", 0, {}, 1, 0.0, 0.0)
+
+    data = SimpleNamespace(train=[], val=[], sample_config={}, description={"validation_from": "stub"})
+    monkeypatch.setattr(training_data, "load_training_data", lambda *a: data)
+    monkeypatch.setattr(train_module, "train_trtp", fake_train)
+    config = tmp_path / "trtp.yaml"
+    config.write_text(f"train:\n  tensorboard: {str(in_file).lower()}\n")
+    args = ["train", "--config", str(config), "--data", str(tmp_path), "--out", str(tmp_path / "run")]
+    result = CliRunner().invoke(app, args + (["--tensorboard"] if flag else []), catch_exceptions=False)
+    assert result.exit_code == 0, result.output
+    assert seen == [expected]
