@@ -3,7 +3,9 @@ the predicted modes with their probabilities, the risk field, the ego's plan and
 on the ``sim_time`` timeline (seconds of simulated time since the episode start).
 
 The writer takes plain arrays and dicts (``EpisodeLog``), not simulator records, so that any episode source can be
-logged. ``rerun-sdk`` is optional (the ``viz`` extra). Frames: world metres, x east, y north.
+logged. ``rerun-sdk`` is optional (the ``viz`` extra). Frames: world metres, x east, y north; everything lies on
+the ground plane of a z-up 3D space (``HEIGHTS`` apart per layer), since Rerun's 2D views draw y downwards and would
+mirror the map.
 
 Entities: ``map/lanes``, ``map/road``, ``map/reference``, ``ego/track``, ``vehicles/<id>/track`` (static, the
 whole episode); per step ``ego/box``, ``ego/plan``, ``vehicles/<id>/box``, ``predictions/<id>`` (one strip per mode,
@@ -31,8 +33,11 @@ PREDICTION = (192, 57, 43)
 LANE = (150, 150, 150, 255)
 ROAD = (90, 90, 90, 255)
 REFERENCE = (31, 95, 191, 150)
-# Field value 0 -> RISK_FLOOR colour, RISK_MAX -> dark red (RGBA rows, linear in between).
+# RGBA at field values 0, RISK_MAX / 3, 2 RISK_MAX / 3 and RISK_MAX (linear in between): yellow to dark red.
 RISK_COLOURS = np.array([[255, 242, 102, 60], [255, 191, 51, 115], [230, 77, 26, 180], [140, 0, 13, 220]], float)
+# Metres above the ground plane per layer, so that later layers are drawn over earlier ones in the 3D view.
+HEIGHTS = {"road": 0.0, "lanes": 0.01, "risk": 0.02, "reference": 0.03, "track": 0.04, "predictions": 0.05,
+           "box": 0.1, "plan": 0.15}
 
 
 class StepLog(TypedDict):
@@ -60,9 +65,14 @@ class EpisodeLog(TypedDict):
     steps: list[StepLog]
 
 
-def _closed(corners: np.ndarray) -> np.ndarray:
-    """A box outline ``[5, 2]`` (the first corner repeated)."""
-    return np.vstack([corners, corners[:1]])
+def _lift(points: np.ndarray, layer: str) -> np.ndarray:
+    """Ground-plane points ``[P, 2]`` as ``[P, 3]`` at the layer's height."""
+    return np.column_stack([points, np.full(len(points), HEIGHTS[layer])])
+
+
+def _outline(corners: np.ndarray) -> np.ndarray:
+    """A box outline ``[5, 3]`` (the first corner repeated) at the boxes' height."""
+    return _lift(np.vstack([corners, corners[:1]]), "box")
 
 
 def risk_colours(values: np.ndarray) -> np.ndarray:
@@ -90,6 +100,56 @@ def require_rerun() -> ModuleType:
     return rerun
 
 
+def _log_map(rec, rr: ModuleType, episode: EpisodeLog) -> None:
+    """What holds for the whole episode: the axes, map, reference, and every track."""
+    rec.log("/", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
+    lanes = [_lift(line, "lanes") for line in episode["lanes"].values()]
+    rec.log("map/lanes", rr.LineStrips3D(lanes, colors=LANE, radii=0.05), static=True)
+    rings = [_lift(ring, "road") for ring in episode["road"]]
+    rec.log("map/road", rr.LineStrips3D(rings, colors=ROAD, radii=0.1), static=True)
+    if episode["reference"] is not None:
+        reference = _lift(episode["reference"], "reference")
+        rec.log("map/reference", rr.LineStrips3D([reference], colors=REFERENCE, radii=0.1), static=True)
+    ego_track = np.array([s["ego"].mean(axis=0) for s in episode["steps"]]).reshape(-1, 2)
+    rec.log("ego/track", rr.LineStrips3D([_lift(ego_track, "track")], colors=EGO, radii=0.08), static=True)
+    for vid, track in _tracks(episode["steps"]).items():
+        rec.log(["vehicles", vid, "track"], rr.LineStrips3D([_lift(track, "track")], colors=OTHER, radii=0.08),
+                static=True)  # fmt: skip
+
+
+def _log_step(rec, rr: ModuleType, step: StepLog, before: StepLog | None, risk_cells: np.ndarray, cell: float) -> None:
+    """One step at its time; what ``before`` showed and this step lacks is cleared. ``risk_cells [H, W, 2]``."""
+    rec.set_time(TIMELINE, duration=float(step["t"]))
+    rec.log("ego/box", rr.LineStrips3D([_outline(step["ego"])], colors=EGO, radii=0.12))
+    if step["plan"] is not None:
+        rec.log("ego/plan", rr.LineStrips3D([_lift(step["plan"], "plan")], colors=EGO, radii=0.1))
+    else:
+        rec.log("ego/plan", rr.Clear(recursive=False))
+    for vid, corners in step["vehicles"].items():
+        rec.log(["vehicles", vid, "box"], rr.LineStrips3D([_outline(corners)], colors=OTHER, radii=0.12, labels=[vid]))
+    for aid, (positions, probabilities) in step["modes"].items():
+        top = float(np.max(probabilities)) if len(probabilities) else 0.0
+        alpha = [int(255 * (0.15 + 0.85 * p / top)) if top > 0 else 128 for p in probabilities]
+        rec.log(["predictions", aid], rr.LineStrips3D([_lift(mode, "predictions") for mode in positions], radii=0.06,
+                                                      colors=[(*PREDICTION, a) for a in alpha],
+                                                      labels=[f"p={p:.2f}" for p in probabilities]))  # fmt: skip
+    if before is not None:
+        for vid in before["vehicles"].keys() - step["vehicles"].keys():
+            rec.log(["vehicles", vid, "box"], rr.Clear(recursive=False))
+        for aid in before["modes"].keys() - step["modes"].keys():
+            rec.log(["predictions", aid], rr.Clear(recursive=False))
+    if step["risk"] is not None:
+        above = step["risk"] >= RISK_FLOOR
+        points = _lift(risk_cells[above], "risk")
+        rec.log("risk/field", rr.Points3D(points, colors=risk_colours(step["risk"][above]), radii=cell / 2))
+    else:
+        rec.log("risk/field", rr.Clear(recursive=False))
+    rec.log("state/status", rr.TextLog(step["status"]))
+    for name, value in step["scalars"].items():
+        if np.isfinite(value):  # e.g. no time to collision: a gap in the plot
+            rec.log(["state", name], rr.Scalars(float(value)))
+
+
 def write_rrd(episode: EpisodeLog, path: str | Path) -> Path:
     """Write ``episode`` to ``path`` (``.rrd``) and return it."""
     rr = require_rerun()
@@ -99,51 +159,14 @@ def write_rrd(episode: EpisodeLog, path: str | Path) -> Path:
     rec.set_log_time_enabled(False)  # the file depends on the episode only
     rec.set_log_tick_enabled(False)
     rec.save(path)
-    steps = episode["steps"]
-    rec.log("map/lanes", rr.LineStrips2D(list(episode["lanes"].values()), colors=LANE, radii=0.05), static=True)
-    rec.log("map/road", rr.LineStrips2D(episode["road"], colors=ROAD, radii=0.1), static=True)
-    if episode["reference"] is not None:
-        rec.log("map/reference", rr.LineStrips2D([episode["reference"]], colors=REFERENCE, radii=0.1), static=True)
-    ego_track = np.array([s["ego"].mean(axis=0) for s in steps]).reshape(-1, 2)
-    rec.log("ego/track", rr.LineStrips2D([ego_track], colors=EGO, radii=0.08), static=True)
-    for vid, track in _tracks(steps).items():
-        rec.log(["vehicles", vid, "track"], rr.LineStrips2D([track], colors=OTHER, radii=0.08), static=True)
-    grid_x, grid_y = np.meshgrid(episode["risk_xs"], episode["risk_ys"])
-    cell = float(np.diff(episode["risk_xs"][:2])[0]) if len(episode["risk_xs"]) > 1 else 1.0
-    shown_vehicles: set[str] = set()
-    shown_modes: set[str] = set()
-    for step in steps:
-        rec.set_time(TIMELINE, duration=float(step["t"]))
-        rec.log("ego/box", rr.LineStrips2D([_closed(step["ego"])], colors=EGO, radii=0.12))
-        if step["plan"] is not None:
-            rec.log("ego/plan", rr.LineStrips2D([step["plan"]], colors=EGO, radii=0.1))
-        else:
-            rec.log("ego/plan", rr.Clear(recursive=False))
-        for vid, corners in step["vehicles"].items():
-            rec.log(["vehicles", vid, "box"], rr.LineStrips2D([_closed(corners)], colors=OTHER, radii=0.12,
-                                                              labels=[vid]))  # fmt: skip
-        for vid in shown_vehicles - step["vehicles"].keys():
-            rec.log(["vehicles", vid, "box"], rr.Clear(recursive=False))
-        shown_vehicles = set(step["vehicles"])
-        for aid, (positions, probabilities) in step["modes"].items():
-            top = float(np.max(probabilities)) if len(probabilities) else 0.0
-            alpha = [int(255 * (0.15 + 0.85 * p / top)) if top > 0 else 128 for p in probabilities]
-            rec.log(["predictions", aid], rr.LineStrips2D(list(positions), radii=0.06,
-                                                          colors=[(*PREDICTION, a) for a in alpha],
-                                                          labels=[f"p={p:.2f}" for p in probabilities]))  # fmt: skip
-        for aid in shown_modes - step["modes"].keys():
-            rec.log(["predictions", aid], rr.Clear(recursive=False))
-        shown_modes = set(step["modes"])
-        if step["risk"] is not None:
-            above = step["risk"] >= RISK_FLOOR
-            points = np.stack([grid_x[above], grid_y[above]], axis=-1)
-            rec.log("risk/field", rr.Points2D(points, colors=risk_colours(step["risk"][above]), radii=cell / 2))
-        else:
-            rec.log("risk/field", rr.Clear(recursive=False))
-        rec.log("state/status", rr.TextLog(step["status"]))
-        for name, value in step["scalars"].items():
-            if np.isfinite(value):  # e.g. no time to collision: a gap in the plot
-                rec.log(["state", name], rr.Scalars(float(value)))
+    _log_map(rec, rr, episode)
+    xs, ys = episode["risk_xs"], episode["risk_ys"]
+    risk_cells = np.stack(np.meshgrid(xs, ys), axis=-1)
+    cell = float(xs[1] - xs[0]) if len(xs) > 1 else 1.0
+    before = None
+    for step in episode["steps"]:
+        _log_step(rec, rr, step, before, risk_cells, cell)
+        before = step
     rec.flush()
     rec.disconnect()
     return path

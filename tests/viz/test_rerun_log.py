@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from riskplan.errors import UserError
-from riskplan.viz.rerun_log import RISK_COLOURS, risk_colours, write_rrd
+from riskplan.viz.rerun_log import HEIGHTS, RISK_COLOURS, risk_colours, write_rrd
 
 BOX = np.array([[2.0, 1.0], [-2.0, 1.0], [-2.0, -1.0], [2.0, -1.0]])  # corners of a 4 m x 2 m box at the origin
 TIMES = (0.0, 0.1, 0.25)
@@ -60,30 +60,34 @@ def test_episode_round_trips_through_an_rrd(tmp_path):
     pytest.importorskip("rerun")
     path = write_rrd(_episode(), tmp_path / "out" / "episode.rrd")
     chunks = _read(path)
-    static = {"/map/lanes", "/map/road", "/map/reference", "/ego/track", "/vehicles/car.1/track"}
+    static = {"/", "/map/lanes", "/map/road", "/map/reference", "/ego/track", "/vehicles/car.1/track"}  # "/": axes
     timed = {"/ego/box", "/ego/plan", "/vehicles/car.1/box", "/predictions/car.1", "/risk/field", "/state/status",
              "/state/speed_mps", "/state/ttc_s"}  # fmt: skip
     assert set(chunks) - {"/__properties"} == static | timed
     for entity in static:
         assert all("sim_time" not in b.schema.names for b in chunks[entity]), entity
+    assert _column(chunks["/"], "ViewCoordinates:xyz") == [[3, 5, 1]]  # x right, y forward, z up (Rerun's codes)
     seconds = [timedelta(seconds=t) for t in TIMES]
     for entity in ("/ego/box", "/risk/field", "/state/status", "/state/speed_mps"):
         assert _times(chunks[entity], "sim_time") == seconds, entity
-    assert _times(chunks["/ego/plan"], "LineStrips2D:strips") == [seconds[0], seconds[2]]
+    assert _times(chunks["/ego/plan"], "LineStrips3D:strips") == [seconds[0], seconds[2]]
     assert _times(chunks["/ego/plan"], "Clear:is_recursive") == [seconds[1]]  # no plan at the middle step
-    assert _times(chunks["/vehicles/car.1/box"], "LineStrips2D:strips") == seconds[:2]
+    assert _times(chunks["/vehicles/car.1/box"], "LineStrips3D:strips") == seconds[:2]
     assert _times(chunks["/vehicles/car.1/box"], "Clear:is_recursive") == [seconds[2]]
     assert _times(chunks["/predictions/car.1"], "Clear:is_recursive") == [seconds[2]]
     assert _times(chunks["/state/ttc_s"], "Scalars:scalars") == [seconds[0], seconds[2]]  # inf is left out
     assert _column(chunks["/state/speed_mps"], "Scalars:scalars") == [[0.0], [2.0], [4.0]]
     assert _column(chunks["/state/status"], "TextLog:text") == [["solved"], ["yield"], ["yield"]]
-    assert _column(chunks["/predictions/car.1"], "LineStrips2D:labels") == [["p=0.70", "p=0.30"]] * 2
-    # Cells at or above 0.01: (11, 0) 0.5, (12, 0) 1.0, (11, 1) 0.02.
-    positions = _column(chunks["/risk/field"], "Points2D:positions")
-    assert positions == [[[11.0, 0.0], [12.0, 0.0], [11.0, 1.0]]] * 3
-    track = _column(chunks["/ego/track"], "LineStrips2D:strips")
-    assert track == [[[[0.0, 0.0], [1.0, 0.0], [2.0, 0.0]]]]  # box centres
-    assert _column(chunks["/vehicles/car.1/box"], "LineStrips2D:labels") == [["car.1"]] * 2
+    assert _column(chunks["/predictions/car.1"], "LineStrips3D:labels") == [["p=0.70", "p=0.30"]] * 2
+    # Cells at or above 0.01: (11, 0) 0.5, (12, 0) 1.0, (11, 1) 0.02; on the ground plane at the risk layer.
+    positions = np.array(_column(chunks["/risk/field"], "Points3D:positions"))
+    np.testing.assert_allclose(positions[..., :2], [[[11.0, 0.0], [12.0, 0.0], [11.0, 1.0]]] * 3)
+    np.testing.assert_allclose(positions[..., 2], HEIGHTS["risk"], rtol=1e-6)
+    track = np.array(_column(chunks["/ego/track"], "LineStrips3D:strips"))
+    np.testing.assert_allclose(track[..., :2], [[[[0.0, 0.0], [1.0, 0.0], [2.0, 0.0]]]])  # box centres
+    box = np.array(_column(chunks["/vehicles/car.1/box"], "LineStrips3D:strips")[0][0])  # closed outline
+    np.testing.assert_allclose(box[:, :2], np.vstack([BOX, BOX[:1]]) + [20.0, 3.0])
+    assert _column(chunks["/vehicles/car.1/box"], "LineStrips3D:labels") == [["car.1"]] * 2
 
 
 def test_risk_colours_span_the_scale():
@@ -119,6 +123,6 @@ def test_a_simulated_episode_round_trips(tmp_path):
     step_times = [timedelta(seconds=s.t) for s in record.steps]
     assert len(step_times) == 10
     assert _times(chunks["/ego/box"], "sim_time") == step_times
-    assert _times(chunks["/risk/field"], "Points2D:positions") == step_times
+    assert _times(chunks["/risk/field"], "Points3D:positions") == step_times
     seen = {b.id for s in record.steps for b in s.vehicles}
     assert seen and {f"/vehicles/{v}/box" for v in seen} | {f"/vehicles/{v}/track" for v in seen} <= set(chunks)
