@@ -66,7 +66,7 @@ def test_episode_round_trips_through_an_rrd(tmp_path):
     assert set(chunks) - {"/__properties"} == static | timed
     for entity in static:
         assert all("sim_time" not in b.schema.names for b in chunks[entity]), entity
-    assert _column(chunks["/"], "ViewCoordinates:xyz") == [[3, 5, 1]]  # x right, y forward, z up (Rerun's codes)
+    assert _column(chunks["/"], "ViewCoordinates:xyz") == [[[3, 5, 1]]]  # x right, y forward, z up (Rerun's codes)
     seconds = [timedelta(seconds=t) for t in TIMES]
     for entity in ("/ego/box", "/risk/field", "/state/status", "/state/speed_mps"):
         assert _times(chunks[entity], "sim_time") == seconds, entity
