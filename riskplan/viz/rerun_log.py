@@ -18,14 +18,14 @@ from __future__ import annotations
 
 from pathlib import Path
 from types import ModuleType
-from typing import TypedDict
+from typing import Any, TypedDict
 
 import numpy as np
 
 from riskplan.errors import UserError
 
 TIMELINE = "sim_time"
-RISK_FLOOR = 0.01  # cells with a lower field value are not logged (transparent in the pictures too)
+RISK_FLOOR = 0.01  # cells with a lower field value are not logged (near-transparent in the pictures)
 RISK_MAX = 1.0  # colour scale top: one certain agent's peak
 EGO = (31, 95, 191, 255)
 OTHER = (240, 160, 48, 255)
@@ -56,7 +56,7 @@ class StepLog(TypedDict):
 class EpisodeLog(TypedDict):
     """A whole episode: the map, the risk grid's axes and the steps in time order."""
 
-    name: str  # recording id, e.g. "merge seed 7"
+    name: str  # recording id, e.g. "merge csp seed 7"
     lanes: dict[str, np.ndarray]  # lane id -> centreline [P, 2]
     road: list[np.ndarray]  # road outline rings [Q, 2]
     reference: np.ndarray | None  # [R, 2] the ego's reference path
@@ -100,7 +100,7 @@ def require_rerun() -> ModuleType:
     return rerun
 
 
-def _log_map(rec, rr: ModuleType, episode: EpisodeLog) -> None:
+def _log_map(rec: Any, rr: ModuleType, episode: EpisodeLog) -> None:
     """What holds for the whole episode: the axes, map, reference, and every track."""
     rec.log("/", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
     lanes = [_lift(line, "lanes") for line in episode["lanes"].values()]
@@ -117,7 +117,8 @@ def _log_map(rec, rr: ModuleType, episode: EpisodeLog) -> None:
                 static=True)  # fmt: skip
 
 
-def _log_step(rec, rr: ModuleType, step: StepLog, before: StepLog | None, risk_cells: np.ndarray, cell: float) -> None:
+def _log_step(rec: Any, rr: ModuleType, step: StepLog, before: StepLog | None, risk_cells: np.ndarray,
+              cell: float) -> None:  # fmt: skip
     """One step at its time; what ``before`` showed and this step lacks is cleared. ``risk_cells [H, W, 2]``."""
     rec.set_time(TIMELINE, duration=float(step["t"]))
     rec.log("ego/box", rr.LineStrips3D([_outline(step["ego"])], colors=EGO, radii=0.12))
