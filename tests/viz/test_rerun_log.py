@@ -103,11 +103,14 @@ def test_missing_rerun_is_a_user_error(tmp_path, monkeypatch):
 
 
 def test_render_checks_for_rerun_before_it_re_simulates(tmp_path, monkeypatch):
-    from riskplan.experiments.commands import render
+    from typer.testing import CliRunner
+
+    from riskplan.cli import app
 
     monkeypatch.setitem(sys.modules, "rerun", None)
-    with pytest.raises(UserError, match="rerun-sdk"):  # not the missing run folder: nothing was read or simulated
-        render(run=tmp_path / "no_such_run", episode=0, out=None, rerun=True)
+    result = CliRunner().invoke(app, ["render", "--run", str(tmp_path / "no_such_run"), "--rerun"])
+    assert isinstance(result.exception, UserError)  # riskplan.cli.main prints it as one line
+    assert "rerun-sdk" in str(result.exception)  # not the missing run folder: nothing was read or simulated
 
 
 @pytest.mark.slow
