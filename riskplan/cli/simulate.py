@@ -101,6 +101,10 @@ def render(
     out: Optional[Path] = typer.Option(
         None, "--out", "-o", help="Picture folder. (default: RUN/render/episode_<index>)"
     ),
+    rerun: bool = typer.Option(
+        False, "--rerun", help="Also write OUT/episode.rrd, a Rerun recording (map, vehicles, predicted modes, risk "
+        "field, plan, safety state on a sim_time timeline; open with `rerun FILE`; needs the viz extra)."
+    ),
 ) -> None:
     """Draw one episode of a run: key-frame strip (PNG) and animation (GIF, or MP4 via the run's render config).
 
@@ -109,6 +113,10 @@ def render(
     from riskplan.experiments.replay import pictures_folder, replay_episode
     from riskplan.viz.animation import write_episode_pictures
 
+    if rerun:
+        from riskplan.viz.rerun_log import require_rerun
+
+        require_rerun()  # before the re-simulation
     replay = replay_episode(run, episode)
     out = out if out is not None else pictures_folder(run, episode)
     key_frames, animation = write_episode_pictures(replay.record, out, replay.config.render, replay.method)
@@ -116,6 +124,12 @@ def render(
         typer.secho("warning: the re-simulated episode differs from the stored one (solver time limit hit?)",
                     fg="yellow", err=True)  # fmt: skip
     typer.echo(f"{replay.record.outcome} at {replay.record.t_end:.2f} s: {key_frames}, {animation}")
+    if rerun:
+        from riskplan.experiments.episode_log import episode_log
+        from riskplan.viz.rerun_log import write_rrd
+
+        log = episode_log(replay.record, replay.config.render)
+        typer.echo(f"rerun recording: {write_rrd(log, out / 'episode.rrd')}")
 
 
 @app.command("demo")

@@ -26,6 +26,10 @@ def train(
     device: str | None = typer.Option(
         None, "--device", help="override train.device: cpu, cuda, cuda:N or auto (cuda when available)."
     ),
+    tensorboard: bool = typer.Option(
+        False, "--tensorboard", help="also log losses and validation metrics per epoch to --out/tensorboard "
+        "(train.tensorboard; needs the tensorboard package)."
+    ),
     export: Path | None = typer.Option(
         None, "--export", help="also write the best checkpoint here (no resume state) with a JSON card beside it."
     ),
@@ -38,6 +42,8 @@ def train(
     train_overrides = {k: v for k, v in {"epochs": epochs, "device": device}.items() if v is not None}
     overrides = {"train": train_overrides} if train_overrides else None
     cfg = load_config(TRTPTrainFile, config, overrides)
+    if tensorboard:  # without the flag: the config's train.tensorboard
+        cfg.train.tensorboard = True
     dataset = load_training_data(data, val_fraction)
     typer.echo(f"train {len(dataset.train)} samples, val {len(dataset.val)} samples ({dataset.description['validation_from']})")
     result = train_trtp(
