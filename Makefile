@@ -15,7 +15,7 @@ $(STAMP): pyproject.toml
 	$(PY) -m venv $(VENV)
 	$(BIN)/pip install -q --upgrade pip
 	$(BIN)/pip install -q "torch==2.13.0"
-	$(BIN)/pip install -q -e ".[test,acados,docs]"
+	$(BIN)/pip install -q -e ".[test,acados,docs,viz]"
 	$(BIN)/pip install -q --force-reinstall --no-deps "$(CASADI)"
 	$(BIN)/python -c "import casadi; assert casadi.has_nlpsol('ipopt'), casadi.__file__"
 	touch $(STAMP)

@@ -16,18 +16,7 @@ import shapely
 from riskplan.experiments.config import RenderConfig
 from riskplan.experiments.records import EpisodeRecord, StepRecord
 from riskplan.planning.base import SAFETY_STATUSES, SOLVER_FALLBACKS
-from riskplan.risk.field import RiskFieldConfig, RiskParameters, evaluate_field_grid
-
-
-def risk_grid(params: RiskParameters, config: RiskFieldConfig, xs: np.ndarray, ys: np.ndarray,
-              stage: int | None) -> np.ndarray:  # fmt: skip
-    """Field values ``[len(ys), len(xs)]`` at planner ``stage`` (clipped to the horizon), or the maximum over every
-    fourth stage (None); zero where no slot is used."""
-    used = params.probabilities.max(axis=0) > 0
-    if not used.any():
-        return np.zeros((len(ys), len(xs)))
-    stages = [min(stage, params.num_stages - 1)] if stage is not None else list(range(0, params.num_stages, 4))
-    return evaluate_field_grid(params.subset(stages, used), xs, ys, config).max(axis=0)
+from riskplan.risk.field import field_over_grid
 
 
 def _rings(geometry: shapely.Geometry) -> list[np.ndarray]:
@@ -72,7 +61,7 @@ def episode_log(record: EpisodeRecord, render: RenderConfig) -> dict[str, Any]:
     for step in record.steps:
         risk = None
         if step.risk_params is not None and record.risk_config is not None:
-            risk = risk_grid(step.risk_params, record.risk_config, xs, ys, stage)
+            risk = field_over_grid(step.risk_params, xs, ys, record.risk_config, stage)
         steps.append(_step_log(step, risk))
     return {
         "name": f"{record.scenario} {record.predictor} seed {record.seed}",

@@ -76,7 +76,7 @@ class GPIRPlanner(StatelessPlanner):
     def plan(self, ego_state: np.ndarray, predictions: dict[str, AgentPrediction], speed_limit: float,
              agents: dict[str, AgentState] | None = None) -> Plan:
         start = time.perf_counter()
-        cfg, ctx = self.config, self.context
+        ctx = self.context
         x0 = on_reference(ctx.reference, ego_state)
         s0, v0 = float(x0[5]), float(ego_state[4])
         blocked = self.blocked_intervals(predictions, agents or {}, s0, speed_limit)
@@ -97,7 +97,7 @@ class GPIRPlanner(StatelessPlanner):
     def blocked_intervals(self, predictions: dict[str, AgentPrediction], agents: dict[str, AgentState], s0: float,
                           speed_limit: float) -> list[list[tuple[float, float]]]:
         """Per grid time, the blocked ``[s_l, s_u]`` (rear-axle arc lengths) of every obstacle ahead."""
-        cfg, ctx = self.config, self.context
+        ctx = self.context
         reach = min(cfg.path_length_m, max(speed_limit, 1.0) * cfg.horizon_s + 20.0)
         s = s0 + np.arange(0.0, reach + 1e-9, cfg.sweep_step_m)
         poses = ctx.reference.evaluate(s)  # rear-axle poses on the path

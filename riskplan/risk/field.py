@@ -102,6 +102,17 @@ def evaluate_field_grid(params: RiskParameters, xs: np.ndarray, ys: np.ndarray, 
     return values.reshape(params.num_stages, *gx.shape)
 
 
+def field_over_grid(params: RiskParameters, xs: np.ndarray, ys: np.ndarray, config: RiskFieldConfig,
+                    stage: int | None) -> np.ndarray:  # fmt: skip
+    """Field values ``[len(ys), len(xs)]`` at planner ``stage`` (clipped to the horizon), or the maximum over every
+    fourth stage (None): what the pictures and episode logs show; zero where no slot is used."""
+    used = params.probabilities.max(axis=0) > 0
+    if not used.any():
+        return np.zeros((len(ys), len(xs)))
+    stages = [min(stage, params.num_stages - 1)] if stage is not None else list(range(0, params.num_stages, 4))
+    return evaluate_field_grid(params.subset(stages, used), xs, ys, config).max(axis=0)
+
+
 def casadi_field_function(num_slots: int, config: RiskFieldConfig, num_points: int = 1) -> ca.Function:
     """SX function ``risk(xy[2, C], stage[1 + 5 M]) -> Theta[1, C]`` of one stage at C points (the layout of
     ``stage_vectors``)."""

@@ -25,9 +25,9 @@ from matplotlib.lines import Line2D  # noqa: E402
 from matplotlib.patches import Polygon as PolygonPatch  # noqa: E402
 
 from riskplan.maps.lane_graph import LaneGraph  # noqa: E402
-from riskplan.risk.field import RiskParameters, evaluate_field_grid  # noqa: E402
+from riskplan.risk.field import RiskParameters, field_over_grid  # noqa: E402
 from riskplan.sim.collision import VehicleBox  # noqa: E402
-from riskplan.viz.style import in_default_style  # noqa: E402
+from riskplan.viz.style import RISK_MAX, in_default_style  # noqa: E402
 
 if TYPE_CHECKING:  # the records and options come in as data; viz needs no experiments code
     from riskplan.experiments.config import RenderConfig
@@ -48,7 +48,6 @@ RISK_CMAP = LinearSegmentedColormap.from_list(
 )
 CAR_PAD = 5.0  # m around a nearby vehicle's centre kept in view
 VIEW_PAD_M = 20.0  # lanes this far outside the view are still drawn (their edges stay outside the picture)
-RISK_MAX = 1.0  # colour scale top: one certain agent's peak (undiscounted)
 
 
 @dataclass(frozen=True)
@@ -158,14 +157,9 @@ def legend_handles(render: RenderConfig) -> list[Artist]:
 
 def risk_image(params: RiskParameters, config, view: View, resolution: float, stage: int | None) -> np.ndarray:
     """Field values ``[H, W]`` over the view: at planner ``stage``, or the maximum over the horizon (None)."""
-    used = params.probabilities.max(axis=0) > 0
     xs = np.arange(view.x0, view.x1 + resolution, resolution)
     ys = np.arange(view.y0, view.y1 + resolution, resolution)
-    if not used.any():
-        return np.zeros((len(ys), len(xs)))
-    stages = [min(stage, params.num_stages - 1)] if stage is not None else range(0, params.num_stages, 4)
-    stages = list(stages)
-    return evaluate_field_grid(params.subset(stages, used), xs, ys, config).max(axis=0)
+    return field_over_grid(params, xs, ys, config, stage)
 
 
 def _box_artists(ax: Axes, box: VehicleBox, face: str, edge: str, zorder: float, alpha: float = 1.0) -> list[Artist]:

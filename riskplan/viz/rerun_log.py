@@ -23,10 +23,10 @@ from typing import Any, TypedDict
 import numpy as np
 
 from riskplan.errors import UserError
+from riskplan.viz.style import RISK_MAX
 
 TIMELINE = "sim_time"
 RISK_FLOOR = 0.01  # cells with a lower field value are not logged (near-transparent in the pictures)
-RISK_MAX = 1.0  # colour scale top: one certain agent's peak
 EGO = (31, 95, 191, 255)
 OTHER = (240, 160, 48, 255)
 PREDICTION = (192, 57, 43)

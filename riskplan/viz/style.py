@@ -11,6 +11,8 @@ import functools
 from collections.abc import Callable
 from typing import ParamSpec, TypeVar
 
+RISK_MAX = 1.0  # top of the risk colour scale in every view: one certain agent's peak (undiscounted)
+
 P = ParamSpec("P")
 R = TypeVar("R")
 
