@@ -72,7 +72,7 @@ def eval_prediction(
     source: str = typer.Option("cache", "--source", help="where the samples come from: cache (a dataset cache) or nuscenes (a dataroot)"),
     config_path: Optional[Path] = typer.Option(None, "--config", help="YAML overriding PredictionEvalConfig keys"),
     methods: Optional[str] = typer.Option(
-        None, "--methods", help="comma-separated methods to score (trtp, cv, cs_paths, physics_oracle)"
+        None, "--methods", help="comma-separated methods to score (trtp, csp, cs_paths, physics_oracle)"
     ),
     plots: Optional[int] = typer.Option(None, "--plots", help="number of example pictures (0: none; default 12)"),
     plot_method: Optional[str] = typer.Option(None, "--plot-method", help="method the pictures show (default trtp)"),

@@ -79,22 +79,15 @@ def resolve_checkpoint(path: str | None) -> Path:
     return checkpoint
 
 
-def _constant_velocity(name: str, context: PredictorContext) -> Predictor:
+@PREDICTORS.register("csp", label="CSP")
+def _make_csp(options: None, context: PredictorContext) -> Predictor:
+    """Constant speed straight along the current heading: the paper's ablation (CSP) in the closed loop, the devkit's
+    constant velocity and heading baseline (on its time grid) in the evaluation."""
     from riskplan.prediction.constant_velocity import ConstantVelocityPredictor
 
     if context.dt is None:
-        return ConstantVelocityPredictor(grid=context.grid, name=name)
-    return ConstantVelocityPredictor(dt=context.dt, grid=context.grid, name=name)
-
-
-@PREDICTORS.register("csp", label="CSP")
-def _make_csp(options: None, context: PredictorContext) -> Predictor:
-    return _constant_velocity("csp", context)
-
-
-@PREDICTORS.register("cv", label="CV")
-def _make_cv(options: None, context: PredictorContext) -> Predictor:
-    return _constant_velocity("cv", context)
+        return ConstantVelocityPredictor(grid=context.grid, name="csp")
+    return ConstantVelocityPredictor(dt=context.dt, grid=context.grid, name="csp")
 
 
 @PREDICTORS.register("trtp", label="TRTP", config=TRTPPredictorConfig)

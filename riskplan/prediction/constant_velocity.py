@@ -1,6 +1,6 @@
 """Constant-velocity prediction: one mode per agent, straight along its current heading at its current speed.
 
-The one rollout every caller uses (the ``csp`` and ``cv`` predictors, TRTP's fallback, the route oracle's timing,
+The one rollout every caller uses (the ``csp`` predictor, TRTP's fallback, the route oracle's timing,
 the safety layer). Callers differ only in the instants they ask for, an explicit choice (``StepTimes``):
 
 - ``multiples``: ``dt * [1, 2, ..., steps]`` (the closed loop).

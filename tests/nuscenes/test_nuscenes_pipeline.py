@@ -60,7 +60,7 @@ def test_train_eval_and_submission(cache, trainval_root, tmp_path):
     out = tmp_path / "eval"
     _invoke(["eval-prediction", "--source", "nuscenes", "--data", str(trainval_root.path), "--version",
              "v1.0-trainval", "--split", "val", "--checkpoint", str(run / "best.pt"), "--out", str(out),
-             "--methods", "trtp,cv", "--plots", "0", "--submission", str(sub)])
+             "--methods", "trtp,csp", "--plots", "0", "--submission", str(sub)])
     predictions = json.loads(sub.read_text())
     assert sorted(f"{p['instance']}_{p['sample']}" for p in predictions) == sorted(trainval_root.tokens["val"])
     for p in predictions:

@@ -29,10 +29,10 @@ def _ade1(method: str, sample) -> float:
 def test_cv_is_exact_on_a_constant_velocity_sample():
     v = 7.3
     sample = make_sample(np.column_stack([v * T, np.zeros(STEPS)]), history=straight_history(v), origin=(50, -3, 1.1))
-    pred = _predict("cv", sample)
+    pred = _predict("csp", sample)
     assert pred.num_modes == 1 and pred.probabilities[0] == 1.0
     np.testing.assert_allclose(pred.trajectories[0, :, :2], sample.future[:, :2], atol=1e-12)
-    assert _ade1("cv", sample) == pytest.approx(0.0, abs=1e-12)
+    assert _ade1("csp", sample) == pytest.approx(0.0, abs=1e-12)
 
 
 def test_physics_oracle_picks_the_kinematic_model_that_matches():
@@ -44,15 +44,15 @@ def test_physics_oracle_picks_the_kinematic_model_that_matches():
     hist[-1, 5] = w
     turning = make_sample(turn, history=hist)
     assert _ade1("physics_oracle", turning) == pytest.approx(0.0, abs=1e-9)
-    assert _ade1("cv", turning) > 1.0
+    assert _ade1("csp", turning) > 1.0
 
     a = -1.2  # constant acceleration along the heading: x = v t + a t^2 / 2
     hist = straight_history(v)
     hist[-1, 4] = a
     braking = make_sample(np.column_stack([v * T + 0.5 * a * T**2, np.zeros(STEPS)]), history=hist)
     assert _ade1("physics_oracle", braking) == pytest.approx(0.0, abs=1e-9)
-    oracle, cv = make_predictors(["physics_oracle", "cv"], DT, None)
-    assert oracle.oracle and not cv.oracle and (oracle.name, cv.name) == ("PhysicsOracle (ORACLE)", "CV")
+    oracle, cv = make_predictors(["physics_oracle", "csp"], DT, None)
+    assert oracle.oracle and not cv.oracle and (oracle.name, cv.name) == ("PhysicsOracle (ORACLE)", "CSP")
 
 
 def test_constant_speed_along_every_path():

@@ -80,7 +80,7 @@ def _cli(monkeypatch, capsys, *args):
 
 
 def test_cli_missing_cache_or_checkpoint_is_one_line_user_error(tmp_path, monkeypatch, capsys):
-    code, out = _cli(monkeypatch, capsys, "--data", tmp_path / "nope", "--methods", "cv", "--out", tmp_path / "o")
+    code, out = _cli(monkeypatch, capsys, "--data", tmp_path / "nope", "--methods", "csp", "--out", tmp_path / "o")
     assert code == 2 and "dataset cache not found" in out.err and len(out.err.strip().splitlines()) == 1
     code, out = _cli(monkeypatch, capsys, "--data", tmp_path, "--checkpoint", tmp_path / "none.pt", "--out", tmp_path)
     assert code == 2 and "checkpoint not found" in out.err and len(out.err.strip().splitlines()) == 1
@@ -109,12 +109,12 @@ def test_cli_end_to_end_on_a_tiny_cache(tmp_path, monkeypatch, capsys):
     code, io = _cli(monkeypatch, capsys, *args)
     assert code in (0, None), io.err
     table = list(csv.DictReader(open(out / "metrics.csv")))
-    assert [r["method"] for r in table if r["subset"] == "all"] == ["TRTP", "CV", "CS-paths", "PhysicsOracle (ORACLE)"]
+    assert [r["method"] for r in table if r["subset"] == "all"] == ["TRTP", "CSP", "CS-paths", "PhysicsOracle (ORACLE)"]
     trtp = next(r for r in table if r["method"] == "TRTP" and r["subset"] == "all")
     assert float(trtp["modes"]) == pytest.approx((1 + 2 + 1 + 2 + 1 + 1) / 6)  # one mode per path, CV without paths
     assert int(trtp["samples"]) == 6
     assert (out / "examples.png").stat().st_size > 10_000
     header = (out / "offroad_breakdown.md").read_text().splitlines()[0]
-    assert "TRTP: off / modes" in header and "CS-paths: off / modes" in header and "CV" not in header
+    assert "TRTP: off / modes" in header and "CS-paths: off / modes" in header and "CSP" not in header
     doc = json.loads((out / "metrics.json").read_text())
     assert doc["checkpoint"]["path"] == str(ckpt) and len(doc["checkpoint"]["sha256"]) == 64

@@ -34,9 +34,9 @@ from riskplan.prediction.trtp.predictor import TRTPPredictor
 
 
 def test_registry_names_labels_and_options():
-    assert PREDICTORS.names() == ["csp", "cv", "trtp", "oracle", "oracle_route", "cs_paths", "physics_oracle"]
+    assert PREDICTORS.names() == ["csp", "trtp", "oracle", "oracle_route", "cs_paths", "physics_oracle"]
     labels = {e.name: e.label for e in PREDICTORS}
-    assert labels == {"csp": "CSP", "cv": "CV", "trtp": "TRTP", "oracle": "Replay oracle",
+    assert labels == {"csp": "CSP", "trtp": "TRTP", "oracle": "Replay oracle",
                       "oracle_route": "Route oracle", "cs_paths": "CS-paths", "physics_oracle": "PhysicsOracle (ORACLE)"}
     assert DATA_SOURCES.names() == ["sumo", "scenarionet", "nuscenes", "interaction"]
     assert EVAL_SOURCES.names() == ["cache", "nuscenes"]
@@ -80,13 +80,13 @@ def test_evaluation_cv_is_the_devkit_rollout(dt):
     history[-1, 2] = 0.25
     history[-1, 4] = np.nan
     sample = make_sample(np.zeros((steps, 2)), history=history)
-    (cv,) = make_predictors(["cv"], dt, None)
+    (cv,) = make_predictors(["csp"], dt, None)
     (pred,) = predict_all(cv, [sample], batch_size=4, dt=dt)
     kinematics = (0.0, 0.0, 6.5 * np.cos(0.25), 6.5 * np.sin(0.25), 0.0, 0.0, 6.5, 0.0, 0.0, 0.25)
     devkit = physics._constant_velocity_heading_from_kinematics(kinematics, steps * dt, int(round(1 / dt)))[:steps]
     np.testing.assert_array_equal(pred.trajectories[0, :, :2], devkit)
     np.testing.assert_allclose(pred.trajectories[0, -1, :2], 6.5 * steps * dt * np.array([np.cos(0.25), np.sin(0.25)]))
-    assert cv.name == "CV" and pred.dt == dt
+    assert cv.name == "CSP" and pred.dt == dt
 
 
 def test_the_two_step_grids_differ_only_off_half_seconds():

@@ -30,7 +30,7 @@ class PredictionEvalConfig(StrictModel):
     """Metric, subset and output settings of ``riskplan eval-prediction`` (defaults: the nuScenes protocol)."""
 
     methods: list[str] = Field(
-        ["trtp", "cv", "cs_paths", "physics_oracle"], description="registered predictors to score (see predictors.PREDICTORS)"
+        ["trtp", "csp", "cs_paths", "physics_oracle"], description="registered predictors to score (see predictors.PREDICTORS)"
     )
     ks: list[int] = Field([1, 5, 10], description="top-k values of MinADE, MinFDE and the miss rate")
     miss_tolerance_m: float = Field(2.0, gt=0.0, description="a mode misses when its max pointwise error >= this")
