@@ -9,3 +9,5 @@ WORKERS = typer.Option(1, "--workers", min=1, help="Jobs (episodes, SUMO runs, s
                        "worker processes (1: this process).")
 RAY_ADDRESS = typer.Option(None, "--ray-address", help="Run the jobs on this Ray cluster ('auto' or host:port; "
                            "'local': a Ray instance here with --workers CPUs); needs riskplan[cluster].")
+REPAIR = typer.Option(False, "--repair", help="Move unreadable lines of a run folder's episodes.jsonl to "
+                      "episodes.jsonl.bad and run their seeds again.")

@@ -4,14 +4,13 @@ cell's free-flow run and key-frame episode are jobs too, queued after the episod
 left only the drawing.
 
 Layout of ``OUT``: ``campaign.json`` (the campaign config as last run, version, commit, machine), ``runs/<scenario>/<method>/``
-(run folders of ``riskplan simulate``: ``episodes.jsonl`` appended as episodes end, ``run.json``, ``summary.*``,
+(``<scenario>``: the library name, or the stem of a scenario given as a path, made distinct; run folders of ``riskplan simulate``: ``episodes.jsonl`` appended as episodes end, ``run.json``, ``summary.*``,
 ``free_flow.json``) and ``report/``. A rerun skips the episodes already written, so a crash loses at most the
 episodes in flight and the tables come out the same.
 """
 
 from __future__ import annotations
 
-import json
 from datetime import datetime, timezone
 from pathlib import Path
 from typing import Any
@@ -27,7 +26,8 @@ from riskplan.experiments.experiment import (FREE_FLOW_FILE, free_flow_time, mea
                                              write_free_flow)
 from riskplan.experiments.metrics import RunSummary, summarize
 from riskplan.experiments.report import key_frame_path, key_frame_png, write_report
-from riskplan.experiments.results import RunFolder, git_commit, machine_info, slug
+from riskplan.experiments.results import RunFolder, git_commit, machine_info, scenario_names, slug
+from riskplan.io import atomic_write_bytes, atomic_write_json, check_output_folder, make_output_folder
 from riskplan.parallel import ParallelConfig, ray_session, run_jobs
 
 CAMPAIGN_FILE = "campaign.json"
@@ -97,6 +97,8 @@ def only_methods(campaign: CampaignConfig, labels: list[str]) -> CampaignConfig:
     if unknown:
         raise UserError(f"--methods: {', '.join(map(repr, unknown))} not in the campaign ({', '.join(known)})")
     kept = [m for m in campaign.methods if m.label in labels]
+    if not kept:
+        raise UserError(f"--methods names no method: give labels of the campaign ({', '.join(known)}), comma-separated")
     reference = campaign.reference_label if campaign.reference_label in labels else kept[0].label
     return campaign.model_copy(update={"methods": kept, "reference": reference})
 
@@ -145,31 +147,41 @@ def _job(cells: dict[tuple[str, str], SimulationConfig]):
 
 
 def run_campaign(path: str | Path, out: str | Path, parallel: ParallelConfig = ParallelConfig(),
-                 show_progress: bool = True, episodes: int | None = None, methods: list[str] | None = None
-                 ) -> dict[tuple[str, str], RunSummary]:
+                 show_progress: bool = True, episodes: int | None = None, methods: list[str] | None = None,
+                 repair: bool = False) -> dict[tuple[str, str], RunSummary]:
     """Run every episode of the campaign at ``path`` (``episodes`` per cell, only ``methods`` when given) not yet
-    in ``out``, then write its report; returns the summary of every (scenario, method) cell."""
+    in ``out``, then write its report; returns the summary of every (scenario, method) cell. ``repair``: unreadable
+    episode lines move to each cell's ``episodes.jsonl.bad`` and their seeds run again."""
+    check_output_folder(out)
     campaign, cells = load_campaign(path, episodes, methods)
+    folders = cell_folders(Path(out), campaign, cells)
+    for key, folder in folders.items():  # a changed cell config or input fails here, before anything is written
+        folder.check(cells[key], repair)
     with ray_session(parallel):  # an unreachable cluster fails before anything is written
-        return _run(campaign, cells, Path(out), parallel, show_progress)
+        return _run(campaign, cells, folders, Path(out), parallel, show_progress, repair)
 
 
-def _run(campaign: CampaignConfig, cells: dict[tuple[str, str], SimulationConfig], out: Path,
-         parallel: ParallelConfig, show_progress: bool) -> dict[tuple[str, str], RunSummary]:
-    folders = {key: RunFolder(out / "runs" / key[0] / slug(key[1])) for key in cells}
-    for key, folder in folders.items():  # a changed cell config fails here, before anything is written
-        if (folder.path / "run.json").is_file():
-            folder.start(cells[key])
+def cell_folders(out: Path, campaign: CampaignConfig, cells: dict[tuple[str, str], SimulationConfig]
+                 ) -> dict[tuple[str, str], RunFolder]:
+    """The run folder of every cell: ``out/runs/<scenario name>/<method slug>`` (see ``scenario_names``)."""
+    names = scenario_names(campaign.scenarios)
+    return {key: RunFolder(out / "runs" / names[key[0]] / slug(key[1])) for key in cells}
+
+
+def _run(campaign: CampaignConfig, cells: dict[tuple[str, str], SimulationConfig],
+         folders: dict[tuple[str, str], RunFolder], out: Path, parallel: ParallelConfig, show_progress: bool,
+         repair: bool) -> dict[tuple[str, str], RunSummary]:
     _write_campaign_file(out, campaign)
     for key, folder in folders.items():
-        folder.start(cells[key])
+        folder.start(cells[key], repair)
+    names = scenario_names(campaign.scenarios)
     done = {key: folder.done_seeds() for key, folder in folders.items()}
     # Seed by seed over every cell, so that a campaign stopped early has every method on the same seeds.
     jobs = [("episode", s, m, seed) for seed in campaign.seeds for (s, m) in folders if seed not in done[(s, m)]]
     jobs += [("free_flow", s, m, campaign.seed) for (s, m), f in folders.items()
              if not (f.path / FREE_FLOW_FILE).is_file()]
     jobs += [("key_frames", s, m, campaign.frame_seed) for (s, m) in folders
-             if not key_frame_path(out / "report", s, m, campaign.frame_seed).is_file()]
+             if not key_frame_path(out / "report", names[s], m, campaign.frame_seed).is_file()]
     total = len(cells) * campaign.episodes + len(jobs) - sum(job[0] == "episode" for job in jobs)
     columns = [TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TextColumn("{task.fields[last]}"),
                TimeElapsedColumn(), TimeRemainingColumn()]  # fmt: skip
@@ -184,9 +196,9 @@ def _run(campaign: CampaignConfig, cells: dict[tuple[str, str], SimulationConfig
                 write_free_flow(folder, result)
                 last = "free flow"
             else:
-                path = key_frame_path(out / "report", scenario, label, seed)
+                path = key_frame_path(out / "report", names[scenario], label, seed)
                 path.parent.mkdir(parents=True, exist_ok=True)
-                path.write_bytes(result)
+                atomic_write_bytes(path, result)
                 last = f"key frames of seed {seed}"
             progress.update(task, advance=1, last=f"{scenario} / {label} / {last}")
     summaries = {}
@@ -201,10 +213,9 @@ def _run(campaign: CampaignConfig, cells: dict[tuple[str, str], SimulationConfig
 def _write_campaign_file(out: Path, campaign: CampaignConfig) -> None:
     """``campaign.json``: the campaign as last run. Methods or scenarios may be added to a campaign folder later
     (their cells run, the others resume); a cell whose config changed is refused by its run folder."""
-    out.mkdir(parents=True, exist_ok=True)
-    file = out / CAMPAIGN_FILE
+    make_output_folder(out)
     new = campaign.model_dump(mode="json")
-    file.write_text(json.dumps({"campaign": new, "riskplan_version": riskplan.__version__, "git_commit": git_commit(),
-                                "machine": machine_info(),
-                                "updated": datetime.now(timezone.utc).isoformat(timespec="seconds")}, indent=2) + "\n")
+    atomic_write_json(out / CAMPAIGN_FILE, {"campaign": new, "riskplan_version": riskplan.__version__,
+                                            "git_commit": git_commit(), "machine": machine_info(),
+                                            "updated": datetime.now(timezone.utc).isoformat(timespec="seconds")})
 

@@ -9,7 +9,7 @@ from typing import Any, Optional
 
 import typer
 
-from riskplan.cli_options import RAY_ADDRESS, WORKERS
+from riskplan.cli_options import RAY_ADDRESS, REPAIR, WORKERS
 
 
 def _simulation_config(config: Optional[Path], **flags: Any):
@@ -69,6 +69,7 @@ def simulate(
     quiet: bool = typer.Option(False, "--quiet", "-q", help="No progress bar and no table."),
     workers: int = WORKERS,
     ray_address: Optional[str] = RAY_ADDRESS,
+    repair: bool = REPAIR,
 ) -> None:
     """Run closed-loop episodes (SUMO traffic + predictor + MPCC) and write the results table.
 
@@ -83,7 +84,7 @@ def simulate(
                              episodes=episodes, seed=seed, time_limit_s=time_limit)  # fmt: skip
     out = out or Path("runs") / f"{Path(cfg.scenario).stem}_{cfg.predictor.name}"
     parallel = ParallelConfig(workers=workers, ray_address=ray_address)
-    summary = run_experiment(cfg, out, show_progress=not quiet, parallel=parallel)
+    summary = run_experiment(cfg, out, show_progress=not quiet, parallel=parallel, repair=repair)
     if not quiet:
         _print_table([summary])
     typer.echo(f"results in {out}/ (summary.md, summary.csv, episodes.jsonl, run.json)")
@@ -133,7 +134,8 @@ def demo(
     from riskplan.experiments.experiment import run_experiment
     from riskplan.experiments.predictors import default_predictor_name, method_label
     from riskplan.experiments.render import render_episode, write_pictures
-    from riskplan.experiments.results import RunFolder, markdown_table
+    from riskplan.experiments.results import markdown_table, scenario_names
+    from riskplan.io import atomic_write_text, check_output_folder, make_output_folder
     from riskplan.sim.scenario import list_scenarios, load_scenario
 
     name = predictor or default_predictor_name()
@@ -144,11 +146,12 @@ def demo(
         scenarios = [n for n in list_scenarios() if not n.endswith("_dense")]
     elif scenarios == ["all"]:
         scenarios = list_scenarios()
+    check_output_folder(out)
     for scenario in scenarios:  # every name checked before anything runs
         load_scenario(scenario)
     for scenario in scenarios:
         cfg = _simulation_config(config, scenario=scenario, predictor=name, episodes=episodes, seed=seed)
-        run_dir = out / scenario
+        run_dir = out / scenario_names(scenarios)[scenario]  # inside OUT for a scenario given as a path too
         pictures = run_dir / "render" / "episode_000"
         kept = []
         rows.append(run_experiment(cfg, run_dir, detail_seeds=frozenset({cfg.seed}), on_record=kept.append))
@@ -158,8 +161,7 @@ def demo(
             result = render_episode(run_dir, 0, pictures)
             files = (result.key_frames, result.animation)
         typer.echo(f"{scenario}: pictures {files[0]}, {files[1]}")
-    RunFolder(out).path.mkdir(parents=True, exist_ok=True)
-    (out / "summary.md").write_text(markdown_table(rows))
+    atomic_write_text(make_output_folder(out) / "summary.md", markdown_table(rows))
     _print_table(rows)
     typer.echo(f"table in {out / 'summary.md'}")
 
@@ -175,6 +177,7 @@ def campaign(
     methods: Optional[str] = typer.Option(None, "--methods", help="Only these methods: labels, comma-separated "
                                           "(e.g. 'TRTP + MPCC,CSP + MPCC'); the report covers them."),
     quiet: bool = typer.Option(False, "--quiet", "-q", help="No progress bar."),
+    repair: bool = REPAIR,
 ) -> None:
     """Run a comparison campaign (methods x scenarios x seeds) and write its report.
 
@@ -190,5 +193,5 @@ def campaign(
     name = load_campaign(config, episodes, labels)[0].name  # every cell validated: bad input fails before anything runs
     out = out or Path("runs") / f"campaign_{name}"
     run_campaign(config, out, ParallelConfig(workers=workers, ray_address=ray_address), show_progress=not quiet,
-                 episodes=episodes, methods=labels)
+                 episodes=episodes, methods=labels, repair=repair)
     typer.echo(f"report in {out / 'report' / 'report.md'}")

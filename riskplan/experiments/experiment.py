@@ -17,6 +17,7 @@ from riskplan.experiments.metrics import EpisodeMetrics, RunSummary, episode_met
 from riskplan.experiments.predictors import method_label
 from riskplan.experiments.records import EpisodeRecord
 from riskplan.experiments.results import RunFolder
+from riskplan.io import atomic_write_json, check_output_folder
 from riskplan.parallel import ParallelConfig, ray_session, run_jobs
 
 FREE_FLOW_FILE = "free_flow.json"
@@ -59,7 +60,7 @@ def measure_free_flow(config: SimulationConfig) -> dict:
 
 def write_free_flow(folder: RunFolder, result: dict) -> None:
     """Store ``measure_free_flow``'s result as the run folder's ``free_flow.json``."""
-    (folder.path / FREE_FLOW_FILE).write_text(json.dumps(result) + "\n")
+    atomic_write_json(folder.path / FREE_FLOW_FILE, result, indent=None)
 
 
 def free_flow_episode(config: SimulationConfig) -> EpisodeRecord:
@@ -80,20 +81,29 @@ def run_experiment(
     detail_seeds: frozenset[int] = frozenset(),
     on_record: Callable[[EpisodeRecord], None] | None = None,
     parallel: ParallelConfig = ParallelConfig(),
+    repair: bool = False,
 ) -> RunSummary:
     """Run the episodes of ``config`` not yet in ``out``, then write and return the summary of all of them.
     Episodes whose seed is in ``detail_seeds`` run here, keep per-step details and are handed to ``on_record``
-    (pictures); the others run here, in worker processes or on Ray as ``parallel`` says."""
+    (pictures); the others run here, in worker processes or on Ray as ``parallel`` says. ``repair``: unreadable
+    lines of the folder's ``episodes.jsonl`` move to ``episodes.jsonl.bad`` and their seeds run again."""
+    check_output_folder(out)
     loop = closed_loop_for(config)  # unknown scenario, broken yaml or missing checkpoint fail before anything is written
+    folder = RunFolder(out)
+    folder.check(config, repair)  # another run in the folder, or an unreadable episode line, too
     with ray_session(parallel):  # an unreachable Ray cluster fails before anything is written too
-        return _run(config, out, loop, show_progress, detail_seeds, on_record, parallel)
+        created = folder.start(config, repair)
+        try:
+            return _run(config, folder, loop, show_progress, detail_seeds, on_record, parallel)
+        except BaseException:
+            if created:
+                folder.discard()  # stopped before its first episode: leave no run folder behind
+            raise
 
 
-def _run(config: SimulationConfig, out: str | Path, loop: ClosedLoop, show_progress: bool,
+def _run(config: SimulationConfig, folder: RunFolder, loop: ClosedLoop, show_progress: bool,
          detail_seeds: frozenset[int], on_record: Callable[[EpisodeRecord], None] | None,
          parallel: ParallelConfig) -> RunSummary:
-    folder = RunFolder(out)
-    folder.start(config)
     seeds = episode_seeds(config)
     done = folder.done_seeds()
     todo = [s for s in seeds if s not in done]

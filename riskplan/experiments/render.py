@@ -14,6 +14,7 @@ from riskplan.experiments.metrics import EpisodeMetrics
 from riskplan.experiments.predictors import method_label
 from riskplan.experiments.records import EpisodeRecord
 from riskplan.experiments.results import RunFolder
+from riskplan.io import check_output_folder
 
 
 @dataclass
@@ -50,9 +51,10 @@ def render_episode(run: str | Path, episode: int, out: str | Path | None = None)
     if not 0 <= episode < config.episodes:
         raise UserError(f"episode {episode} is not in run {folder.path} (it has episodes 0..{config.episodes - 1})")
     seed = config.seed + episode
+    stored = {e.seed: e for e in folder.episodes()}.get(seed)  # an unreadable episode line fails before simulating
+    out = Path(out) if out is not None else folder.path / "render" / f"episode_{episode:03d}"
+    check_output_folder(out)
     loop = ClosedLoop(config)
     record = loop.run(seed, keep_details=True)
-    stored = {e.seed: e for e in folder.episodes()}.get(seed)
-    out = Path(out) if out is not None else folder.path / "render" / f"episode_{episode:03d}"
     key_frames, animation = write_pictures(record, out, config.render, method_label(config))
     return RenderResult(key_frames, animation, record, None if stored is None else matches(stored, record))

@@ -16,7 +16,8 @@ from scipy import stats
 
 from riskplan.experiments.config import SimulationConfig
 from riskplan.experiments.metrics import EpisodeMetrics, RunSummary, valid_episodes
-from riskplan.experiments.results import TABLE_HEADER, RunFolder, markdown_table, slug, table_cells
+from riskplan.experiments.results import TABLE_HEADER, RunFolder, markdown_table, scenario_names, slug, table_cells
+from riskplan.io import atomic_write_text
 from riskplan.viz.style import in_default_style
 
 EXTRA_HEADER = ["method", "progress", "min TTC (s)", "TTC < 0.95 s", "comfortable", "planner ms (median / p95 / p99)"]
@@ -62,10 +63,11 @@ def write_report(out: Path, campaign, folders: dict[tuple[str, str], RunFolder],
     labels = [m.label for m in campaign.methods]
     lines = [f"# Campaign {campaign.name}", "", f"Seeds {campaign.seed}-{campaign.seed + campaign.episodes - 1}, "
              f"{len(labels)} methods, tests against **{campaign.reference_label}**.", ""]
+    names = scenario_names(campaign.scenarios)  # file names inside ``out`` (a scenario may be given as a path)
     for scenario in campaign.scenarios:
         rows = [summaries[(scenario, label)] for label in labels]
-        (out / f"{scenario}.md").write_text(markdown_table(rows))
-        (out / f"{scenario}.csv").write_text(_csv(rows))
+        atomic_write_text(out / f"{names[scenario]}.md", markdown_table(rows))
+        atomic_write_text(out / f"{names[scenario]}.csv", _csv(rows))
         lines += [f"## {scenario}", "", markdown_table(rows), "", "| " + " | ".join(EXTRA_HEADER) + " |",
                   "|" + " --- |" * len(EXTRA_HEADER)]
         lines += ["| " + " | ".join(extra_cells(r)) + " |" for r in rows]
@@ -78,12 +80,13 @@ def write_report(out: Path, campaign, folders: dict[tuple[str, str], RunFolder],
                 p = comparisons(reference, episodes[(scenario, label)])
                 lines.append(f"| {label} | {_p(p['collisions'])} | {_p(p['at_fault'])} | {_p(p['success'])} | "
                              f"{_p(p['time'])} |")
-        figures = [_speed_curves(out, scenario, labels, episodes), _box_plots(out, scenario, labels, episodes)]
-        figures += [key_frame_path(out, scenario, label, campaign.frame_seed) for label in labels]  # campaign's jobs
+        figures = [_speed_curves(out, scenario, names[scenario], labels, episodes),
+                   _box_plots(out, scenario, names[scenario], labels, episodes)]
+        figures += [key_frame_path(out, names[scenario], label, campaign.frame_seed) for label in labels]  # jobs
         lines += [""] + [f"![{f.stem}]({f.name})" for f in figures] + [""]
     lines += ["## Worker memory", "", worker_memory_table(episodes), ""]
     report = out / "report.md"
-    report.write_text("\n".join(lines))
+    atomic_write_text(report, "\n".join(lines))
     return report
 
 
@@ -97,7 +100,7 @@ def _csv(rows: list[RunSummary]) -> str:
 
 
 @in_default_style
-def _speed_curves(out: Path, scenario: str, labels: list[str], episodes) -> Path:
+def _speed_curves(out: Path, scenario: str, name: str, labels: list[str], episodes) -> Path:
     """Mean ego speed over time per method with its 25-75 % band (episodes that ended hold no value)."""
     import matplotlib.pyplot as plt
 
@@ -121,14 +124,14 @@ def _speed_curves(out: Path, scenario: str, labels: list[str], episodes) -> Path
     ax.set(xlabel="time (s)", ylabel="ego speed (m/s)", title=f"{scenario}: speed over time (mean, 25-75 %)")
     ax.legend(fontsize=8)
     fig.tight_layout()
-    path = out / f"{scenario}_speed.png"
+    path = out / f"{name}_speed.png"
     fig.savefig(path, dpi=120)
     plt.close(fig)
     return path
 
 
 @in_default_style
-def _box_plots(out: Path, scenario: str, labels: list[str], episodes) -> Path:
+def _box_plots(out: Path, scenario: str, name: str, labels: list[str], episodes) -> Path:
     """Time of the successful episodes and closest gap of all episodes, per method."""
     import matplotlib.pyplot as plt
 
@@ -142,15 +145,16 @@ def _box_plots(out: Path, scenario: str, labels: list[str], episodes) -> Path:
         ax.tick_params(axis="x", labelsize=7, rotation=20)
     fig.suptitle(scenario)
     fig.tight_layout()
-    path = out / f"{scenario}_boxes.png"
+    path = out / f"{name}_boxes.png"
     fig.savefig(path, dpi=120)
     plt.close(fig)
     return path
 
 
-def key_frame_path(out: Path, scenario: str, label: str, seed: int) -> Path:
-    """Where the report keeps the key-frame strip of ``label`` on ``scenario``, episode ``seed``."""
-    return out / f"{scenario}_{slug(label)}_seed{seed}.png"
+def key_frame_path(out: Path, name: str, label: str, seed: int) -> Path:
+    """Where the report keeps the key-frame strip of ``label`` on the scenario named ``name`` (``scenario_names``),
+    episode ``seed``."""
+    return out / f"{name}_{slug(label)}_seed{seed}.png"
 
 
 def key_frame_png(config: SimulationConfig, seed: int, label: str) -> bytes:

@@ -1,5 +1,7 @@
 """A run folder: ``episodes.jsonl`` (one line per finished episode, appended as it ends, so reruns resume),
-``run.json`` (config, seed, version, commit, machine) and the summary tables ``summary.md`` / ``summary.csv``."""
+``run.json`` (config, seed, version, commit, machine and the sha256 of every input: config, scenario files,
+checkpoint) and the summary tables ``summary.md`` / ``summary.csv``. A rerun into the folder resumes it only when
+every input is the same; a line of ``episodes.jsonl`` that cannot be read is refused until it is repaired."""
 
 from __future__ import annotations
 
@@ -10,6 +12,7 @@ import math
 import os
 import platform
 import re
+import shutil
 import subprocess
 from datetime import datetime, timezone
 from pathlib import Path
@@ -19,9 +22,13 @@ import riskplan
 from riskplan.errors import UserError
 from riskplan.experiments.config import SimulationConfig
 from riskplan.experiments.metrics import EpisodeMetrics, RunSummary
+from riskplan.experiments.predictors import resolve_checkpoint
+from riskplan.io import atomic_write_json, atomic_write_text, check_output_folder, make_output_folder, sha256_file, \
+    sha256_json
 from riskplan.planning.base import SAFETY_STATUSES, SOLVER_FALLBACKS
 
 EPISODES_FILE = "episodes.jsonl"
+BAD_EPISODES_FILE = "episodes.jsonl.bad"
 RUN_FILE = "run.json"
 SUMMARY_MD = "summary.md"
 SUMMARY_CSV = "summary.csv"
@@ -33,6 +40,26 @@ RESUMABLE_KEYS = ("episodes", "render")
 def slug(label: str) -> str:
     """A folder name for a method label ("TRTP + MPCC" -> "trtp_mpcc")."""
     return re.sub(r"[^a-z0-9]+", "_", label.lower()).strip("_") or "method"
+
+
+def scenario_names(scenarios: list[str]) -> dict[str, str]:
+    """A distinct folder and file name for each scenario of a list: a library name stays as it is; a scenario
+    given as a path gets its file's stem (its folder's name for a ``scenario.yaml`` or a folder), as a slug; a name
+    taken already gets ``_2``, ``_3``, ... So that run folders and report files stay inside the output folder."""
+    names: dict[str, str] = {}
+    for scenario in scenarios:
+        path = Path(scenario)
+        if re.fullmatch(r"[A-Za-z0-9_-]+", scenario) and not path.exists():
+            base = scenario
+        else:
+            stem = path.stem if path.suffix in (".yaml", ".yml") else path.name
+            base = slug(path.resolve().parent.name if stem == "scenario" else stem)
+        name, n = base, 1
+        while name in names.values():
+            n += 1
+            name = f"{base}_{n}"
+        names[scenario] = name
+    return names
 
 
 def git_commit() -> str | None:
@@ -66,6 +93,44 @@ def _comparable(config: dict[str, Any]) -> dict[str, Any]:
     return {k: v for k, v in config.items() if k not in RESUMABLE_KEYS}
 
 
+# Predictors that read a model checkpoint: its bytes are an input of the run.
+LEARNED_PREDICTORS = ("trtp",)
+
+
+def run_inputs(config: SimulationConfig) -> dict[str, dict[str, Any]]:
+    """What defines a run's episodes, by content: ``config`` (sha256 of the resolved config without the resumable
+    keys), ``scenario`` (its YAML and the net it names: absolute paths and the sha256 over their bytes) and, for a
+    learned predictor, ``checkpoint`` (absolute path and sha256 of the file)."""
+    from riskplan.sim.scenario import load_scenario, scenario_file
+
+    spec = load_scenario(config.scenario, config.scenario_overrides)
+    files = {"yaml": scenario_file(config.scenario).resolve(), "net": spec.net_path.resolve()}
+    inputs: dict[str, dict[str, Any]] = {
+        "config": {"sha256": sha256_json(_comparable(config.model_dump(mode="json")))},
+        "scenario": {"files": {k: str(v) for k, v in files.items()},
+                     "sha256": sha256_json({k: sha256_file(v) for k, v in files.items()})},
+    }
+    if config.predictor.name in LEARNED_PREDICTORS:
+        checkpoint = resolve_checkpoint(config.predictor.checkpoint)
+        if not checkpoint.is_file():
+            raise UserError(f"{config.predictor.name} checkpoint not found: {checkpoint} (pass an existing --checkpoint)")
+        inputs["checkpoint"] = {"path": str(checkpoint.resolve()), "sha256": sha256_file(checkpoint)}
+    return inputs
+
+
+def _changed_input(old: dict[str, Any], new: dict[str, Any]) -> str | None:
+    """The first input whose sha256 differs between two ``run_inputs`` (one missing from a run folder written
+    before inputs were recorded is not compared), as words for the error; None when they agree."""
+    for name, entry in new.items():
+        before = old.get(name)
+        if before is None and name == "checkpoint" and old:
+            return "checkpoint (the run used none)"
+        if before is not None and before.get("sha256") != entry["sha256"]:
+            where = f" {before['path']} -> {entry['path']}" if "path" in entry else ""
+            return f"{name} (sha256 {before['sha256'][:12]} -> {entry['sha256'][:12]}{where})"
+    return None
+
+
 class RunFolder:
     """Reads and appends one run's results; rerunning into the same folder skips the seeds already done."""
 
@@ -87,11 +152,14 @@ class RunFolder:
             problem = exc.__class__.__name__
             raise UserError(f"{run_file} is not a run file of this riskplan version ({problem})") from exc
 
-    def start(self, config: SimulationConfig) -> None:
-        """Create the folder and ``run.json``; an existing run must have the same config (up to episode count)."""
-        self.path.mkdir(parents=True, exist_ok=True)
+    def check(self, config: SimulationConfig, repair: bool = False) -> dict[str, Any]:
+        """The ``run.json`` content for a run of ``config`` here; writes nothing. An existing run must have the same
+        config (up to the resumable keys) and the same input hashes, and (unless ``repair``) readable episode
+        lines; else a one-line ``UserError``."""
+        check_output_folder(self.path)
         run_file = self.path / RUN_FILE
         new = config.model_dump(mode="json")
+        inputs = run_inputs(config)
         if run_file.is_file():
             old = self.read_config().model_dump(mode="json")  # defaults filled in, as for ``new``
             if _comparable(old) != _comparable(new):
@@ -100,16 +168,38 @@ class RunFolder:
                     f"{self.path} holds a run with a different config ({', '.join(changed)} differ): "
                     "choose another --out or delete the folder"
                 )
-        info = {
+            changed_input = _changed_input(json.loads(run_file.read_text()).get("inputs", {}), inputs)
+            if changed_input is not None:
+                raise UserError(f"{self.path} holds a run made with another {changed_input}: use a new --out or "
+                                "delete the folder")
+            if not repair:
+                self.episodes()
+        return {
             "config": new,
             "seed": config.seed,
             "riskplan_version": riskplan.__version__,
             "git_commit": git_commit(),
             "machine": machine_info(),
             "updated": datetime.now(timezone.utc).isoformat(timespec="seconds"),
+            "inputs": inputs,
         }
-        run_file.write_text(json.dumps(info, indent=2) + "\n")
+
+    def start(self, config: SimulationConfig, repair: bool = False) -> bool:
+        """Check (``check``), then create the folder and write ``run.json``; with ``repair``, unreadable episode
+        lines move to ``episodes.jsonl.bad`` (their seeds then run again). True when this start made the folder."""
+        info = self.check(config, repair)
+        created = not self.path.exists()
+        make_output_folder(self.path)
+        atomic_write_json(self.path / RUN_FILE, info)
         self._repair_tail()
+        if repair:
+            self.repair()
+        return created
+
+    def discard(self) -> None:
+        """Remove the folder when no episode was written to it (a run that stopped before its first episode)."""
+        if self.path.is_dir() and not self.episodes_path.exists():
+            shutil.rmtree(self.path)
 
     def _repair_tail(self) -> None:
         """Drop a half-written last line (a crash while appending), so the next append starts a clean line."""
@@ -120,21 +210,44 @@ class RunFolder:
         if data and not data.endswith(b"\n"):
             path.write_bytes(data[: data.rfind(b"\n") + 1])
 
-    def episodes(self) -> list[EpisodeMetrics]:
-        """Every complete episode line, in file order (a truncated last line is ignored)."""
+    def _lines(self) -> list[tuple[int, str, EpisodeMetrics | None]]:
+        """Every complete line of ``episodes.jsonl`` (a truncated last line is left out): number, text, episode
+        (None when the line is not an episode record)."""
         if not self.episodes_path.is_file():
             return []
         out = []
-        lines = self.episodes_path.read_text().splitlines(keepends=True)
-        for number, line in enumerate(lines, start=1):
+        for number, line in enumerate(self.episodes_path.read_text(errors="replace").splitlines(keepends=True), 1):
             if not line.endswith("\n"):
                 break
             try:
-                out.append(EpisodeMetrics.model_validate_json(line))
-            except ValueError as exc:
-                problem = exc.__class__.__name__
-                raise UserError(f"{self.episodes_path}:{number} is not an episode record ({problem})") from exc
+                out.append((number, line, EpisodeMetrics.model_validate_json(line)))
+            except ValueError:
+                out.append((number, line, None))
         return out
+
+    def episodes(self) -> list[EpisodeMetrics]:
+        """Every complete episode line, in file order (a truncated last line is ignored); an unreadable line is a
+        ``UserError`` saying how to repair the file."""
+        out = []
+        for number, _line, episode in self._lines():
+            if episode is None:
+                raise UserError(
+                    f"{self.episodes_path}:{number} is not an episode record: rerun `riskplan simulate` (or "
+                    f"`campaign`) with --repair to move unreadable lines to {BAD_EPISODES_FILE} and rerun their seeds"
+                )
+            out.append(episode)
+        return out
+
+    def repair(self) -> int:
+        """Move the unreadable lines of ``episodes.jsonl`` to the end of ``episodes.jsonl.bad`` (kept for a look);
+        their seeds count as not done. Returns how many lines moved."""
+        lines = self._lines()
+        bad = [line for _, line, episode in lines if episode is None]
+        if bad:
+            with (self.path / BAD_EPISODES_FILE).open("a") as fh:
+                fh.write("".join(bad))
+            atomic_write_text(self.episodes_path, "".join(line for _, line, episode in lines if episode is not None))
+        return len(bad)
 
     def done_seeds(self) -> set[int]:
         return {e.seed for e in self.episodes()}
@@ -147,8 +260,8 @@ class RunFolder:
             os.fsync(fh.fileno())
 
     def write_summary(self, rows: list[RunSummary]) -> None:
-        (self.path / SUMMARY_MD).write_text(markdown_table(rows))
-        (self.path / SUMMARY_CSV).write_text(csv_table(rows))
+        atomic_write_text(self.path / SUMMARY_MD, markdown_table(rows))
+        atomic_write_text(self.path / SUMMARY_CSV, csv_table(rows))
 
 
 def _ms(seconds: float) -> str:

@@ -150,7 +150,8 @@ def list_scenarios() -> list[str]:
     return sorted(p.parent.name for p in SCENARIO_ROOT.glob(f"*/{SCENARIO_FILE}"))
 
 
-def _scenario_file(name_or_path: str | Path) -> Path:
+def scenario_file(name_or_path: str | Path) -> Path:
+    """The scenario YAML that ``name_or_path`` (a library name, a YAML file or a folder holding one) names."""
     path = Path(name_or_path)
     if path.suffix in (".yaml", ".yml") or path.is_file():
         if not path.is_file():
@@ -204,7 +205,7 @@ def _next_edges(lanes: dict) -> dict[str, set[str]]:
 
 def load_scenario(name_or_path: str | Path, overrides: dict[str, Any] | None = None) -> ScenarioSpec:
     """A built-in scenario by name, or a scenario yaml (or its folder) by path; ``overrides`` merge over the yaml."""
-    source = _scenario_file(name_or_path)
+    source = scenario_file(name_or_path)
     spec = load_config(ScenarioSpec, source, overrides)
     spec._folder = source.resolve().parent
     if not spec.name:
