@@ -27,6 +27,7 @@ from riskplan.data.cache import MANIFEST, safe_name, write_lane_graph, write_sha
 from riskplan.data.recording import Recording
 from riskplan.data.sample import Sample
 from riskplan.errors import UserError
+from riskplan.io import make_output_folder
 from riskplan.maps.lane_graph import LaneGraph
 from riskplan.parallel import ParallelConfig, run_jobs
 
@@ -124,8 +125,7 @@ def write_cache(
     A cache built with another source, config or seed is refused (pass a fresh ``out_dir``)."""
     from tqdm import tqdm
 
-    out = Path(out_dir)
-    out.mkdir(parents=True, exist_ok=True)
+    out = make_output_folder(out_dir)
     header = {
         "source": source,
         "config": config.model_dump(mode="json"),

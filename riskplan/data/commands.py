@@ -32,8 +32,10 @@ def build(
     """Build (or resume) a dataset cache: samples per split as compressed shards, lane graphs, manifest.json."""
     from riskplan.config import load_config
     from riskplan.data.build import get_source, write_cache
+    from riskplan.io import check_output_folder
     from riskplan.parallel import ParallelConfig
 
+    check_output_folder(out)
     src = get_source(source)
     overrides = {k: v for k, v in {"version": version, "splits": splits}.items() if v}
     cfg = load_config(src.config_model, config, overrides)

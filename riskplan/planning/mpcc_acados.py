@@ -267,9 +267,12 @@ class AcadosMPCC:
         """Run a build step in the solver folder; its output goes to the build log, a failure is a ``UserError``."""
         done = subprocess.run(command, cwd=self.directory, capture_output=True, text=True)
         log.write(f"$ {' '.join(command)}\n{done.stdout}{done.stderr}")
-        if done.returncode != 0:
-            tail = (done.stderr or done.stdout).strip().splitlines()[-1:] or [""]
-            raise UserError(f"acados solver build failed at '{command[0]}': {tail[0]}")
+        if done.returncode != 0:  # make compiles the model functions with compile_flags: name them and gcc's error
+            lines = (done.stderr or done.stdout).strip().splitlines() or [""]
+            error = next((line for line in lines if "error" in line.lower() and not line.startswith("make")), lines[-1])
+            flags = (f" (compile_flags {self.options.compile_flags!r} of planner.solver.acados: fix them, or leave "
+                     "the default '-O2')") if command[0] == "make" else ""
+            raise UserError(f"acados solver build failed at '{command[0]}'{flags}: {error.strip()}")
 
     # ---------------------------------------------------------------------------------------------- solving
     def solve(self, x0: np.ndarray, stages: np.ndarray, bounds: tuple[np.ndarray, np.ndarray],

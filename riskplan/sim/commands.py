@@ -26,12 +26,16 @@ def new(
 ) -> None:
     """Build a scenario folder (net + scenario.yaml): the ego's route through the junction, and traffic on every
     approach whose path meets it, timed to arrive with the ego and breaking the rules as in the paper."""
+    from riskplan.config import build_config
     from riskplan.errors import UserError
+    from riskplan.io import check_output_folder
     from riskplan.sim.builder import DIRECTIONS, BuilderOptions, write_scenario
 
     if manoeuvre not in DIRECTIONS:
         raise UserError(f"unknown manoeuvre {manoeuvre!r}: use {', '.join(DIRECTIONS)}")
-    options = BuilderOptions(vehicles_per_approach=vehicles, approach_m=approach_m)
+    check_output_folder(out)
+    options = build_config(BuilderOptions, {"vehicles_per_approach": vehicles, "approach_m": approach_m},
+                           "scenario new")
     path = write_scenario(map_path, out, junction, manoeuvre, approach, options)  # type: ignore[arg-type]
     typer.echo(f"wrote {path} (run it: riskplan simulate --scenario {path.parent})")
 

@@ -288,7 +288,7 @@ def test_failed_solver_build_is_a_one_line_error_with_a_log(tmp_path, road):
     broken = broken.model_copy(update={"solver": broken.solver.model_copy(update={"cache_dir": str(tmp_path)})})
     with pytest.raises(UserError, match="acados solver build failed at 'make'") as error:
         MPCCPlanner(broken, road)
-    assert "\n" not in str(error.value)
+    assert "\n" not in str(error.value) and "compile_flags '-fno-such-flag'" in str(error.value)
     (log,) = tmp_path.glob("*.log")
     assert "no-such-flag" in log.read_text()
     assert [p for p in tmp_path.iterdir() if p.is_dir()] == []  # no half-built solver is left to be picked up

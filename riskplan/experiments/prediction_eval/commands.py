@@ -89,7 +89,9 @@ def eval_prediction(
     from riskplan.experiments.prediction_eval.methods import check_methods, make_predictors
     from riskplan.experiments.prediction_eval.sources import SourceRequest, load_source
     from riskplan.experiments.predictors import DEFAULT_TRTP_CHECKPOINT
+    from riskplan.io import check_output_folder
 
+    check_output_folder(out)
     overrides: dict = {}
     if methods is not None:
         overrides["methods"] = [m.strip() for m in methods.split(",") if m.strip()]

@@ -33,6 +33,8 @@ METHODS: dict[str, Callable[[float, Path | None, TRTPDecodeConfig | None], Sampl
 
 def check_methods(methods: list[str], checkpoint: Path | None) -> None:
     """Fail early (before loading data): unknown method names, or TRTP without its checkpoint file."""
+    if not methods:
+        raise UserError(f"no prediction method to score: name some of {', '.join(METHODS)} (comma-separated)")
     unknown = [m for m in methods if m not in METHODS]
     if unknown:
         raise UserError(f"unknown prediction method(s) {', '.join(unknown)}: choose from {', '.join(METHODS)}")

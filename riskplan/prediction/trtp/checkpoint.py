@@ -77,6 +77,9 @@ def load_checkpoint(path: str | Path) -> TRTPCheckpoint:
         raise UserError(f"TRTP checkpoint {path} is not readable ({type(exc).__name__}): retrain or re-download it") from exc
     if not isinstance(record, dict) or record.get("format") != FORMAT:
         raise UserError(f"{path} is not a TRTP checkpoint of format {FORMAT} (train a new one with `riskplan train`)")
+    if not isinstance(record.get("sample_config"), dict):
+        raise UserError(f"TRTP checkpoint {path} has no sample_config (the sample grid it was trained on): retrain it "
+                        "with `riskplan train` or re-download it")
     try:
         cfg = TRTPConfig.model_validate(record["model_config"])
         model = TRTP(cfg)

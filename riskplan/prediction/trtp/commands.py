@@ -30,8 +30,10 @@ def train(
     """Train TRTP on the train split of --data, select the best epoch on validation, save to --out/best.pt."""
     from riskplan.config import load_config
     from riskplan.prediction.trtp.train import TRTPTrainFile, train_trtp
+    from riskplan.io import check_output_folder
     from riskplan.prediction.trtp.training_data import load_training_data
 
+    check_output_folder(out)
     train_overrides = {k: v for k, v in {"epochs": epochs, "device": device}.items() if v is not None}
     overrides = {"train": train_overrides} if train_overrides else None
     cfg = load_config(TRTPTrainFile, config, overrides)
