@@ -26,6 +26,7 @@ from riskplan.experiments.predictors import resolve_checkpoint
 from riskplan.io import atomic_write_json, atomic_write_text, check_output_folder, make_output_folder, sha256_file, \
     sha256_json
 from riskplan.planning.base import SAFETY_STATUSES, SOLVER_FALLBACKS
+from riskplan.sim.scenario import load_scenario, scenario_file
 
 EPISODES_FILE = "episodes.jsonl"
 BAD_EPISODES_FILE = "episodes.jsonl.bad"
@@ -101,8 +102,6 @@ def run_inputs(config: SimulationConfig) -> dict[str, dict[str, Any]]:
     """What defines a run's episodes, by content: ``config`` (sha256 of the resolved config without the resumable
     keys), ``scenario`` (its YAML and the net it names: absolute paths and the sha256 over their bytes) and, for a
     learned predictor, ``checkpoint`` (absolute path and sha256 of the file)."""
-    from riskplan.sim.scenario import load_scenario, scenario_file
-
     spec = load_scenario(config.scenario, config.scenario_overrides)
     files = {"yaml": scenario_file(config.scenario).resolve(), "net": spec.net_path.resolve()}
     inputs: dict[str, dict[str, Any]] = {
@@ -113,7 +112,8 @@ def run_inputs(config: SimulationConfig) -> dict[str, dict[str, Any]]:
     if config.predictor.name in LEARNED_PREDICTORS:
         checkpoint = resolve_checkpoint(config.predictor.checkpoint)
         if not checkpoint.is_file():
-            raise UserError(f"{config.predictor.name} checkpoint not found: {checkpoint} (pass an existing --checkpoint)")
+            raise UserError(f"{config.predictor.name} checkpoint not found: {checkpoint} (pass an existing "
+                            "--checkpoint)")
         inputs["checkpoint"] = {"path": str(checkpoint.resolve()), "sha256": sha256_file(checkpoint)}
     return inputs
 
@@ -123,8 +123,6 @@ def _changed_input(old: dict[str, Any], new: dict[str, Any]) -> str | None:
     before inputs were recorded is not compared), as words for the error; None when they agree."""
     for name, entry in new.items():
         before = old.get(name)
-        if before is None and name == "checkpoint" and old:
-            return "checkpoint (the run used none)"
         if before is not None and before.get("sha256") != entry["sha256"]:
             where = f" {before['path']} -> {entry['path']}" if "path" in entry else ""
             return f"{name} (sha256 {before['sha256'][:12]} -> {entry['sha256'][:12]}{where})"

@@ -107,7 +107,8 @@ def test_methods_naming_no_method_is_one_line(workdir, monkeypatch, capsys, comm
 
 
 def test_scenario_new_with_a_negative_approach_is_one_line(workdir, monkeypatch, capsys):
-    code, lines = run_main(monkeypatch, capsys, *WRITING_COMMANDS["scenario new"], "new_scenario", "--approach-m", "-10")
+    args = [*WRITING_COMMANDS["scenario new"], "new_scenario", "--approach-m", "-10"]
+    code, lines = run_main(monkeypatch, capsys, *args)
     assert_one_line_error(code, lines, "approach_m", "greater than 5")
     assert not (workdir / "new_scenario").exists()
 
