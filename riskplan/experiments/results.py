@@ -124,8 +124,9 @@ def _changed_input(old: dict[str, Any], new: dict[str, Any]) -> str | None:
     for name, entry in new.items():
         before = old.get(name)
         if before is not None and before.get("sha256") != entry["sha256"]:
-            where = f" {before['path']} -> {entry['path']}" if "path" in entry else ""
-            return f"{name} (sha256 {before['sha256'][:12]} -> {entry['sha256'][:12]}{where})"
+            was, now = (f"{e['path']}, sha256 {e['sha256'][:12]}" if "path" in e else e["sha256"][:12]
+                        for e in (before, entry))
+            return f"{name} ({was} -> {now})"
     return None
 
 

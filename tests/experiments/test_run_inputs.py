@@ -58,7 +58,7 @@ def test_resuming_from_another_folder_with_another_model_is_refused(tmp_path, mo
     RunFolder(run).start(trtp("model.pt"))
     RunFolder(run).start(trtp("model.pt", episodes=5))  # same bytes: a resumption
     monkeypatch.chdir(tmp_path / "b")  # the same relative path names another file
-    with pytest.raises(UserError, match=r"another checkpoint \(sha256 .*use a new --out or delete the folder"):
+    with pytest.raises(UserError, match=r"another checkpoint \(.*a/model.pt, sha256 .* -> .*b/model.pt, sha256 .*use a new --out or delete"):
         RunFolder(run).start(trtp("model.pt"))
 
 
