@@ -4,12 +4,13 @@ and JSON (rows plus config, seed, version and the run's provenance)."""
 from __future__ import annotations
 
 import csv
-import json
+import io
 import math
 from pathlib import Path
 from typing import Any
 
 import riskplan
+from riskplan.io import atomic_write_json, atomic_write_text
 
 
 def metric_columns(ks: list[int], tolerance: float) -> list[tuple[str, str]]:
@@ -57,12 +58,13 @@ def write_tables(
         f"moving = true final displacement > {config.moving_threshold_m:g} m. "
         "Distances in m; methods marked ORACLE see the ground truth.\n\n"
     )
-    (out_dir / "metrics.md").write_text(header + markdown_table(rows, ks, tol))
+    atomic_write_text(out_dir / "metrics.md", header + markdown_table(rows, ks, tol))
     keys = ["subset", "method", "oracle", "samples"] + [k for k, _ in metric_columns(ks, tol)]
-    with open(out_dir / "metrics.csv", "w", newline="") as f:
-        writer = csv.DictWriter(f, fieldnames=keys, extrasaction="ignore")
-        writer.writeheader()
-        writer.writerows(rows)
+    buf = io.StringIO()
+    writer = csv.DictWriter(buf, fieldnames=keys, extrasaction="ignore")
+    writer.writeheader()
+    writer.writerows(rows)
+    atomic_write_text(out_dir / "metrics.csv", buf.getvalue())
     doc = {
         "version": riskplan.__version__,
         "seed": config.seed,
@@ -72,4 +74,4 @@ def write_tables(
         **meta,
         "rows": [{k: (None if isinstance(v, float) and math.isnan(v) else v) for k, v in r.items()} for r in rows],
     }
-    (out_dir / "metrics.json").write_text(json.dumps(doc, indent=2))
+    atomic_write_json(out_dir / "metrics.json", doc)

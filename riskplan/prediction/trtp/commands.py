@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
 import typer
@@ -30,7 +29,7 @@ def train(
     """Train TRTP on the train split of --data, select the best epoch on validation, save to --out/best.pt."""
     from riskplan.config import load_config
     from riskplan.prediction.trtp.train import TRTPTrainFile, train_trtp
-    from riskplan.io import check_output_folder
+    from riskplan.io import atomic_write_json, check_output_folder
     from riskplan.prediction.trtp.training_data import load_training_data
 
     check_output_folder(out)
@@ -53,7 +52,7 @@ def train(
         "seed": seed,
         "data": dataset.description,
     }
-    (Path(out) / "summary.json").write_text(json.dumps(summary, indent=1))
+    atomic_write_json(Path(out) / "summary.json", summary, indent=1)
     if export is not None:
         from riskplan.prediction.trtp.checkpoint import export_checkpoint
 
