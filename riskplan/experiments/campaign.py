@@ -5,8 +5,9 @@ left only the drawing.
 
 Layout of ``OUT``: ``campaign.json`` (the campaign config as last run, version, commit, machine), ``runs/<scenario>/<method>/``
 (``<scenario>``: the library name, or the stem of a scenario given as a path, made distinct; run folders of
-``riskplan simulate``: ``episodes.jsonl`` appended as episodes end, ``run.json``, ``summary.*``, ``free_flow.json``) and ``report/``. A rerun skips the episodes already written, so a crash loses at most the
-episodes in flight and the tables come out the same.
+``riskplan simulate``: ``episodes.jsonl`` appended as episodes end, ``run.json``, ``summary.*``, ``free_flow.json``)
+and ``report/``. A rerun skips the episodes already written, so a crash loses at most the episodes in flight and
+the tables come out the same.
 """
 
 from __future__ import annotations

@@ -27,7 +27,8 @@ def sha256(path: Path) -> str:
 
 
 def trtp(checkpoint: str, **keys) -> SimulationConfig:
-    return SimulationConfig(**{"scenario": "merge", "episodes": 2, **keys}, predictor={"name": "trtp", "checkpoint": checkpoint})
+    predictor = {"name": "trtp", "checkpoint": checkpoint}
+    return SimulationConfig(**{"scenario": "merge", "episodes": 2, **keys}, predictor=predictor)
 
 
 def test_run_json_records_the_sha256_of_checkpoint_and_scenario_files(tmp_path):
@@ -58,7 +59,8 @@ def test_resuming_from_another_folder_with_another_model_is_refused(tmp_path, mo
     RunFolder(run).start(trtp("model.pt"))
     RunFolder(run).start(trtp("model.pt", episodes=5))  # same bytes: a resumption
     monkeypatch.chdir(tmp_path / "b")  # the same relative path names another file
-    with pytest.raises(UserError, match=r"another checkpoint \(.*a/model.pt, sha256 .* -> .*b/model.pt, sha256 .*use a new --out or delete"):
+    refused = r"another checkpoint \(.*a/model.pt, sha256 .* -> .*b/model.pt, sha256 .*use a new --out or delete"
+    with pytest.raises(UserError, match=refused):
         RunFolder(run).start(trtp("model.pt"))
 
 
