@@ -237,16 +237,15 @@ class RunFolder:
             out.append(episode)
         return out
 
-    def repair(self) -> int:
+    def repair(self) -> None:
         """Move the unreadable lines of ``episodes.jsonl`` to the end of ``episodes.jsonl.bad`` (kept for a look);
-        their seeds count as not done. Returns how many lines moved."""
+        their seeds count as not done."""
         lines = self._lines()
         bad = [line for _, line, episode in lines if episode is None]
         if bad:
             with (self.path / BAD_EPISODES_FILE).open("a") as fh:
                 fh.write("".join(bad))
             atomic_write_text(self.episodes_path, "".join(line for _, line, episode in lines if episode is not None))
-        return len(bad)
 
     def done_seeds(self) -> set[int]:
         return {e.seed for e in self.episodes()}
