@@ -35,8 +35,10 @@ def build(
     from riskplan.config import load_config
     from riskplan.data.build import write_cache
     from riskplan.data.sources import get_source
+    from riskplan.io import check_output_folder
     from riskplan.parallel import ParallelConfig
 
+    check_output_folder(out)
     src = get_source(source)
     overrides = {k: v for k, v in {"version": version, "splits": splits}.items() if v}
     cfg = load_config(src.config_model, config, overrides)

@@ -93,7 +93,9 @@ def eval_prediction(
     from riskplan.experiments.prediction_eval.eval_data import SourceRequest
     from riskplan.experiments.prediction_eval.sources import load_source
     from riskplan.experiments.predictors import DEFAULT_TRTP_CHECKPOINT
+    from riskplan.io import check_output_folder
 
+    check_output_folder(out)
     overrides: dict = {}
     if methods is not None:
         overrides["methods"] = [m.strip() for m in methods.split(",") if m.strip()]

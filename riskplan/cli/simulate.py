@@ -11,7 +11,7 @@ from typing import Any, Optional
 import typer
 
 from riskplan.cli.app import app
-from riskplan.cli.options import RAY_ADDRESS, WORKERS
+from riskplan.cli.options import RAY_ADDRESS, REPAIR, WORKERS
 
 
 def _simulation_config(config: Optional[Path], **flags: Any):
@@ -72,6 +72,7 @@ def simulate(
     quiet: bool = typer.Option(False, "--quiet", "-q", help="No progress bar and no table."),
     workers: int = WORKERS,
     ray_address: Optional[str] = RAY_ADDRESS,
+    repair: bool = REPAIR,
 ) -> None:
     """Run closed-loop episodes (SUMO traffic + predictor + MPCC) and write the results table.
 
@@ -86,7 +87,7 @@ def simulate(
                              episodes=episodes, seed=seed, time_limit_s=time_limit)  # fmt: skip
     out = out or Path("runs") / f"{Path(cfg.scenario).stem}_{cfg.predictor.name}"
     parallel = ParallelConfig(workers=workers, ray_address=ray_address)
-    summary = run_experiment(cfg, out, show_progress=not quiet, parallel=parallel)
+    summary = run_experiment(cfg, out, show_progress=not quiet, parallel=parallel, repair=repair)
     if not quiet:
         _print_table([summary])
     typer.echo(f"results in {out}/ (summary.md, summary.csv, episodes.jsonl, run.json)")
@@ -111,14 +112,16 @@ def render(
     The episode is re-simulated from its seed with the run's config and checked against the stored one.
     """
     from riskplan.experiments.replay import pictures_folder, replay_episode
+    from riskplan.io import check_output_folder
     from riskplan.viz.animation import write_episode_pictures
 
     if rerun:
         from riskplan.viz.rerun_log import require_rerun
 
         require_rerun()  # before the re-simulation
-    replay = replay_episode(run, episode)
     out = out if out is not None else pictures_folder(run, episode)
+    check_output_folder(out)
+    replay = replay_episode(run, episode)
     key_frames, animation = write_episode_pictures(replay.record, out, replay.config.render, replay.method)
     if replay.reproduced is False:
         typer.secho("warning: the re-simulated episode differs from the stored one (solver time limit hit?)",
@@ -155,7 +158,8 @@ def demo(
     from riskplan.experiments.experiment import run_experiment
     from riskplan.experiments.predictors import default_predictor_name, method_label
     from riskplan.experiments.replay import pictures_folder, replay_episode
-    from riskplan.experiments.results import RunFolder, markdown_table
+    from riskplan.experiments.results import markdown_table, scenario_names
+    from riskplan.io import atomic_write_text, check_output_folder, make_output_folder
     from riskplan.sim.scenario import list_scenarios, load_scenario
     from riskplan.viz.animation import write_episode_pictures
 
@@ -167,11 +171,12 @@ def demo(
         scenarios = [n for n in list_scenarios() if not n.endswith("_dense")]
     elif scenarios == ["all"]:
         scenarios = list_scenarios()
+    check_output_folder(out)
     for scenario in scenarios:  # every name checked before anything runs
         load_scenario(scenario)
     for scenario in scenarios:
         cfg = _simulation_config(config, scenario=scenario, predictor=name, episodes=episodes, seed=seed)
-        run_dir = out / scenario
+        run_dir = out / scenario_names(scenarios)[scenario]  # inside OUT for a scenario given as a path too
         kept = []
         rows.append(run_experiment(cfg, run_dir, detail_seeds=frozenset({cfg.seed}), on_record=kept.append))
         if kept:
@@ -181,8 +186,7 @@ def demo(
             record, render, method = replay.record, replay.config.render, replay.method
         files = write_episode_pictures(record, pictures_folder(run_dir, 0), render, method)
         typer.echo(f"{scenario}: pictures {files[0]}, {files[1]}")
-    RunFolder(out).path.mkdir(parents=True, exist_ok=True)
-    (out / "summary.md").write_text(markdown_table(rows))
+    atomic_write_text(make_output_folder(out) / "summary.md", markdown_table(rows))
     _print_table(rows)
     typer.echo(f"table in {out / 'summary.md'}")
 
@@ -199,6 +203,7 @@ def campaign(
     methods: Optional[str] = typer.Option(None, "--methods", help="Only these methods: labels, comma-separated "
                                           "(e.g. 'TRTP + MPCC,CSP + MPCC'); the report covers them."),
     quiet: bool = typer.Option(False, "--quiet", "-q", help="No progress bar."),
+    repair: bool = REPAIR,
 ) -> None:
     """Run a comparison campaign (methods x scenarios x seeds) and write its report.
 
@@ -215,5 +220,5 @@ def campaign(
     name = load_campaign(config, episodes, labels)[0].name  # every cell validated: bad input fails before anything runs
     out = out or Path("runs") / f"campaign_{name}"
     run_campaign(config, out, campaign_figures, ParallelConfig(workers=workers, ray_address=ray_address),
-                 show_progress=not quiet, episodes=episodes, methods=labels)
+                 show_progress=not quiet, episodes=episodes, methods=labels, repair=repair)
     typer.echo(f"report in {out / 'report' / 'report.md'}")

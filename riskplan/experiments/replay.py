@@ -46,6 +46,6 @@ def replay_episode(run: str | Path, episode: int) -> Replay:
     if not 0 <= episode < config.episodes:
         raise UserError(f"episode {episode} is not in run {folder.path} (it has episodes 0..{config.episodes - 1})")
     seed = config.seed + episode
+    stored = {e.seed: e for e in folder.episodes()}.get(seed)  # an unreadable episode line fails before simulating
     record = ClosedLoop(config).run(seed, keep_details=True)
-    stored = {e.seed: e for e in folder.episodes()}.get(seed)
     return Replay(record, config, method_label(config), None if stored is None else matches(stored, record))

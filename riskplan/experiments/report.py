@@ -18,7 +18,8 @@ from scipy import stats
 from riskplan.experiments.config import RenderConfig, SimulationConfig
 from riskplan.experiments.metrics import EpisodeMetrics, RunSummary, valid_episodes
 from riskplan.experiments.records import EpisodeRecord
-from riskplan.experiments.results import TABLE_HEADER, RunFolder, markdown_table, slug, table_cells
+from riskplan.experiments.results import TABLE_HEADER, RunFolder, markdown_table, scenario_names, slug, table_cells
+from riskplan.io import atomic_write_text
 
 
 class ReportDrawings(Protocol):
@@ -79,10 +80,11 @@ def write_report(out: Path, campaign, folders: dict[tuple[str, str], RunFolder],
     labels = [m.label for m in campaign.methods]
     lines = [f"# Campaign {campaign.name}", "", f"Seeds {campaign.seed}-{campaign.seed + campaign.episodes - 1}, "
              f"{len(labels)} methods, tests against **{campaign.reference_label}**.", ""]
+    names = scenario_names(campaign.scenarios)  # file names inside ``out`` (a scenario may be given as a path)
     for scenario in campaign.scenarios:
         rows = [summaries[(scenario, label)] for label in labels]
-        (out / f"{scenario}.md").write_text(markdown_table(rows))
-        (out / f"{scenario}.csv").write_text(_csv(rows))
+        atomic_write_text(out / f"{names[scenario]}.md", markdown_table(rows))
+        atomic_write_text(out / f"{names[scenario]}.csv", _csv(rows))
         lines += [f"## {scenario}", "", markdown_table(rows), "", "| " + " | ".join(EXTRA_HEADER) + " |",
                   "|" + " --- |" * len(EXTRA_HEADER)]
         lines += ["| " + " | ".join(extra_cells(r)) + " |" for r in rows]
@@ -95,24 +97,25 @@ def write_report(out: Path, campaign, folders: dict[tuple[str, str], RunFolder],
                 p = comparisons(reference, episodes[(scenario, label)])
                 lines.append(f"| {label} | {_p(p['collisions'])} | {_p(p['at_fault'])} | {_p(p['success'])} | "
                              f"{_p(p['time'])} |")
-        figures = _figures(out, scenario, labels, episodes, drawings)
-        figures += [key_frame_path(out, scenario, label, campaign.frame_seed) for label in labels]  # campaign's jobs
+        figures = _figures(out, scenario, names[scenario], labels, episodes, drawings)
+        figures += [key_frame_path(out, names[scenario], label, campaign.frame_seed) for label in labels]  # jobs
         lines += [""] + [f"![{f.stem}]({f.name})" for f in figures] + [""]
     lines += ["## Worker memory", "", worker_memory_table(episodes), ""]
     report = out / "report.md"
-    report.write_text("\n".join(lines))
+    atomic_write_text(report, "\n".join(lines))
     return report
 
 
-def _figures(out: Path, scenario: str, labels: list[str], episodes: dict[tuple[str, str], list[EpisodeMetrics]],
-             drawings: ReportDrawings) -> list[Path]:
-    """Speed over time (episodes with a speed series) and box plots (times of successful episodes, closest gaps)."""
+def _figures(out: Path, scenario: str, name: str, labels: list[str],
+             episodes: dict[tuple[str, str], list[EpisodeMetrics]], drawings: ReportDrawings) -> list[Path]:
+    """Speed over time (episodes with a speed series) and box plots (times of successful episodes, closest gaps),
+    in files named after ``name`` (``scenario_names``)."""
     cells = {label: episodes[(scenario, label)] for label in labels}
     speeds = {label: [e.speeds_mps for e in runs if e.speeds_mps] for label, runs in cells.items()}
     times = {label: [e.time_s for e in runs if e.success] for label, runs in cells.items()}
     gaps = {label: [e.min_distance_m for e in runs if e.min_distance_m is not None] for label, runs in cells.items()}
-    return [drawings.speed_curves(out / f"{scenario}_speed.png", scenario, speeds),
-            drawings.box_plots(out / f"{scenario}_boxes.png", scenario, times, gaps)]
+    return [drawings.speed_curves(out / f"{name}_speed.png", scenario, speeds),
+            drawings.box_plots(out / f"{name}_boxes.png", scenario, times, gaps)]
 
 
 def _csv(rows: list[RunSummary]) -> str:
@@ -124,9 +127,10 @@ def _csv(rows: list[RunSummary]) -> str:
     return buf.getvalue()
 
 
-def key_frame_path(out: Path, scenario: str, label: str, seed: int) -> Path:
-    """Where the report keeps the key-frame strip of ``label`` on ``scenario``, episode ``seed``."""
-    return out / f"{scenario}_{slug(label)}_seed{seed}.png"
+def key_frame_path(out: Path, name: str, label: str, seed: int) -> Path:
+    """Where the report keeps the key-frame strip of ``label`` on the scenario named ``name`` (``scenario_names``),
+    episode ``seed``."""
+    return out / f"{name}_{slug(label)}_seed{seed}.png"
 
 
 def key_frame_png(config: SimulationConfig, seed: int, label: str, drawings: ReportDrawings) -> bytes:

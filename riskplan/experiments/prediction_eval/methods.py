@@ -25,6 +25,8 @@ class EvalMethod:
 
 def check_methods(methods: list[str], checkpoint: Path | None) -> None:
     """Fail early (before loading data): unknown method names, or TRTP without its checkpoint file."""
+    if not methods:
+        raise UserError(f"no prediction method to score: name some of {', '.join(PREDICTORS.names())} (comma-separated)")
     unknown = [m for m in methods if m not in PREDICTORS]
     if unknown:
         raise UserError(f"unknown prediction method(s) {', '.join(unknown)}: choose from {', '.join(PREDICTORS.names())}")
