@@ -12,7 +12,8 @@ import numpy as np
 import pytest
 
 from riskplan.config import build_config, load_config
-from riskplan.data.build import get_source, write_cache
+from riskplan.data.build import write_cache
+from riskplan.data.sources import get_source
 from riskplan.data.interaction import (
     InteractionDatasetConfig,
     lane_of_point,
@@ -294,7 +295,7 @@ def test_tracks_outside_the_map(root):
 def test_cli_build_and_its_one_line_errors(root, tmp_path):
     from typer.testing import CliRunner
 
-    from riskplan.data.commands import data_app
+    from riskplan.cli.data import data_app
 
     (tmp_path / "interpret.yaml").write_text("protocol: interpret\nval_fraction: 0.0\n")
     args = ["build", "--source", "interaction", "--input", str(root), "--out", str(tmp_path / "cache"), "--quiet",
