@@ -6,6 +6,7 @@ from riskplan.cli.app import app, main
 from riskplan.cli import simulate  # simulate, render, demo, campaign
 from riskplan.cli import train
 from riskplan.cli import eval_prediction
+from riskplan.cli import calibrate
 from riskplan.cli import data  # data build, data info
 from riskplan.cli import scenario  # scenario new, list, show
 

@@ -1,5 +1,5 @@
 """``riskplan eval-prediction``: nuScenes-style metrics of TRTP and the baselines on a dataset split, as Markdown,
-CSV and JSON tables plus a grid of example pictures."""
+CSV and JSON tables plus a grid of example pictures and the top mode's reliability diagram."""
 
 from __future__ import annotations
 
@@ -50,6 +50,21 @@ def _plot_examples(samples, scores, data, config, out_dir: Path) -> Path | None:
     )
 
 
+def _plot_reliability(scores, config, out_dir: Path) -> Path | None:
+    """``reliability.png``: the top mode's reliability diagram of every method with probabilities (None: no such
+    method)."""
+    from riskplan.experiments.prediction_eval.metrics import ReliabilityBins
+    from riskplan.viz.reliability_plot import plot_reliability
+
+    bins = {s.name: ReliabilityBins.from_samples(s.confidence, s.top_hit) for s in scores if s.confidence is not None}
+    if not bins:
+        return None
+    curves = {name: (b.counts, b.confidence, b.accuracy) for name, b in bins.items()}
+    edges = next(iter(bins.values())).edges
+    title = f"top mode: hit = within {config.miss_tolerance_m:g} m at every step"
+    return plot_reliability(curves, edges, out_dir / "reliability.png", title)
+
+
 def _write_offroad_breakdown(samples, scores, eval_data, out: Path) -> None:
     """``offroad_breakdown.md``: where each path-based method's off-road modes leave the road (issue 13)."""
     from riskplan.experiments.prediction_eval.offroad_breakdown import breakdown, markdown
@@ -68,7 +83,7 @@ def eval_prediction(
         None, "--checkpoint", help="TRTP checkpoint; default: the shipped riskplan/checkpoints/trtp_sumo.pt"
     ),
     out: Path = typer.Option(Path("runs/pred_eval"), "--out", help="folder for metrics.md/.csv/.json, "
-                                    "offroad_breakdown.md and examples.png"),
+                                    "offroad_breakdown.md, examples.png and reliability.png"),
     source: str = typer.Option("cache", "--source", help="where the samples come from: cache (a dataset cache) or nuscenes (a dataroot)"),
     config_path: Optional[Path] = typer.Option(None, "--config", help="YAML overriding PredictionEvalConfig keys"),
     methods: Optional[str] = typer.Option(
@@ -83,6 +98,9 @@ def eval_prediction(
         None, "--submission", help="nuScenes: write the challenge submission JSON here and check it with the devkit"
     ),
     submission_method: str = typer.Option("trtp", "--submission-method", help="method whose modes are submitted"),
+    calibration: Optional[Path] = typer.Option(
+        None, "--calibration", help="JSON of `riskplan calibrate`: also score TRTP with its fitted temperature"
+    ),
 ) -> None:
     """Score TRTP and the baselines (CV, CS-paths, the devkit's physics ORACLE) with the nuScenes metrics
     (MinADE/MinFDE/MissRate_2 at k = 1, 5, 10 and OffRoadRate), on all windows and on the moving ones."""
@@ -110,20 +128,31 @@ def eval_prediction(
         raise UserError("--submission writes a nuScenes challenge file: use it with --source nuscenes")
     request = SourceRequest(data=data, split=split, options={"version": version})
     eval_data = load_source(source, request)
-    predictors = make_predictors(config.methods, eval_data.dt, ckpt, config.trtp_decode)
+    temperature = None
+    if calibration is not None:
+        from riskplan.cli.calibrate import read_temperature
+
+        if "trtp" not in config.methods:
+            raise UserError("--calibration sets TRTP's temperature: score trtp too (--methods)")
+        temperature = read_temperature(calibration, ckpt)
+    predictors = make_predictors(config.methods, eval_data.dt, ckpt, config.trtp_decode, temperature)
     if limit is not None:
         eval_data.samples = eval_data.samples[:limit]
         eval_data.predictions = {k: v[:limit] for k, v in eval_data.predictions.items()}
     meta = {"source": eval_data.description, "dt": eval_data.dt, "limit": limit}
     if "trtp" in config.methods:
         meta["checkpoint"] = {"path": str(ckpt), "sha256": _sha256(ckpt)}
+    if temperature is not None:
+        meta["calibration"] = {"path": str(calibration), "temperature": temperature}
     _rows, scores, samples = evaluate(eval_data, predictors, config, out, meta)
     _write_offroad_breakdown(samples, scores, eval_data, out)
     figure = _plot_examples(samples, scores, eval_data, config, out) if config.plots else None
+    reliability = _plot_reliability(scores, config, out)
     typer.echo((out / "metrics.md").read_text())
     if submission is not None:
         from riskplan.experiments.prediction_eval.nuscenes import comparison_table, write_challenge_outputs
 
         rows = write_challenge_outputs(request, scores, samples, submission_method, submission, out)
         typer.echo(f"submission {submission}; devkit compute_metrics vs ours:\n{comparison_table(rows)}")
-    typer.echo(f"wrote {out / 'metrics.md'}, metrics.csv, metrics.json" + (f", {figure.name}" if figure else ""))
+    figures = "".join(f", {f.name}" for f in (figure, reliability) if f is not None)
+    typer.echo(f"wrote {out / 'metrics.md'}, metrics.csv, metrics.json" + figures)

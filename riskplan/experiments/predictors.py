@@ -50,6 +50,7 @@ class TRTPPredictorConfig(StrictModel):
     radius_m: float | None = Field(None, gt=0.0, description="predict agents this close to the ego (None: all)")
     full_history: bool = Field(True, description="TRTP only for tracks spanning the model's history")
     decode: TRTPDecodeConfig | None = Field(None, description="inference-time decoding (None: the network's output)")
+    temperature: float = Field(1.0, gt=0.0, description="mode probabilities softmax(log p / T) (1: the network's)")
 
 
 def predictor_options(name: str, **given: Any) -> BaseModel | None:
@@ -101,7 +102,8 @@ def _make_trtp(options: TRTPPredictorConfig, context: PredictorContext) -> Predi
     from riskplan.prediction.trtp.predictor import TRTPPredictor
 
     return TRTPPredictor.from_checkpoint(checkpoint, radius=options.radius_m, full_history=options.full_history,
-                                         decode=options.decode, dt=context.dt, fallback_grid=context.grid)
+                                         decode=options.decode, dt=context.dt, fallback_grid=context.grid,
+                                         temperature=options.temperature)
 
 
 @PREDICTORS.register("oracle", label="Replay oracle")

@@ -19,7 +19,13 @@ from riskplan.config import StrictModel
 from riskplan.data.sample import Sample
 from riskplan.errors import UserError
 from riskplan.experiments.prediction_eval.methods import EvalMethod
-from riskplan.experiments.prediction_eval.metrics import RankedBatch, off_road_rate, prediction_metrics
+from riskplan.experiments.prediction_eval.metrics import (
+    RankedBatch,
+    expected_calibration_error,
+    off_road_rate,
+    prediction_metrics,
+    top_mode_hit,
+)
 from riskplan.experiments.prediction_eval.eval_data import EvalData
 from riskplan.maps.lane_graph import LaneGraph
 from riskplan.prediction.base import AgentPrediction, Scene
@@ -51,13 +57,18 @@ class PredictionEvalConfig(StrictModel):
 
 @dataclass
 class MethodScores:
-    """Per-sample metric values ``{name: [N]}`` of one method, its number of modes per sample and its predictions."""
+    """Per-sample metric values ``{name: [N]}`` of one method, its number of modes per sample and its predictions;
+    ``confidence [N]`` (the top mode's probability) and ``top_hit [N]`` (1.0: the top mode within the miss
+    tolerance) for the calibration error, ``confidence`` None for a method with one mode per sample (no
+    probabilities to calibrate)."""
 
     name: str
     oracle: bool
     values: dict[str, np.ndarray]
     num_modes: np.ndarray
     predictions: list[AgentPrediction]
+    confidence: np.ndarray | None = None
+    top_hit: np.ndarray | None = None
 
 
 def select_samples(samples: Sequence[Sample], partial_futures: str) -> list[Sample]:
@@ -92,6 +103,7 @@ def score_predictions(
         raise ValueError(f"{name}: {len(predictions)} predictions for {len(samples)} samples")
     keep_modes = max(max(config.ks), config.offroad_max_modes)
     chunks: list[dict[str, np.ndarray]] = []
+    confidence, top_hit = [], []
     for lo in range(0, len(samples), config.batch_size):
         preds, batch_samples = predictions[lo : lo + config.batch_size], samples[lo : lo + config.batch_size]
         for p, s in zip(preds, batch_samples):
@@ -104,13 +116,17 @@ def score_predictions(
         future = np.stack([s.future[:, :2] for s in batch_samples])
         valid = np.stack([np.asarray(s.future_valid, dtype=bool) for s in batch_samples])
         values = prediction_metrics(batch, future, valid, config.ks, config.miss_tolerance_m)
+        confidence.append(batch.probabilities[:, 0])
+        top_hit.append(top_mode_hit(batch, future, valid, config.miss_tolerance_m))
         top = min(config.offroad_max_modes, batch.xy.shape[1])
         offroad_batch = RankedBatch(batch.xy[:, :top], batch.probabilities[:, :top], batch.mode_valid[:, :top])
         values["OffRoadRate"] = off_road_rate(offroad_batch, batch_samples, lane_graphs, config.offroad_substeps)
         chunks.append(values)
     values = {k: np.concatenate([c[k] for c in chunks]) for k in chunks[0]}
     num_modes = np.array([p.num_modes for p in predictions])
-    return MethodScores(name, oracle, values, num_modes, list(predictions))
+    has_probabilities = bool((num_modes > 1).any())
+    return MethodScores(name, oracle, values, num_modes, list(predictions),
+                        np.concatenate(confidence) if has_probabilities else None, np.concatenate(top_hit))
 
 
 class ReadyPredictions:
@@ -141,7 +157,8 @@ def predict_all(method: EvalMethod, samples: Sequence[Sample], batch_size: int, 
 
 
 def table_rows(scores: MethodScores, moving: np.ndarray) -> list[dict[str, Any]]:
-    """One row per subset (``all``, ``moving``): means over the subset's samples, its size and the mean #modes."""
+    """One row per subset (``all``, ``moving``): means over the subset's samples, its size, the mean #modes and
+    the ``ECE`` of the top mode's probability (NaN without probabilities)."""
     rows = []
     for subset, mask in (("all", np.ones_like(moving)), ("moving", moving)):
         row: dict[str, Any] = {"subset": subset, "method": scores.name, "oracle": scores.oracle}
@@ -149,6 +166,8 @@ def table_rows(scores: MethodScores, moving: np.ndarray) -> list[dict[str, Any]]
         for key, v in scores.values.items():
             row[key] = float(v[mask].mean()) if mask.any() else float("nan")
         row["modes"] = float(scores.num_modes[mask].mean()) if mask.any() else float("nan")
+        row["ECE"] = (expected_calibration_error(scores.confidence[mask], scores.top_hit[mask])
+                      if scores.confidence is not None and mask.any() else float("nan"))
         rows.append(row)
     return rows
 

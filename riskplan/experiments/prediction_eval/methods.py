@@ -33,10 +33,12 @@ def check_methods(methods: list[str], checkpoint: Path | None) -> None:
 
 
 def make_predictors(
-    methods: list[str], dt: float, checkpoint: Path | None, trtp_decode: TRTPDecodeConfig | None = None
+    methods: list[str], dt: float, checkpoint: Path | None, trtp_decode: TRTPDecodeConfig | None = None,
+    trtp_temperature: float | None = None,
 ) -> list[EvalMethod]:
     """The methods named in ``methods``, in order, rolling out on steps of ``dt`` seconds; TRTP post-processes
-    its modes per ``trtp_decode`` (None: the network's output)."""
+    its modes per ``trtp_decode`` (None: the network's output). With ``trtp_temperature``, TRTP is followed by
+    its calibrated variant (probabilities ``softmax(log p / T)``), named "TRTP (T=...)"."""
     check_methods(methods, checkpoint)
     context = PredictorContext(dt=dt, grid="devkit")
     out = []
@@ -44,4 +46,8 @@ def make_predictors(
         predictor = build_predictor(m, context, checkpoint=None if checkpoint is None else str(checkpoint),
                                     decode=trtp_decode)
         out.append(EvalMethod(PREDICTORS.label(m), bool(getattr(predictor, "oracle", False)), predictor))
+        if m == "trtp" and trtp_temperature is not None:
+            calibrated = build_predictor(m, context, checkpoint=str(checkpoint), decode=trtp_decode,
+                                         temperature=trtp_temperature)
+            out.append(EvalMethod(f"{PREDICTORS.label(m)} (T={trtp_temperature:.3f})", False, calibrated))
     return out

@@ -14,6 +14,9 @@ Our choices where the devkit is silent:
 - ``OffRoadRate``: the share of a sample's modes (the top ``max_modes`` = 25 by probability, the devkit's cap on
   submitted modes) with any point off the drivable area, checked at the predicted poses and ``substeps`` linearly
   interpolated points per segment (the devkit checks 200 points of a cubic spline through the mode on a raster).
+
+Calibration (not a devkit metric): ``ECE`` is the expected calibration error of the top mode's probability over 10
+equal-width bins, a hit being the top mode within the miss tolerance at every valid step (``1 - MissRateTopK_2_1``).
 """
 
 from __future__ import annotations
@@ -148,3 +151,45 @@ def off_road_rate(
         world = np.stack([samples[i].to_world(batch.xy[i]) for i in idx])
         out[idx] = off_road_fraction(world, batch.mode_valid[idx], lane_graphs[map_id].on_road, substeps)
     return out
+
+
+def top_mode_hit(batch: RankedBatch, future_xy: np.ndarray, future_valid: np.ndarray | None = None,
+                 miss_tolerance: float = 2.0) -> np.ndarray:
+    """1.0 where the top-ranked mode keeps its largest pointwise L2 error (valid steps) below ``miss_tolerance``,
+    else 0.0 ``[N]``: ``1 - MissRateTopK_<tol>_1``."""
+    return (displacement_errors(batch, future_xy, future_valid)["max"][:, 0] < miss_tolerance).astype(float)
+
+
+@dataclass
+class ReliabilityBins:
+    """Equal-width bins of the confidence over [0, 1]: per bin the sample count, mean confidence and hit rate
+    ``[B]`` (NaN where a bin is empty)."""
+
+    edges: np.ndarray
+    counts: np.ndarray
+    confidence: np.ndarray
+    accuracy: np.ndarray
+
+    @classmethod
+    def from_samples(cls, confidence: np.ndarray, hit: np.ndarray, bins: int = 10) -> "ReliabilityBins":
+        """Bin ``confidence [N]`` (in [0, 1]; bin b holds [b/B, (b+1)/B), the last also 1) with the 0/1 ``hit [N]``."""
+        confidence, hit = np.asarray(confidence, dtype=float), np.asarray(hit, dtype=float)
+        index = np.clip(np.floor(confidence * bins).astype(int), 0, bins - 1)
+        counts = np.bincount(index, minlength=bins)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            mean_conf = np.bincount(index, confidence, minlength=bins) / counts
+            accuracy = np.bincount(index, hit, minlength=bins) / counts
+        return cls(np.linspace(0.0, 1.0, bins + 1), counts, mean_conf, accuracy)
+
+    def expected_calibration_error(self) -> float:
+        """``sum_b n_b / N * |accuracy_b - confidence_b|`` over the non-empty bins (NaN without samples)."""
+        used = self.counts > 0
+        if not used.any():
+            return float("nan")
+        weights = self.counts[used] / self.counts.sum()
+        return float(np.sum(weights * np.abs(self.accuracy[used] - self.confidence[used])))
+
+
+def expected_calibration_error(confidence: np.ndarray, hit: np.ndarray, bins: int = 10) -> float:
+    """ECE of ``confidence [N]`` against the 0/1 outcomes ``hit [N]`` over ``bins`` equal-width bins."""
+    return ReliabilityBins.from_samples(confidence, hit, bins).expected_calibration_error()

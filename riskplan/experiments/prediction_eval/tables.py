@@ -18,7 +18,7 @@ def metric_columns(ks: list[int], tolerance: float) -> list[tuple[str, str]]:
     cols = [(f"MinADE_{k}", f"MinADE_{k}") for k in ks]
     cols += [(f"MinFDE_{k}", f"MinFDE_{k}") for k in ks]
     cols += [(f"MissRateTopK_{tol}_{k}", f"MR_{tol}_{k}") for k in ks]
-    return cols + [("OffRoadRate", "OffRoadRate"), ("modes", "mean #modes")]
+    return cols + [("OffRoadRate", "OffRoadRate"), ("ECE", "ECE"), ("modes", "mean #modes")]
 
 
 def _fmt(value: float, key: str) -> str:
@@ -55,7 +55,9 @@ def write_tables(
         f"source: {meta.get('source', {})}; samples loaded {n_loaded}, scored {n_scored} "
         f"(partial futures: {config.partial_futures}); "
         f"moving = true final displacement > {config.moving_threshold_m:g} m. "
-        "Distances in m; methods marked ORACLE see the ground truth.\n\n"
+        "Distances in m; methods marked ORACLE see the ground truth. ECE: expected calibration error of the top "
+        f"mode's probability (10 equal-width bins; hit = top mode within {tol:g} m at every step; - for methods "
+        "with one mode per sample).\n\n"
     )
     (out_dir / "metrics.md").write_text(header + markdown_table(rows, ks, tol))
     keys = ["subset", "method", "oracle", "samples"] + [k for k, _ in metric_columns(ks, tol)]

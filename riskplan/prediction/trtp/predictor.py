@@ -17,6 +17,7 @@ import numpy as np
 from riskplan.data.sample import Sample
 from riskplan.prediction.base import AgentPrediction, Scene
 from riskplan.prediction.constant_velocity import StepTimes, constant_velocity_poses
+from riskplan.prediction.trtp.calibration import tempered_probabilities
 from riskplan.prediction.trtp.checkpoint import load_checkpoint
 from riskplan.prediction.trtp.inference import TracedTRTP, predict_samples
 from riskplan.prediction.trtp.mode_merging import merge_near_duplicates
@@ -32,13 +33,17 @@ class TRTPPredictor:
 
     ``decode``: inference-time decoding of the modes (None: the network's output, as the closed loop uses it).
     ``dt``: the output step (s) the caller's data uses (None: the model's); it spaces the constant-velocity
-    fallback on ``fallback_grid`` and the lateral bounds of ``decode``."""
+    fallback on ``fallback_grid`` and the lateral bounds of ``decode``.
+    ``temperature``: the network's mode probabilities become ``softmax(log p / temperature)`` before ``decode``
+    (``calibration``; 1.0: the network's, left untouched)."""
 
     name = "trtp"
 
     def __init__(self, model: TRTP, sample_config, radius: float | None = None, full_history: bool = True,
                  decode: TRTPDecodeConfig | None = None, dt: float | None = None,
-                 fallback_grid: StepTimes = "multiples"):
+                 fallback_grid: StepTimes = "multiples", temperature: float = 1.0):
+        if temperature <= 0.0:
+            raise ValueError(f"the temperature must be positive, got {temperature}")
         if (sample_config.future_steps, sample_config.dt) != (model.cfg.future_steps, model.cfg.dt):
             raise ValueError("the model and the sample config disagree on the future steps or their spacing")
         self.model = model.eval()
@@ -48,6 +53,7 @@ class TRTPPredictor:
         self.decode = decode
         self.dt = float(sample_config.dt) if dt is None else dt
         self.fallback_grid = fallback_grid
+        self.temperature = temperature
         # Shorter tracks would be padded by holding their oldest state: a stationary past the model reads as
         # "accelerating from rest" and under-predicts the speed of a car that entered the scene at speed.
         self.min_history_s = float(sample_config.history_steps * sample_config.dt) if full_history else 0.0
@@ -55,14 +61,14 @@ class TRTPPredictor:
     @classmethod
     def from_checkpoint(cls, path: str | Path, radius: float | None = None, full_history: bool = True,
                         decode: TRTPDecodeConfig | None = None, dt: float | None = None,
-                        fallback_grid: StepTimes = "multiples") -> "TRTPPredictor":
+                        fallback_grid: StepTimes = "multiples", temperature: float = 1.0) -> "TRTPPredictor":
         """Load a ``riskplan train`` checkpoint; a missing or broken file is a one-line ``UserError``."""
         from riskplan.config import build_config
         from riskplan.data.windows import SampleConfig
 
         ckpt = load_checkpoint(path)
         sample_config = build_config(SampleConfig, ckpt.sample_config, source=f"{path} sample config")
-        return cls(ckpt.model, sample_config, radius, full_history, decode, dt, fallback_grid)
+        return cls(ckpt.model, sample_config, radius, full_history, decode, dt, fallback_grid, temperature)
 
     def _targets(self, scene: Scene) -> list[str]:
         """The agents TRTP predicts: non-ego, with enough history, within ``radius`` of the ego when both are known."""
@@ -89,6 +95,8 @@ class TRTPPredictor:
         if self.decode is not None:
             paths = np.repeat(sample.paths, len(traj) // sample.num_paths, axis=0)  # the path of each mode
             traj = snap_modes(traj, paths, self.decode, self.dt)
+        if self.temperature != 1.0:
+            probs = tempered_probabilities(probs, self.temperature)
         probs = probs / probs.sum()
         if self.decode is not None and self.decode.merge_radius_m is not None:
             traj, probs = merge_near_duplicates(traj, probs, self.decode.merge_radius_m)
