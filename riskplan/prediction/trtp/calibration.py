@@ -49,9 +49,10 @@ def target_mode(sample: Sample, trajectories: np.ndarray) -> int | None:
 
 @dataclass
 class CalibrationSet:
-    """Per used sample: the mode log-probabilities (``[K_i]``, K varies) and the target mode's index."""
+    """Per used sample: the mode log-probabilities ``log_probs [N, K]`` (-inf past a sample's own modes) and the
+    target mode's index ``targets [N]``."""
 
-    log_probs: list[np.ndarray]
+    log_probs: np.ndarray
     targets: np.ndarray
 
     @classmethod
@@ -59,20 +60,21 @@ class CalibrationSet:
                          ) -> "CalibrationSet":
         """From ``inference.predict_samples``'s (trajectories, probabilities) of each sample; samples without a
         target mode are left out."""
-        log_probs, targets = [], []
+        rows, targets = [], []
         for sample, (traj, probs) in zip(samples, predictions):
             target = target_mode(sample, traj)
             if target is not None:
-                log_probs.append(np.log(np.maximum(probs, _FLOAT32_TINY)))
+                rows.append(np.log(np.maximum(probs, _FLOAT32_TINY)))
                 targets.append(target)
+        log_probs = np.full((len(rows), max((len(r) for r in rows), default=0)), -np.inf)
+        for i, row in enumerate(rows):
+            log_probs[i, : len(row)] = row
         return cls(log_probs, np.asarray(targets, dtype=int))
 
     def nll(self, temperature: float) -> float:
         """Mean negative log-likelihood of the target modes under ``softmax(log p / temperature)``."""
-        total = 0.0
-        for logits, target in zip(self.log_probs, self.targets):
-            total -= log_softmax(logits / temperature)[target]
-        return total / len(self.targets)
+        log_p = log_softmax(self.log_probs / temperature, axis=1)
+        return float(-log_p[np.arange(len(self.targets)), self.targets].mean())
 
 
 def fit_temperature(data: CalibrationSet) -> float:
