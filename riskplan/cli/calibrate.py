@@ -1,5 +1,6 @@
 """``riskplan calibrate``: fit the temperature of TRTP's mode probabilities on one split of a dataset and write it
-as a small JSON (``riskplan eval-prediction --calibration`` scores the calibrated TRTP beside the raw one)."""
+as a small JSON with the checkpoint's SHA-256 (``riskplan eval-prediction --calibration`` reads it and scores the
+calibrated TRTP beside the raw one)."""
 
 from __future__ import annotations
 
@@ -10,20 +11,6 @@ from typing import Optional
 import typer
 
 from riskplan.cli.app import app
-
-
-def read_temperature(path: Path, checkpoint: Path) -> float:
-    """The temperature in a ``riskplan calibrate`` JSON; a missing file, or one fitted for another checkpoint
-    (by SHA-256), is a UserError."""
-    from riskplan.cli.eval_prediction import _sha256
-    from riskplan.errors import UserError
-
-    if not path.is_file():
-        raise UserError(f"calibration file not found: {path} (write one with `riskplan calibrate`)")
-    record = json.loads(path.read_text())
-    if record["checkpoint"]["sha256"] != _sha256(checkpoint):
-        raise UserError(f"{path} was fitted for {record['checkpoint']['path']}, not for {checkpoint}")
-    return float(record["temperature"])
 
 
 @app.command("calibrate")

@@ -4,6 +4,7 @@ CSV and JSON tables plus a grid of example pictures and the top mode's reliabili
 from __future__ import annotations
 
 import hashlib
+import json
 from pathlib import Path
 from typing import Optional
 
@@ -16,6 +17,19 @@ PATH_BASED_METHODS = ("TRTP", "CS-paths")  # one mode per candidate path: their 
 
 def _sha256(path: Path) -> str:
     return hashlib.sha256(path.read_bytes()).hexdigest()
+
+
+def _read_temperature(path: Path, checkpoint: Path) -> float:
+    """The temperature in a ``riskplan calibrate`` JSON; a missing file, or one fitted for another checkpoint
+    (by SHA-256), is a UserError."""
+    from riskplan.errors import UserError
+
+    if not path.is_file():
+        raise UserError(f"calibration file not found: {path} (write one with `riskplan calibrate`)")
+    record = json.loads(path.read_text())
+    if record["checkpoint"]["sha256"] != _sha256(checkpoint):
+        raise UserError(f"{path} was fitted for {record['checkpoint']['path']}, not for {checkpoint}")
+    return float(record["temperature"])
 
 
 def _plot_examples(samples, scores, data, config, out_dir: Path) -> Path | None:
@@ -130,11 +144,9 @@ def eval_prediction(
     eval_data = load_source(source, request)
     temperature = None
     if calibration is not None:
-        from riskplan.cli.calibrate import read_temperature
-
         if "trtp" not in config.methods:
             raise UserError("--calibration sets TRTP's temperature: score trtp too (--methods)")
-        temperature = read_temperature(calibration, ckpt)
+        temperature = _read_temperature(calibration, ckpt)
     predictors = make_predictors(config.methods, eval_data.dt, ckpt, config.trtp_decode, temperature)
     if limit is not None:
         eval_data.samples = eval_data.samples[:limit]
