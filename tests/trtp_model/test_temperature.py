@@ -24,7 +24,7 @@ from riskplan.prediction.trtp.predictor import TRTPPredictor
 def test_tempered_probabilities_by_hand():
     # T = 2 takes square roots: [0.8, 0.6] normalised
     assert tempered_probabilities(np.array([0.64, 0.36]), 2.0) == pytest.approx([0.8 / 1.4, 0.6 / 1.4])
-    # a zero probability stays zero, T = 0.5 squares
+    # T = 0.5 squares; a zero (float32 underflow) stays negligible
     assert tempered_probabilities(np.array([0.5, 0.25, 0.0]), 0.5) == pytest.approx([0.8, 0.2, 0.0])
 
 

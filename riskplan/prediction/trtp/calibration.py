@@ -26,11 +26,15 @@ _FLOAT32_TINY = float(np.finfo(np.float32).smallest_subnormal)
 _LOG_T_BOUNDS = (-np.log(50.0), np.log(50.0))
 
 
+def mode_logits(probabilities: np.ndarray) -> np.ndarray:
+    """The log of the network's mode probabilities ``[..., K]``, a 0 (float32 underflow) read as the smallest
+    float32."""
+    return np.log(np.maximum(probabilities, _FLOAT32_TINY))
+
+
 def tempered_probabilities(probabilities: np.ndarray, temperature: float) -> np.ndarray:
-    """``softmax(log(probabilities) / temperature)`` over the last axis ``[..., K]`` (zeros stay zero)."""
-    with np.errstate(divide="ignore"):
-        logits = np.log(probabilities)
-    return np.exp(log_softmax(logits / temperature, axis=-1))
+    """``softmax(mode_logits(probabilities) / temperature)`` over the last axis ``[..., K]``."""
+    return np.exp(log_softmax(mode_logits(probabilities) / temperature, axis=-1))
 
 
 def target_mode(sample: Sample, trajectories: np.ndarray) -> int | None:
@@ -64,7 +68,7 @@ class CalibrationSet:
         for sample, (traj, probs) in zip(samples, predictions):
             target = target_mode(sample, traj)
             if target is not None:
-                rows.append(np.log(np.maximum(probs, _FLOAT32_TINY)))
+                rows.append(mode_logits(probs))
                 targets.append(target)
         log_probs = np.full((len(rows), max((len(r) for r in rows), default=0)), -np.inf)
         for i, row in enumerate(rows):

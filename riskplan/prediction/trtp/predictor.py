@@ -34,8 +34,8 @@ class TRTPPredictor:
     ``decode``: inference-time decoding of the modes (None: the network's output, as the closed loop uses it).
     ``dt``: the output step (s) the caller's data uses (None: the model's); it spaces the constant-velocity
     fallback on ``fallback_grid`` and the lateral bounds of ``decode``.
-    ``temperature``: the network's mode probabilities become ``softmax(log p / temperature)`` before ``decode``
-    (``calibration``; 1.0: the network's, left untouched)."""
+    ``temperature``: the network's mode probabilities become ``softmax(log p / temperature)``, before ``decode``
+    merges near-duplicates (``calibration``; 1.0: the network's, left untouched)."""
 
     name = "trtp"
 
