@@ -11,7 +11,15 @@ import sys
 import numpy as np
 import pytest
 import torch
-from pred_eval_fixtures import DT, STEPS, make_sample, poses, straight_history, straight_road, write_cache
+from pred_eval_fixtures import (
+    DT,
+    STEPS,
+    make_sample,
+    poses,
+    straight_history,
+    straight_road,
+    write_cache,
+)
 from scipy.special import log_softmax
 
 T = DT * np.arange(1, STEPS + 1)
@@ -78,7 +86,8 @@ def test_calibrate_then_score_the_calibrated_trtp(tmp_path, monkeypatch, capsys,
     code, io = _run(monkeypatch, capsys, "eval-prediction", "--data", cache, "--split", "test", "--checkpoint", ckpt,
                     "--out", out, "--plots", 0, "--methods", "trtp,csp", "--calibration", record)
     assert code in (0, None), io.err
-    rows = [r for r in csv.DictReader(open(out / "metrics.csv")) if r["subset"] == "all"]
+    with open(out / "metrics.csv") as f:
+        rows = [r for r in csv.DictReader(f) if r["subset"] == "all"]
     assert [r["method"] for r in rows] == ["TRTP", f"TRTP (T={doc['temperature']:.3f})", "CSP"]
     same = [k for k in rows[0] if k not in ("method", "ECE")]
     assert [rows[0][k] for k in same] == [rows[1][k] for k in same] and rows[2]["ECE"] == "nan"

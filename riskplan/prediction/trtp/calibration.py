@@ -61,7 +61,7 @@ class CalibrationSet:
 
     @classmethod
     def from_predictions(cls, samples: Sequence[Sample], predictions: Sequence[tuple[np.ndarray, np.ndarray]]
-                         ) -> "CalibrationSet":
+                         ) -> CalibrationSet:
         """From ``inference.predict_samples``'s (trajectories, probabilities) of each sample; samples without a
         target mode are left out."""
         rows, targets = [], []
