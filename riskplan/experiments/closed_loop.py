@@ -10,13 +10,14 @@ from __future__ import annotations
 import math
 import time
 from collections.abc import Callable
+from dataclasses import dataclass
 
 import numpy as np
 
 from riskplan.experiments.config import SimulationConfig
 from riskplan.experiments.predictors import make_predictor
 from riskplan.experiments.records import EpisodeRecord, StepRecord
-from riskplan.planning.base import AgentState, Planner, PlanningContext
+from riskplan.planning.base import AgentState, Plan, Planner, PlanningContext
 from riskplan.planning.registry import make_planner
 from riskplan.planning.safety import BoxSet, SafetyFilter, boxes_overlap
 from riskplan.prediction.base import AgentPrediction, Predictor
@@ -108,7 +109,7 @@ class ClosedLoop:
         self._planner: Planner | None = None
         self._planner_key: bytes | None = None
 
-    def _planner_for(self, sim) -> Planner:
+    def planner_for(self, sim) -> Planner:
         """The planner for this episode's route (built when the route changes), behind the safety layer."""
         context = PlanningContext.from_sim(sim)
         key = context.key()
@@ -128,26 +129,19 @@ class ClosedLoop:
         if hasattr(self.predictor, "begin_episode"):  # e.g. the replay oracle records the ego-less run first
             self.predictor.begin_episode(self.spec, seed)
         with SumoSimulation(self.spec, seed, ego_controller=config.ego_controller) as sim:
-            planner = self._planner_for(sim)
-            schedule = PredictionSchedule(self.predictor, config.predictor.period_s, sim.dt)
+            driver = EgoDriver(self, sim)
             steps: list[StepRecord] = []
             while True:
-                t, ego, progress = sim.t, np.array(sim.ego_state, dtype=float), sim.progress()
-                ego_box, boxes = sim.ego_box(), list(sim.vehicles())
-                predictions, predict_time = schedule.predictions(t, lambda: sim.scene(config.history_s))
-                start = time.perf_counter()
-                observed = {b.id: AgentState(b.length, b.width, b.v, b.x, b.y, b.yaw) for b in boxes}
-                plan = planner.plan(ego, predictions, sim.speed_limit(progress), observed)
-                planner_time = time.perf_counter() - start
-                control = np.array(plan.controls[0, :2], dtype=float)
+                d = driver.decide()
+                plan, control = d.plan, d.control
                 steps.append(StepRecord(
-                    t=t, ego_state=ego, ego_box=ego_box, control=control, status=plan.status,
-                    solve_time_s=plan.solve_time_s, planner_time_s=planner_time, predict_time_s=predict_time,
-                    min_distance=nearest_gap(ego_box, boxes), ttc_s=time_to_collision(ego_box, boxes),
-                    theta=float(progress), backend=plan.meta.get("backend"),
+                    t=d.t, ego_state=d.ego, ego_box=d.ego_box, control=control, status=plan.status,
+                    solve_time_s=plan.solve_time_s, planner_time_s=d.planner_time_s, predict_time_s=d.predict_time_s,
+                    min_distance=nearest_gap(d.ego_box, d.boxes), ttc_s=time_to_collision(d.ego_box, d.boxes),
+                    theta=float(d.progress), backend=plan.meta.get("backend"),
                     plan_states=plan.states if keep_details else None,
-                    risk_params=plan.risk_params if keep_details else None, vehicles=boxes if keep_details else None,
-                    predictions=predictions if keep_details else None,
+                    risk_params=plan.risk_params if keep_details else None, vehicles=d.boxes if keep_details else None,
+                    predictions=d.predictions if keep_details else None,
                 ))  # fmt: skip
                 result = sim.step(control)
                 if result.done:
@@ -161,3 +155,46 @@ class ClosedLoop:
                 goal_theta=float(sim.goal_theta), risk_config=getattr(self.config.planner, "risk", None),
                 insertions=sim.insertions(),
             )  # fmt: skip
+
+
+@dataclass(frozen=True)
+class Decision:
+    """The ego's decision at time ``t`` of an episode: what it saw, what it predicted, the plan it made and the
+    wall times spent (s; ``predict_time_s`` None when the last prediction was reused)."""
+
+    t: float
+    ego: np.ndarray  # [5] x, y, yaw, delta, v of the rear axle (m, m, rad, rad, m/s)
+    progress: float  # the ego's arc length along the reference, m
+    ego_box: VehicleBox
+    boxes: list[VehicleBox]  # every other vehicle now
+    predictions: dict[str, AgentPrediction]
+    predict_time_s: float | None
+    plan: Plan
+    planner_time_s: float
+
+    @property
+    def control(self) -> np.ndarray:
+        """``[delta_dot, a]`` (rad/s, m/s^2): the plan's first control, the one applied."""
+        return np.array(self.plan.controls[0, :2], dtype=float)
+
+
+class EgoDriver:
+    """The ego of one episode of ``loop`` in ``sim``: each ``decide`` looks at the scene now, predicts on the
+    loop's schedule and plans. ``ClosedLoop.run`` applies its controls; so can any other stepper of ``sim``."""
+
+    def __init__(self, loop: ClosedLoop, sim):
+        self.sim = sim
+        self.history_s = loop.config.history_s
+        self.planner = loop.planner_for(sim)
+        self.schedule = PredictionSchedule(loop.predictor, loop.config.predictor.period_s, sim.dt)
+
+    def decide(self) -> Decision:
+        sim = self.sim
+        t, ego, progress = sim.t, np.array(sim.ego_state, dtype=float), sim.progress()
+        ego_box, boxes = sim.ego_box(), list(sim.vehicles())
+        predictions, predict_time = self.schedule.predictions(t, lambda: sim.scene(self.history_s))
+        start = time.perf_counter()
+        observed = {b.id: AgentState(b.length, b.width, b.v, b.x, b.y, b.yaw) for b in boxes}
+        plan = self.planner.plan(ego, predictions, sim.speed_limit(progress), observed)
+        planner_time = time.perf_counter() - start
+        return Decision(t, ego, progress, ego_box, boxes, predictions, predict_time, plan, planner_time)
