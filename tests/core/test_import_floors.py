@@ -35,8 +35,9 @@ FLOORS: dict[str, int] = {
     "riskplan.sim": 8,
     "riskplan.scenarios": 8,
     "riskplan.experiments": 9,
-    "riskplan.viz": 10,
-    "riskplan.cli": 11,
+    "riskplan.envs": 10,
+    "riskplan.viz": 11,
+    "riskplan.cli": 12,
 }
 
 def module_name(rel: str) -> str:
