@@ -1,4 +1,5 @@
-"""``riskplan scenario``: build a scenario from a road network, list the library, draw one."""
+"""``riskplan scenario``: build a scenario from a road network (and list the junctions it can build on), list the
+library, draw one."""
 
 from __future__ import annotations
 
@@ -20,7 +21,7 @@ def new(
                                   "traffic lights off) or a SUMO .net.xml."),
     junction: str = typer.Option(..., "--junction", help="Junction (SUMO node id) where the ego meets traffic."),
     manoeuvre: str = typer.Option(..., "--manoeuvre", help="left | right | straight | merge (from a minor road "
-                                  "into the main road)."),
+                                  "into the main road, whichever way it turns)."),
     out: Path = typer.Option(..., "--out", help="Scenario folder to create (its name names the scenario)."),
     approach: Optional[str] = typer.Option(None, "--approach", help="Edge the ego arrives on (default: the "
                                            "longest one allowing the manoeuvre)."),
@@ -37,6 +38,33 @@ def new(
     options = BuilderOptions(vehicles_per_approach=vehicles, approach_m=approach_m)
     path = write_scenario(map_path, out, junction, manoeuvre, approach, options)  # type: ignore[arg-type]
     typer.echo(f"wrote {path} (run it: riskplan simulate --scenario {path.parent})")
+
+
+@scenario_app.command("junctions")
+def junctions(
+    map_path: Path = typer.Option(..., "--map", help="Road network: an OpenDRIVE .xodr (imported as `scenario new` "
+                                  "imports it) or a SUMO .net.xml."),
+) -> None:
+    """The junctions `scenario new` can build on: id (its --junction), position, the edges arriving there (its
+    --approach) and the manoeuvres it builds (its --manoeuvre); junctions with traffic lights are left out."""
+    import tempfile
+
+    from rich.console import Console
+    from rich.table import Table
+
+    from riskplan.errors import UserError
+    from riskplan.sim.builder import ScenarioBuilder
+    from riskplan.sumo.netconvert import convert_network
+
+    with tempfile.TemporaryDirectory(prefix="riskplan_junctions_") as tmp:
+        found = ScenarioBuilder(convert_network(map_path, Path(tmp) / "map.net.xml")).junctions()
+    if not found:
+        raise UserError(f"{map_path.name} has no junction of three or more roads, without traffic lights, where a "
+                        "manoeuvre meets other traffic")
+    table = Table("junction", "x (m)", "y (m)", "approaches", "manoeuvres", title=f"junctions of {map_path.name}")
+    for j in found:
+        table.add_row(j.id, f"{j.x:.1f}", f"{j.y:.1f}", " ".join(j.approaches), " ".join(j.manoeuvres))
+    Console(width=160).print(table)
 
 
 @scenario_app.command("list")

@@ -34,8 +34,9 @@ from riskplan.sumo.netconvert import convert_network
 
 Manoeuvre = Literal["left", "right", "straight", "merge"]
 # SUMO connection directions per manoeuvre (l/r: turn, L/R: partial turn, s: straight).
+# A merge is a minor road joining a major one whichever way it turns into it (a slip road joins straight).
 DIRECTIONS: dict[str, tuple[str, ...]] = {"left": ("l", "L"), "right": ("r", "R"), "straight": ("s",),
-                                          "merge": ("r", "R", "l", "L")}  # fmt: skip
+                                          "merge": ("r", "R", "l", "L", "s")}  # fmt: skip
 MINOR_LINKS = ("m", "=")  # SUMO link states of a connection that must yield (minor, equal)
 
 
@@ -78,6 +79,26 @@ def meeting_point(ego_line: LineString, other_line: LineString) -> tuple[float, 
     return float(first[0]), float(first[1])
 
 
+def platoon_start(lengths: list[float], pos: float, platoon: float) -> tuple[int | None, float]:
+    """Where a platoon starts on a chain of edges (``lengths`` in m, in driving order): the index of its first edge
+    and its first vehicle's position on it (m), ideally ``pos`` m from the chain's start with the others up to
+    ``platoon`` m behind it. Every vehicle of a traffic group starts on the group's first edge, so when the edge at
+    ``pos`` cannot also hold the vehicles behind, the platoon starts at the end of the nearest earlier edge that
+    holds it whole (1 m before its end); (None, 0.0) when none does."""
+    start = 0.0
+    starts = []
+    for length in lengths:
+        starts.append(start)
+        start += length
+    for i in reversed(range(len(lengths))):
+        if i > 0 and starts[i] >= pos:  # the edge begins at or past the ideal position
+            continue
+        at = min(pos - starts[i], lengths[i] - 1.0)
+        if at >= platoon:
+            return i, float(at)
+    return None, 0.0
+
+
 def lane_route_for_edges(lane_graph: LaneGraph, edges: list[str]) -> list[str]:
     """The shortest lane route whose normal lanes run along ``edges`` (SUMO edge ids), any start and end lane."""
     starts = [lid for lid in lane_graph.lanes if edge_of(lid) == edges[0]]
@@ -97,6 +118,7 @@ def lane_route_for_edges(lane_graph: LaneGraph, edges: list[str]) -> list[str]:
 
 
 PLATOON_SPACING_M = (18.0, 28.0)  # front-to-front distance between the vehicles of a platoon
+PLATOON_LOOKBACK_M = 150.0  # how much farther upstream a platoon may start when the edges there are too short
 ARRIVAL_RADIUS_M = 2.5  # a vehicle "reaches" a conflict point when its front bumper comes this close
 PROBE_STEP_S = 0.05  # SUMO step of the lone arrival-time runs
 PROBE_FLAGS = ("--no-step-log", "true", "--no-warnings", "true", "--duration-log.disable", "true")
@@ -133,6 +155,18 @@ def lone_arrival_time(net_path: Path, edges: list[str], depart_pos: float, start
     return None
 
 
+@dataclass(frozen=True)
+class JunctionSummary:
+    """A junction the builder can build on: SUMO node id, position (m, net frame), the edges arriving at it and
+    the manoeuvres it builds there (``ScenarioBuilder.manoeuvres``)."""
+
+    id: str
+    x: float
+    y: float
+    approaches: tuple[str, ...]
+    manoeuvres: tuple[str, ...]
+
+
 class ScenarioBuilder:
     """Builds scenarios on one SUMO net (``net_path``, already converted)."""
 
@@ -146,10 +180,38 @@ class ScenarioBuilder:
         self.lane_graph = load_sumo_net(self.net_path)
 
     # ----- the junction and the ego ---------------------------------------------------------------------------
+    def junctions(self) -> list[JunctionSummary]:
+        """Every junction of the net where three or more roads meet, without traffic lights, that allows some
+        manoeuvre; sorted by id."""
+        out = []
+        for node in sorted(self.net.getNodes(), key=lambda n: n.getID()):
+            if len(self._roads(node)) < 3 or node.getType().startswith("traffic_light"):
+                continue
+            manoeuvres = self.manoeuvres(node)
+            if manoeuvres:
+                x, y = node.getCoord()[:2]
+                approaches = tuple(sorted(e.getID() for e in self._incoming(node)))
+                out.append(JunctionSummary(node.getID(), float(x), float(y), approaches, tuple(manoeuvres)))
+        return out
+
+    def manoeuvres(self, node) -> tuple[str, ...]:
+        """The manoeuvres ``scenario new`` builds at ``node`` without ``--approach``: the ego's connection for it
+        exists (``ego_connection``) and another approach's path meets it inside the junction (``conflicts``)."""
+        out = []
+        for manoeuvre in DIRECTIONS:
+            try:
+                conn = self.ego_connection(node, manoeuvre)  # type: ignore[arg-type]
+                lanes = self.lane_graph.route(conn.getFromLane().getID(), conn.getToLane().getID())
+            except UserError:
+                continue
+            if self.conflicts(node, conn, LineString(self.lane_graph.route_centerline(lanes)), 0.0):
+                out.append(manoeuvre)
+        return tuple(out)
+
     def junction(self, junction_id: str):
         """The SUMO node ``junction_id`` (a junction with at least three roads, without traffic lights)."""
         if not self.net.hasNode(junction_id):
-            known = sorted(n.getID() for n in self.net.getNodes() if len(self._incoming(n)) >= 3)
+            known = sorted(n.getID() for n in self.net.getNodes() if len(self._roads(n)) >= 3)
             raise UserError(f"unknown junction {junction_id!r} in {self.net_path.name}; junctions with 3+ roads: "
                             f"{', '.join(known[:20])}{' ...' if len(known) > 20 else ''}")
         node = self.net.getNode(junction_id)
@@ -163,6 +225,12 @@ class ScenarioBuilder:
         """Connections through ``node`` between normal edges (SUMO also lists those of its internal lanes)."""
         return [c for c in node.getConnections()
                 if c.getFrom().getFunction() != "internal" and c.getTo().getFunction() != "internal"]
+
+    @staticmethod
+    def _roads(node) -> set[str]:
+        """The nodes ``node`` has roads to or from: one per road meeting there, whichever ways it runs."""
+        edges = [e for e in (*node.getIncoming(), *node.getOutgoing()) if e.getFunction() != "internal"]
+        return {(e.getFromNode() if e.getToNode() is node else e.getToNode()).getID() for e in edges}
 
     @staticmethod
     def _incoming(node) -> list:
@@ -279,7 +347,7 @@ class ScenarioBuilder:
         range such that a vehicle at the middle of the speed range reaches the group's first conflict point
         within ``meet_window_s`` of the ego (both arrival times from lone SUMO runs, ``lone_arrival_time``;
         ``ego_route`` = the ego's edges and start position). Platoons (``vehicles_per_approach`` > 1) start behind
-        the first vehicle on the same edge."""
+        the first vehicle on the same edge, an earlier one where that is too short (``platoon_start``)."""
         opt = self.options
         approach = self.net.getEdge(approach_id)
         v_lo, v_hi = (min(f * approach.getSpeed(), opt.max_traffic_speed) for f in opt.speed_fraction)
@@ -292,20 +360,23 @@ class ScenarioBuilder:
             raise UserError(f"the ego never reaches its conflict point with {approach_id!r} in a lone SUMO run")
         earliest = max(ego_t + opt.meet_window_s[0], 0.0)
         platoon = PLATOON_SPACING_M[1] * (opt.vehicles_per_approach - 1)
-        chain, _ = self._upstream(approach, v_mid * earliest + platoon - first.other_distance + approach.getLength(), 0)
-        edges = [e.getID() for e in chain[:-1]] + [approach_id]
-        pos = sum(e.getLength() for e in chain[:-1]) + first.other_distance - v_mid * earliest
+        need = v_mid * earliest + platoon - first.other_distance + approach.getLength()
+        chain, _ = self._upstream(approach, need + (PLATOON_LOOKBACK_M if platoon else 0.0), 0)
+        starts = np.concatenate([[0.0], np.cumsum([e.getLength() for e in chain])])
+        pos = float(starts[-2]) + first.other_distance - v_mid * earliest  # ideal, m from the chain's start
         for attempt in range(3):  # SUMO's driver slows where distance over speed does not: move up if late
-            pos = float(np.clip(pos, platoon, None))
-            while len(edges) > 1 and pos - platoon > chain[0].getLength():  # start on the edge that holds it
-                pos -= chain.pop(0).getLength()
-                edges.pop(0)
-            pos = float(min(pos, chain[0].getLength() - 1.0))
+            first_edge, at = platoon_start([e.getLength() for e in chain], max(pos, platoon), platoon)
+            if first_edge is None:
+                raise UserError(
+                    f"approach {approach_id!r}: no edge on it or up to {PLATOON_LOOKBACK_M:.0f} m before it holds a "
+                    f"platoon of {opt.vehicles_per_approach} vehicles ({platoon:.0f} m from first to last, every "
+                    f"vehicle on its first edge): use fewer --vehicles")
+            edges = [e.getID() for e in chain[first_edge:-1]] + [approach_id]
             factor = v_mid / self.net.getEdge(edges[0]).getSpeed()  # as the route file sets it (traffic.py)
-            arrival = lone_arrival_time(self.net_path, [*edges, first.exit], pos, v_mid, first.point, factor)
+            arrival = lone_arrival_time(self.net_path, [*edges, first.exit], at, v_mid, first.point, factor)
             if arrival is None or arrival <= earliest + 0.1 or attempt == 2:
                 break
-            pos += (arrival - earliest) * v_mid
+            pos = float(starts[first_edge]) + at + (arrival - earliest) * v_mid
         delay = max(earliest - (arrival if arrival is not None else earliest), 0.0)
         window = opt.meet_window_s[1] - opt.meet_window_s[0]
         routes = [{"edges": [*edges, exit_id], "probability": 1.0} for exit_id in dict.fromkeys(c.exit for c in conflicts)]
@@ -313,7 +384,7 @@ class ScenarioBuilder:
             "name": f"from_{approach_id}".replace("-", "m"),
             "routes": routes,
             "depart_time": [round(delay, 2), round(delay + window, 2)],
-            "depart_pos": [round(pos, 2), round(pos, 2)],
+            "depart_pos": [round(at, 2), round(at, 2)],
             "speed": [round(v_lo, 2), round(v_hi, 2)],
             "depart_lane": "best",
         }

@@ -10,7 +10,9 @@ import pytest
 import yaml
 
 from riskplan.errors import UserError
-from riskplan.sim.builder import BuilderOptions, ScenarioBuilder, write_scenario
+from riskplan.sim.builder import (PLATOON_SPACING_M, BuilderOptions, JunctionSummary, ScenarioBuilder, platoon_start,
+                                  write_scenario)
+from riskplan.maps.sumo_adapter import load_sumo_net
 from riskplan.sim.scenario import load_scenario
 from riskplan.sim.sumo_sim import SumoSimulation
 
@@ -95,3 +97,70 @@ def test_written_scenario_records_its_source_and_conflicts(cross_net, tmp_path):
     assert (tmp_path / "cross_left" / "cross_left.net.xml").is_file()
     with pytest.raises(UserError, match="exists"):
         write_scenario(cross_net, tmp_path / "cross_left", "C", "left")
+
+
+def test_junctions_lists_every_junction_with_its_approaches_and_manoeuvres(split_approach_net, slip_road_net):
+    # The split arm's nodes W1 and W2 join two roads, the arms end in dead ends: C is the one junction.
+    assert ScenarioBuilder(split_approach_net).junctions() == [
+        JunctionSummary("C", 0.0, 0.0, ("EC", "NC", "SC", "W2C"), ("left", "right", "straight", "merge"))]
+    # At J: from the east the major road turns right (west-bound to north-bound), the minor road goes straight on
+    # and so merges into the major one; nothing turns left.
+    assert ScenarioBuilder(slip_road_net).junctions() == [
+        JunctionSummary("J", 0.0, 0.0, ("EJ", "SJ"), ("right", "straight", "merge"))]
+
+
+def test_junctions_command_prints_the_table(split_approach_net):
+    from typer.testing import CliRunner
+
+    from riskplan.cli import app
+
+    result = CliRunner().invoke(app, ["scenario", "junctions", "--map", str(split_approach_net)])
+    assert result.exit_code == 0, result.output
+    row = next(line for line in result.output.splitlines() if " C " in line)
+    assert row.split("│")[1:-1] == [" C        ", " 0.0   ", " 0.0   ", " EC NC SC W2C ", " left right straight merge "]
+    no_junction = CliRunner().invoke(app, ["scenario", "junctions", "--map",
+                                           str(ROOT / "riskplan" / "scenarios" / "on_ramp" / "on_ramp.net.xml")])
+    assert isinstance(no_junction.exception, UserError) and "no junction" in str(no_junction.exception)
+
+
+def test_a_minor_road_joining_straight_on_is_a_merge(slip_road_net):
+    scenario, conflicts = ScenarioBuilder(slip_road_net).build("J", "merge")
+    assert scenario["ego"]["lane"] == "SJ_0" and scenario["goal"]["lane"] == "JN_0"
+    assert [(c.approach, c.exit, c.priority) for c in conflicts] == [("EJ", "JN", True)]
+
+
+@pytest.mark.parametrize(("lengths", "pos", "platoon", "expected"), [
+    ([140.0, 15.0, 45.0], 150.0, 0.0, (1, 10.0)),  # a lone vehicle starts where it should
+    ([140.0, 15.0, 45.0], 100.0, 28.0, (0, 100.0)),  # the platoon fits behind it on its own edge
+    ([140.0, 15.0, 45.0], 150.0, 28.0, (0, 139.0)),  # 15 m cannot hold 28: the end of the edge before
+    ([140.0, 15.0, 45.0], 180.0, 28.0, (0, 139.0)),  # 25 m into the 45 m edge: neither that nor the 15 m one
+    ([140.0, 15.0, 45.0], 195.0, 28.0, (2, 40.0)),
+    ([20.0, 50.0], 30.0, 28.0, (None, 0.0)),  # 10 m into the second edge, and the first is 20 m long
+])
+def test_platoon_start_by_hand(lengths, pos, platoon, expected):
+    assert platoon_start(lengths, pos, platoon) == expected
+
+
+@pytest.mark.parametrize("vehicles", [2, 3, 4])
+def test_platoons_start_on_an_earlier_edge_when_theirs_is_too_short(split_approach_net, tmp_path, vehicles):
+    path = write_scenario(split_approach_net, tmp_path / f"split_{vehicles}", "C", "left", approach="SC",
+                          options=BuilderOptions(vehicles_per_approach=vehicles))
+    spec = load_scenario(path)  # the project's validator: every platoon member on its group's first edge
+    lengths = {lid.rsplit("_", 1)[0]: lane.length for lid, lane in load_sumo_net(spec.net_path).lanes.items()}
+    for group in spec.traffic:
+        first_edge = group.routes[0].edges[0]
+        assert group.count == vehicles
+        assert group.depart_pos[0] - (vehicles - 1) * PLATOON_SPACING_M[1] >= 0.0
+        assert group.depart_pos[0] <= lengths[first_edge]
+    west = next(g for g in spec.traffic if g.name == "from_W2C")
+    assert west.routes[0].edges[:3] == ["WW1", "W1W2", "W2C"]  # 28 m and more do not fit on the 15 m edge
+
+
+def test_a_platoon_that_fits_nowhere_is_one_line(cross_net, tmp_path):
+    # 5 vehicles 28 m apart span 112 m; the cross's arms are 100 m, less the junction
+    with pytest.raises(UserError, match=r"no edge on it or up to 150 m before it holds a platoon of 5 vehicles "
+                                        r"\(112 m.*use fewer --vehicles") as caught:
+        write_scenario(cross_net, tmp_path / "five", "C", "left", approach="SC",
+                       options=BuilderOptions(vehicles_per_approach=5))
+    assert "\n" not in str(caught.value)
+    assert not (tmp_path / "five").exists()
