@@ -26,11 +26,11 @@ def main() -> None:
     env = gymnasium.make(riskplan.envs.env_id(args.scenario))
     policy = PlannerPolicy(SimulationConfig(scenario=args.scenario))
     try:
-        observation, info = env.reset(seed=args.seed)
+        _, info = env.reset(seed=args.seed)
         policy.reset(env)
         total, done = 0.0, False
         while not done:
-            observation, reward, terminated, truncated, info = env.step(policy.act())
+            _, reward, terminated, truncated, info = env.step(policy.act())
             total += reward
             done = terminated or truncated
         print(f"{args.scenario} seed {args.seed}: {info['outcome']} at t = {info['t']:.2f} s, return {total:.1f}")

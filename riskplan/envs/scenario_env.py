@@ -27,7 +27,7 @@ goal or at a collision (the closed loop's ``success`` / ``collision``); truncate
 
 from __future__ import annotations
 
-from typing import Any
+from typing import Any, ClassVar
 
 import gymnasium
 import numpy as np
@@ -55,7 +55,7 @@ class ScenarioEnv(gymnasium.Env):
     reference points every ``lane_spacing_m`` in the observation; ``time_limit_s`` replaces the scenario's limit.
     One environment at a time per process (libsumo runs one simulation): ``close()`` one before using another."""
 
-    metadata = {"render_modes": []}
+    metadata: ClassVar[dict[str, Any]] = {"render_modes": []}
 
     def __init__(self, scenario: str = "left_turn", time_limit_s: float | None = None, vehicles: int = 8,
                  lane_points: int = 20, lane_spacing_m: float = 2.0):

@@ -1,10 +1,11 @@
 """Scenario builder: a scenario folder (net + ``scenario.yaml``) from any road network, a junction and a manoeuvre.
 
 The ego approaches ``junction`` and makes the manoeuvre (``left``, ``right``, ``straight``, or ``merge``: from a
-minor road into the main road); the builder finds its approach and exit lanes in the net (SUMO connections and
-their right of way), every approach whose paths cross or merge with the ego's inside the junction (the conflict
-points: where the route centerlines meet), and places one traffic group on each, timed to reach its conflict point
-when the ego does, with the paper's rule-breaking behaviour (right of way ignored, leaders ignored half the time).
+minor road into the main road, whichever way it turns); the builder finds its approach and exit lanes in the net
+(SUMO connections and their right of way), every approach whose paths cross or merge with the ego's inside the
+junction (the conflict points: where the route centerlines meet), and places one traffic group on each, timed to
+reach its conflict point when the ego does, with the paper's rule-breaking behaviour (right of way ignored, leaders
+ignored half the time).
 The timing comes from lone SUMO runs of the ego and of a vehicle on each route (SUMO's driver slows for curves and
 junctions, which distance over speed leaves out); traffic drives at 75-100 % of its lane's limit and departs within
 a 2.5 s window, so the seed decides who comes first.

@@ -15,7 +15,13 @@ from gymnasium.utils.env_checker import check_env
 import riskplan.envs
 from riskplan.envs.observation import lane_ahead, nearby_vehicles, to_ego_frame
 from riskplan.envs.planner_policy import PlannerPolicy
-from riskplan.envs.scenario_env import COLLISION_PENALTY, GOAL_REWARD, ScenarioEnv, episode_outcome, step_reward
+from riskplan.envs.scenario_env import (
+    COLLISION_PENALTY,
+    GOAL_REWARD,
+    ScenarioEnv,
+    episode_outcome,
+    step_reward,
+)
 from riskplan.experiments.closed_loop import ClosedLoop
 from riskplan.experiments.config import SimulationConfig
 from riskplan.maps.reference_path import ReferencePath
@@ -129,13 +135,13 @@ def test_mpcc_through_the_env_is_the_closed_loops_episode(env):
     assert record.outcome == "success"
     made = env("left_turn")
     policy = PlannerPolicy(config)
-    obs, info = made.reset(seed=seed)
+    _, info = made.reset(seed=seed)
     policy.reset(made)
     states, actions, total, done = [], [], 0.0, False
     while not done:
         states.append(info["ego_state"])
         actions.append(policy.act())
-        obs, reward, terminated, truncated, info = made.step(actions[-1])
+        _, reward, terminated, truncated, info = made.step(actions[-1])
         total += reward
         done = terminated or truncated
     assert terminated and not truncated and info["outcome"] == record.outcome

@@ -10,9 +10,9 @@ import pytest
 import yaml
 
 from riskplan.errors import UserError
+from riskplan.maps.sumo_adapter import load_sumo_net
 from riskplan.sim.builder import (PLATOON_SPACING_M, BuilderOptions, JunctionSummary, ScenarioBuilder, platoon_start,
                                   write_scenario)
-from riskplan.maps.sumo_adapter import load_sumo_net
 from riskplan.sim.scenario import load_scenario
 from riskplan.sim.sumo_sim import SumoSimulation
 
