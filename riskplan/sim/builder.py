@@ -13,6 +13,7 @@ a 2.5 s window, so the seed decides who comes first.
 
 from __future__ import annotations
 
+import math
 import tempfile
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass
@@ -80,12 +81,23 @@ def meeting_point(ego_line: LineString, other_line: LineString) -> tuple[float, 
     return float(first[0]), float(first[1])
 
 
+def platoon_spacing(longest_m: float, count: int) -> tuple[float, float] | None:
+    """The spacing range (m, front to front) of a platoon of ``count`` vehicles whose longest edge to start on is
+    ``longest_m`` long: ``PLATOON_SPACING_M``, or where no edge holds that, a lower top (to the centimetre, 10 cm
+    to spare) down to ``PLATOON_SPACING_M[0]``; None when even that does not fit."""
+    if count == 1 or PLATOON_SPACING_M[1] * (count - 1) <= longest_m - 1.0:
+        return PLATOON_SPACING_M
+    top = math.floor((longest_m - 1.1) / (count - 1) * 100.0) / 100.0
+    return (PLATOON_SPACING_M[0], top) if top >= PLATOON_SPACING_M[0] else None
+
+
 def platoon_start(lengths: list[float], pos: float, platoon: float) -> tuple[int | None, float]:
     """Where a platoon starts on a chain of edges (``lengths`` in m, in driving order): the index of its first edge
     and its first vehicle's position on it (m), ideally ``pos`` m from the chain's start with the others up to
     ``platoon`` m behind it. Every vehicle of a traffic group starts on the group's first edge, so when the edge at
-    ``pos`` cannot also hold the vehicles behind, the platoon starts at the end of the nearest earlier edge that
-    holds it whole (1 m before its end); (None, 0.0) when none does."""
+    ``pos`` cannot also hold the vehicles behind, the platoon starts at the end (1 m before it) of the nearest
+    earlier edge that holds it whole; failing that, as far back as it fits on the nearest later edge (early: the
+    timing then delays its departure); (None, 0.0) when no edge holds it."""
     start = 0.0
     starts = []
     for length in lengths:
@@ -97,6 +109,9 @@ def platoon_start(lengths: list[float], pos: float, platoon: float) -> tuple[int
         at = min(pos - starts[i], lengths[i] - 1.0)
         if at >= platoon:
             return i, float(at)
+    for i, length in enumerate(lengths):
+        if length - 1.0 >= platoon and starts[i] + platoon >= pos:
+            return i, float(platoon)
     return None, 0.0
 
 
@@ -348,7 +363,8 @@ class ScenarioBuilder:
         range such that a vehicle at the middle of the speed range reaches the group's first conflict point
         within ``meet_window_s`` of the ego (both arrival times from lone SUMO runs, ``lone_arrival_time``;
         ``ego_route`` = the ego's edges and start position). Platoons (``vehicles_per_approach`` > 1) start behind
-        the first vehicle on the same edge, an earlier one where that is too short (``platoon_start``)."""
+        the first vehicle on the same edge, an earlier one where that is too short (``platoon_start``), closer
+        together where no edge holds them at the usual spacing (``platoon_spacing``)."""
         opt = self.options
         approach = self.net.getEdge(approach_id)
         v_lo, v_hi = (min(f * approach.getSpeed(), opt.max_traffic_speed) for f in opt.speed_fraction)
@@ -360,18 +376,23 @@ class ScenarioBuilder:
         if ego_t is None:  # the ego's conflict point is on its route: only a broken net gets here
             raise UserError(f"the ego never reaches its conflict point with {approach_id!r} in a lone SUMO run")
         earliest = max(ego_t + opt.meet_window_s[0], 0.0)
-        platoon = PLATOON_SPACING_M[1] * (opt.vehicles_per_approach - 1)
+        count = opt.vehicles_per_approach
+        platoon = PLATOON_SPACING_M[1] * (count - 1)
         need = v_mid * earliest + platoon - first.other_distance + approach.getLength()
         chain, _ = self._upstream(approach, need + (PLATOON_LOOKBACK_M if platoon else 0.0), 0)
-        starts = np.concatenate([[0.0], np.cumsum([e.getLength() for e in chain])])
+        lengths = [e.getLength() for e in chain]
+        spacing = platoon_spacing(max(lengths), count)
+        if spacing is None:
+            raise UserError(
+                f"approach {approach_id!r}: no edge on it or up to {PLATOON_LOOKBACK_M:.0f} m before it holds a "
+                f"platoon of {count} vehicles (every vehicle on its first edge, {PLATOON_SPACING_M[0]:.0f} m apart "
+                f"or more; the longest edge there is {max(lengths):.1f} m): use fewer --vehicles")
+        # the span the platoon needs; 1 cm more with a tightened spacing, which is no round number
+        platoon = spacing[1] * (count - 1) + (0.0 if spacing == PLATOON_SPACING_M else 0.01)
+        starts = np.concatenate([[0.0], np.cumsum(lengths)])
         pos = float(starts[-2]) + first.other_distance - v_mid * earliest  # ideal, m from the chain's start
         for attempt in range(3):  # SUMO's driver slows where distance over speed does not: move up if late
-            first_edge, at = platoon_start([e.getLength() for e in chain], max(pos, platoon), platoon)
-            if first_edge is None:
-                raise UserError(
-                    f"approach {approach_id!r}: no edge on it or up to {PLATOON_LOOKBACK_M:.0f} m before it holds a "
-                    f"platoon of {opt.vehicles_per_approach} vehicles ({platoon:.0f} m from first to last, every "
-                    f"vehicle on its first edge): use fewer --vehicles")
+            first_edge, at = platoon_start(lengths, max(pos, platoon), platoon)  # the longest edge holds it
             edges = [e.getID() for e in chain[first_edge:-1]] + [approach_id]
             factor = v_mid / self.net.getEdge(edges[0]).getSpeed()  # as the route file sets it (traffic.py)
             arrival = lone_arrival_time(self.net_path, [*edges, first.exit], at, v_mid, first.point, factor)
@@ -389,8 +410,8 @@ class ScenarioBuilder:
             "speed": [round(v_lo, 2), round(v_hi, 2)],
             "depart_lane": "best",
         }
-        if opt.vehicles_per_approach > 1:
-            group.update({"count": opt.vehicles_per_approach, "spacing": list(PLATOON_SPACING_M)})
+        if count > 1:
+            group.update({"count": count, "spacing": list(spacing)})
         return group
 
 

@@ -3,6 +3,7 @@ the ego (checked in SUMO runs of the written scenario, not with the builder's ow
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 import numpy as np
@@ -11,8 +12,8 @@ import yaml
 
 from riskplan.errors import UserError
 from riskplan.maps.sumo_adapter import load_sumo_net
-from riskplan.sim.builder import (PLATOON_SPACING_M, BuilderOptions, JunctionSummary, ScenarioBuilder, platoon_start,
-                                  write_scenario)
+from riskplan.sim.builder import (PLATOON_SPACING_M, BuilderOptions, JunctionSummary, ScenarioBuilder,
+                                  platoon_spacing, platoon_start, write_scenario)
 from riskplan.sim.scenario import load_scenario
 from riskplan.sim.sumo_sim import SumoSimulation
 
@@ -135,7 +136,8 @@ def test_a_minor_road_joining_straight_on_is_a_merge(slip_road_net):
     ([140.0, 15.0, 45.0], 150.0, 28.0, (0, 139.0)),  # 15 m cannot hold 28: the end of the edge before
     ([140.0, 15.0, 45.0], 180.0, 28.0, (0, 139.0)),  # 25 m into the 45 m edge: neither that nor the 15 m one
     ([140.0, 15.0, 45.0], 195.0, 28.0, (2, 40.0)),
-    ([20.0, 50.0], 30.0, 28.0, (None, 0.0)),  # 10 m into the second edge, and the first is 20 m long
+    ([33.5, 40.0, 57.2], 102.8, 56.0, (2, 56.0)),  # no earlier edge holds 56 m: as far back as it fits ahead
+    ([20.0, 25.0], 30.0, 28.0, (None, 0.0)),  # no edge holds 28 m
 ])
 def test_platoon_start_by_hand(lengths, pos, platoon, expected):
     assert platoon_start(lengths, pos, platoon) == expected
@@ -156,11 +158,34 @@ def test_platoons_start_on_an_earlier_edge_when_theirs_is_too_short(split_approa
     assert west.routes[0].edges[:3] == ["WW1", "W1W2", "W2C"]  # 28 m and more do not fit on the 15 m edge
 
 
+@pytest.mark.parametrize(("longest", "count", "expected"), [
+    (10.0, 1, PLATOON_SPACING_M),
+    (57.2, 3, PLATOON_SPACING_M),  # 2 x 28 = 56 m fit on 56.2 m
+    (49.9, 3, (18.0, 24.4)),  # (49.9 - 1.1) / 2 = 24.4 m
+    (57.2, 4, (18.0, 18.7)),  # 56.1 / 3 = 18.7 m
+    (57.2, 6, None),  # 5 x 18 = 90 m > 56.2 m
+])
+def test_platoon_spacing_by_hand(longest, count, expected):
+    assert platoon_spacing(longest, count) == expected
+
+
+def test_a_platoon_no_edge_holds_at_the_usual_spacing_drives_closer(cross_net, tmp_path):
+    path = write_scenario(cross_net, tmp_path / "five", "C", "left", approach="SC",
+                          options=BuilderOptions(vehicles_per_approach=5))
+    spec = load_scenario(path)
+    lengths = {lid.rsplit("_", 1)[0]: lane.length for lid, lane in load_sumo_net(spec.net_path).lanes.items()}
+    for group in spec.traffic:  # 4 x 28 m = 112 m do not fit on the 100 m arms, less the junction
+        first_edge = group.routes[0].edges[0]
+        assert group.spacing == (18.0, math.floor((lengths[first_edge] - 1.1) / 4 * 100) / 100)
+        assert 4 * group.spacing[1] <= group.depart_pos[0] <= lengths[first_edge]
+
+
 def test_a_platoon_that_fits_nowhere_is_one_line(cross_net, tmp_path):
-    # 5 vehicles 28 m apart span 112 m; the cross's arms are 100 m, less the junction
-    with pytest.raises(UserError, match=r"no edge on it or up to 150 m before it holds a platoon of 5 vehicles "
-                                        r"\(112 m.*use fewer --vehicles") as caught:
-        write_scenario(cross_net, tmp_path / "five", "C", "left", approach="SC",
-                       options=BuilderOptions(vehicles_per_approach=5))
+    # 7 vehicles at least 18 m apart span 108 m; the cross's arms are 100 m, less the junction
+    with pytest.raises(UserError, match=r"no edge on it or up to 150 m before it holds a platoon of 7 vehicles "
+                                        r"\(every vehicle on its first edge, 18 m apart or more; the longest edge "
+                                        r"there is 9\d\.\d m\): use fewer --vehicles") as caught:
+        write_scenario(cross_net, tmp_path / "seven", "C", "left", approach="SC",
+                       options=BuilderOptions(vehicles_per_approach=7))
     assert "\n" not in str(caught.value)
-    assert not (tmp_path / "five").exists()
+    assert not (tmp_path / "seven").exists()
