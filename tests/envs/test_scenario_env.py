@@ -5,7 +5,11 @@ and an MPCC episode driven through the environment that is the closed loop's epi
 from __future__ import annotations
 
 import math
+import os
+import subprocess
+import sys
 import warnings
+from pathlib import Path
 
 import gymnasium
 import numpy as np
@@ -28,8 +32,10 @@ from riskplan.maps.reference_path import ReferencePath
 from riskplan.sim.collision import VehicleBox
 from riskplan.sim.scenario import list_scenarios
 
-# check_env's advice on any physical-units action space and unbounded observations, not faults of the environment
-ADVICE = ("symmetric and normalized space", "infinity")
+ROOT = Path(__file__).resolve().parents[2]
+# check_env's advice on an action space in physical units and on unbounded observations, no faults of the environment
+ADVICE = ("Box action spaces, we recommend using a symmetric and normalized space",
+          "Box observation space minimum value is -infinity", "Box observation space maximum value is infinity")
 
 
 @pytest.fixture
@@ -57,6 +63,15 @@ def test_every_library_scenario_is_registered():
     ego = made.unwrapped.scenario.ego
     assert low.tolist() == [-ego.max_steer_rate, -ego.max_decel] and high.tolist() == [ego.max_steer_rate,
                                                                                        ego.max_accel]
+
+
+def test_made_by_module_and_id_without_importing_the_package_first():
+    code = ("import sys, gymnasium; assert 'riskplan.envs' not in sys.modules; "
+            "print(gymnasium.make('riskplan.envs:riskplan/merge-v0').unwrapped.scenario.name)")
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120, check=False,
+                          env={**os.environ, "PYTHONPATH": str(ROOT)})
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.split() == ["merge"]
 
 
 def test_gymnasium_env_checker_passes(env):
