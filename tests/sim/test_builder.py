@@ -3,6 +3,7 @@ the ego (checked in SUMO runs of the written scenario, not with the builder's ow
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 import numpy as np
@@ -10,7 +11,9 @@ import pytest
 import yaml
 
 from riskplan.errors import UserError
-from riskplan.sim.builder import BuilderOptions, ScenarioBuilder, write_scenario
+from riskplan.maps.sumo_adapter import load_sumo_net
+from riskplan.sim.builder import (PLATOON_SPACING_M, BuilderOptions, JunctionSummary, ScenarioBuilder,
+                                  platoon_spacing, platoon_start, write_scenario)
 from riskplan.sim.scenario import load_scenario
 from riskplan.sim.sumo_sim import SumoSimulation
 
@@ -95,3 +98,94 @@ def test_written_scenario_records_its_source_and_conflicts(cross_net, tmp_path):
     assert (tmp_path / "cross_left" / "cross_left.net.xml").is_file()
     with pytest.raises(UserError, match="exists"):
         write_scenario(cross_net, tmp_path / "cross_left", "C", "left")
+
+
+def test_junctions_lists_every_junction_with_its_approaches_and_manoeuvres(split_approach_net, slip_road_net):
+    # The split arm's nodes W1 and W2 join two roads, the arms end in dead ends: C is the one junction.
+    assert ScenarioBuilder(split_approach_net).junctions() == [
+        JunctionSummary("C", 0.0, 0.0, ("EC", "NC", "SC", "W2C"), ("left", "right", "straight", "merge"))]
+    # At J: from the east the major road turns right (west-bound to north-bound), the minor road goes straight on
+    # and so merges into the major one; nothing turns left.
+    assert ScenarioBuilder(slip_road_net).junctions() == [
+        JunctionSummary("J", 0.0, 0.0, ("EJ", "SJ"), ("right", "straight", "merge"))]
+
+
+def test_junctions_command_prints_the_table(split_approach_net):
+    from typer.testing import CliRunner
+
+    from riskplan.cli import app
+
+    result = CliRunner().invoke(app, ["scenario", "junctions", "--map", str(split_approach_net)])
+    assert result.exit_code == 0, result.output
+    row = next(line for line in result.output.splitlines() if " C " in line)
+    assert row.split("│")[1:-1] == [" C        ", " 0.0   ", " 0.0   ", " EC NC SC W2C ", " left right straight merge "]
+    no_junction = CliRunner().invoke(app, ["scenario", "junctions", "--map",
+                                           str(ROOT / "riskplan" / "scenarios" / "on_ramp" / "on_ramp.net.xml")])
+    assert isinstance(no_junction.exception, UserError) and "no junction" in str(no_junction.exception)
+
+
+def test_a_minor_road_joining_straight_on_is_a_merge(slip_road_net):
+    scenario, conflicts = ScenarioBuilder(slip_road_net).build("J", "merge")
+    assert scenario["ego"]["lane"] == "SJ_0" and scenario["goal"]["lane"] == "JN_0"
+    assert [(c.approach, c.exit, c.priority) for c in conflicts] == [("EJ", "JN", True)]
+
+
+@pytest.mark.parametrize(("lengths", "pos", "platoon", "expected"), [
+    ([140.0, 15.0, 45.0], 150.0, 0.0, (1, 10.0)),  # a lone vehicle starts where it should
+    ([140.0, 15.0, 45.0], 100.0, 28.0, (0, 100.0)),  # the platoon fits behind it on its own edge
+    ([140.0, 15.0, 45.0], 150.0, 28.0, (0, 139.0)),  # 15 m cannot hold 28: the end of the edge before
+    ([140.0, 15.0, 45.0], 180.0, 28.0, (0, 139.0)),  # 25 m into the 45 m edge: neither that nor the 15 m one
+    ([140.0, 15.0, 45.0], 195.0, 28.0, (2, 40.0)),
+    ([33.5, 40.0, 57.2], 102.8, 56.0, (2, 56.0)),  # no earlier edge holds 56 m: as far back as it fits ahead
+    ([20.0, 25.0], 30.0, 28.0, (None, 0.0)),  # no edge holds 28 m
+])
+def test_platoon_start_by_hand(lengths, pos, platoon, expected):
+    assert platoon_start(lengths, pos, platoon) == expected
+
+
+@pytest.mark.parametrize("vehicles", [2, 3, 4])
+def test_platoons_start_on_an_earlier_edge_when_theirs_is_too_short(split_approach_net, tmp_path, vehicles):
+    path = write_scenario(split_approach_net, tmp_path / f"split_{vehicles}", "C", "left", approach="SC",
+                          options=BuilderOptions(vehicles_per_approach=vehicles))
+    spec = load_scenario(path)  # the project's validator: every platoon member on its group's first edge
+    lengths = {lid.rsplit("_", 1)[0]: lane.length for lid, lane in load_sumo_net(spec.net_path).lanes.items()}
+    for group in spec.traffic:
+        first_edge = group.routes[0].edges[0]
+        assert group.count == vehicles
+        assert group.depart_pos[0] - (vehicles - 1) * PLATOON_SPACING_M[1] >= 0.0
+        assert group.depart_pos[0] <= lengths[first_edge]
+    west = next(g for g in spec.traffic if g.name == "from_W2C")
+    assert west.routes[0].edges[:3] == ["WW1", "W1W2", "W2C"]  # 28 m and more do not fit on the 15 m edge
+
+
+@pytest.mark.parametrize(("longest", "count", "expected"), [
+    (10.0, 1, PLATOON_SPACING_M),
+    (57.2, 3, PLATOON_SPACING_M),  # 2 x 28 = 56 m fit on 56.2 m
+    (49.9, 3, (18.0, 24.4)),  # (49.9 - 1.1) / 2 = 24.4 m
+    (57.2, 4, (18.0, 18.7)),  # 56.1 / 3 = 18.7 m
+    (57.2, 6, None),  # 5 x 18 = 90 m > 56.2 m
+])
+def test_platoon_spacing_by_hand(longest, count, expected):
+    assert platoon_spacing(longest, count) == expected
+
+
+def test_a_platoon_no_edge_holds_at_the_usual_spacing_drives_closer(cross_net, tmp_path):
+    path = write_scenario(cross_net, tmp_path / "five", "C", "left", approach="SC",
+                          options=BuilderOptions(vehicles_per_approach=5))
+    spec = load_scenario(path)
+    lengths = {lid.rsplit("_", 1)[0]: lane.length for lid, lane in load_sumo_net(spec.net_path).lanes.items()}
+    for group in spec.traffic:  # 4 x 28 m = 112 m do not fit on the 100 m arms, less the junction
+        first_edge = group.routes[0].edges[0]
+        assert group.spacing == (18.0, math.floor((lengths[first_edge] - 1.1) / 4 * 100) / 100)
+        assert 4 * group.spacing[1] <= group.depart_pos[0] <= lengths[first_edge]
+
+
+def test_a_platoon_that_fits_nowhere_is_one_line(cross_net, tmp_path):
+    # 7 vehicles at least 18 m apart span 108 m; the cross's arms are 100 m, less the junction
+    with pytest.raises(UserError, match=r"no edge on it or up to 150 m before it holds a platoon of 7 vehicles "
+                                        r"\(every vehicle on its first edge, 18 m apart or more; the longest edge "
+                                        r"there is 9\d\.\d m\): use fewer --vehicles") as caught:
+        write_scenario(cross_net, tmp_path / "seven", "C", "left", approach="SC",
+                       options=BuilderOptions(vehicles_per_approach=7))
+    assert "\n" not in str(caught.value)
+    assert not (tmp_path / "seven").exists()
