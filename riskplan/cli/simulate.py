@@ -34,14 +34,15 @@ def _print_table(rows) -> None:
     from rich.console import Console
     from rich.table import Table
 
-    from riskplan.experiments.results import TABLE_HEADER, TABLE_NOTE, table_cells
+    from riskplan.experiments.results import SHORT_HEADER, short_cells
 
-    table = Table(*TABLE_HEADER, title="closed-loop results")
+    table = Table(*SHORT_HEADER, title="closed-loop results (every column: summary.md)")
     for row in rows:
-        table.add_row(*table_cells(row))
-    console = Console(width=None if sys.stdout.isatty() else 170)
+        table.add_row(*short_cells(row))
+    console = Console(width=None if sys.stdout.isatty() else 100)
     console.print(table)
-    console.print(TABLE_NOTE, style="dim")
+    console.print("time: mean over the successful episodes ± the half width of its 95 % t-interval; / free flow: "
+                  "that mean over the time without traffic", style="dim")
 
 
 @app.command("simulate")

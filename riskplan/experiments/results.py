@@ -330,6 +330,20 @@ def table_cells(row: RunSummary) -> list[str]:
     ]
 
 
+# The terminal's table: the figures people look at first, in 100 columns (the full table is summary.md).
+SHORT_HEADER = ["scenario", "method", "time (s)", "/ free flow", "success", "collisions"]
+
+
+def short_cells(row: RunSummary) -> list[str]:
+    """One summary row as the strings of ``SHORT_HEADER``: mean time +- the half width of its 95 % interval, its
+    ratio to free flow, successes / episodes and collisions with the at-fault ones in brackets."""
+    time = row.time_s
+    half = f" ± {(time.high - time.low) / 2:.2f}" if time.n and math.isfinite(time.low) else ""
+    ratio = "n/a" if row.free_flow_time_s is None or time.n == 0 else f"{time.mean / row.free_flow_time_s:.2f}x"
+    return [row.scenario, row.method, "n/a" if time.n == 0 else f"{time.mean:.2f}{half}", ratio,
+            f"{row.successes}/{row.episodes}", f"{row.collisions} ({row.at_fault_collisions} at fault)"]
+
+
 TABLE_NOTE = (
     "time and avg speed: mean over the successful episodes with a 95 % confidence interval (t-distribution) in "
     "brackets; avg speed = distance driven / time; time / free flow: that mean (and interval) over the time of the "

@@ -112,3 +112,23 @@ def test_acados_failures_are_counted_per_episode_and_in_the_table():
     assert episode.acados_failures == 2
     row = summarize([episode, episode, episode_line(9, "success", 7.0, 5.0, scenario=episode.scenario)])
     assert row.acados_failures == 4 and "acados -> ipopt 4, shifted 2, brake 3" in markdown_table([row])
+
+
+def test_terminal_table_reads_at_100_columns():
+    """Times 7 and 9 s: mean 8, t-interval half width t_{0.975,1} * s / sqrt(2) = 12.706 * 1.414 / 1.414 = 12.71;
+    free flow 5 s: 1.60x; the longest library scenario name still fits 100 columns."""
+    from rich.console import Console
+    from rich.table import Table
+
+    from riskplan.experiments.results import SHORT_HEADER, short_cells
+
+    row = summarize([episode_line(0, "success", 7.0, 4.0, scenario="town04_left_turn_dense"),
+                     episode_line(1, "success", 9.0, 3.0, scenario="town04_left_turn_dense"),
+                     episode_line(2, "collision", 2.0, 5.0, scenario="town04_left_turn_dense")], 5.0)  # fmt: skip
+    assert short_cells(row) == ["town04_left_turn_dense", "CSP + MPCC", "8.00 ± 12.71", "1.60x", "2/3", "1 (0 at fault)"]
+    console = Console(width=100, record=True)
+    table = Table(*SHORT_HEADER)
+    table.add_row(*short_cells(row))
+    console.print(table)
+    lines = console.export_text().splitlines()
+    assert max(map(len, lines)) <= 100 and any("town04_left_turn_dense" in line for line in lines)
