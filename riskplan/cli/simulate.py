@@ -136,10 +136,14 @@ def render(
         typer.echo(f"rerun recording: {write_rrd(log, out / 'episode.rrd')}")
 
 
+# The demo's default scenarios: the paper's two and two of the library's others; `--scenario all` runs every one.
+DEMO_SCENARIOS = ["left_turn", "merge", "roundabout", "town04_left_turn"]
+
+
 @app.command("demo")
 def demo(
     out: Path = typer.Option(Path("runs/demo"), "--out", "-o", help="Folder for every scenario's run and pictures."),
-    episodes: int = typer.Option(3, "--episodes", "-n", min=1, help="Episodes per scenario."),
+    episodes: int = typer.Option(2, "--episodes", "-n", min=1, help="Episodes per scenario."),
     seed: int = typer.Option(0, "--seed", min=0, help="Seed of the first episode."),
     predictor: Optional[str] = typer.Option(
         None, "--predictor", "-p", help="csp or trtp. (default: trtp if its shipped checkpoint exists, else csp)"
@@ -148,48 +152,62 @@ def demo(
         None, "--config", "-c", help="SimulationConfig YAML applied to every scenario."
     ),
     scenarios: Optional[list[str]] = typer.Option(
-        None, "--scenario", "-s", help="Scenario to run (repeatable; 'all' for the whole library). (default: every "
-        "library scenario except the dense variants)"
+        None, "--scenario", "-s", help="Scenario to run (repeatable; 'all' for the whole library). (default: "
+        + ", ".join(DEMO_SCENARIOS) + ")"
     ),
+    workers: int = typer.Option(2, "--workers", min=1, help="Scenarios run and drawn in parallel processes."),
 ) -> None:
     """A few closed-loop episodes of each scenario: results table, key frames and animations.
 
-    Writes OUT/<scenario>/ (a run folder each), OUT/summary.md, and pictures of each scenario's first episode.
+    Writes OUT/<scenario>/ (a run folder each, pictures of its first episode in render/episode_000/) and
+    OUT/summary.md. Scenarios run side by side in ``--workers`` processes, each drawing its own pictures.
     """
-    from riskplan.experiments.experiment import run_experiment
-    from riskplan.experiments.predictors import default_predictor_name, method_label
-    from riskplan.experiments.replay import pictures_folder, replay_episode
+    from riskplan.experiments.predictors import default_predictor_name
     from riskplan.experiments.results import markdown_table, scenario_names
     from riskplan.io import atomic_write_text, check_output_folder, make_output_folder
+    from riskplan.parallel import ParallelConfig, run_jobs
     from riskplan.sim.scenario import list_scenarios, load_scenario
-    from riskplan.viz.animation import write_episode_pictures
 
     name = predictor or default_predictor_name()
     why = "chosen" if predictor else ("shipped checkpoint found" if name == "trtp" else "no TRTP checkpoint shipped")
     typer.echo(f"predictor: {name} ({why})")
-    rows = []
     if not scenarios:
-        scenarios = [n for n in list_scenarios() if not n.endswith("_dense")]
+        scenarios = DEMO_SCENARIOS
     elif scenarios == ["all"]:
         scenarios = list_scenarios()
     check_output_folder(out)
     for scenario in scenarios:  # every name checked before anything runs
         load_scenario(scenario)
-    for scenario in scenarios:
-        cfg = _simulation_config(config, scenario=scenario, predictor=name, episodes=episodes, seed=seed)
-        run_dir = out / scenario_names(scenarios)[scenario]  # inside OUT for a scenario given as a path too
-        kept = []
-        rows.append(run_experiment(cfg, run_dir, detail_seeds=frozenset({cfg.seed}), on_record=kept.append))
-        if kept:
-            record, render, method = kept[0], cfg.render, method_label(cfg)
-        else:  # resumed: the first episode was simulated earlier
-            replay = replay_episode(run_dir, 0)
-            record, render, method = replay.record, replay.config.render, replay.method
-        files = write_episode_pictures(record, pictures_folder(run_dir, 0), render, method)
+    names = scenario_names(scenarios)
+    jobs = [(scenario, _simulation_config(config, scenario=scenario, predictor=name, episodes=episodes, seed=seed),
+             out / names[scenario]) for scenario in scenarios]  # inside OUT for a scenario given as a path too
+    rows = {}
+    for (scenario, _, _), (row, files) in run_jobs(_demo_scenario, jobs, ParallelConfig(workers=workers)):
+        rows[scenario] = row
         typer.echo(f"{scenario}: pictures {files[0]}, {files[1]}")
-    atomic_write_text(make_output_folder(out) / "summary.md", markdown_table(rows))
-    _print_table(rows)
+    ordered = [rows[scenario] for scenario in scenarios]
+    atomic_write_text(make_output_folder(out) / "summary.md", markdown_table(ordered))
+    _print_table(ordered)
     typer.echo(f"table in {out / 'summary.md'}")
+
+
+def _demo_scenario(job) -> tuple:
+    """One demo scenario: its episodes into ``run_dir``, then the first episode's pictures (re-simulated when the
+    episodes were there already)."""
+    from riskplan.experiments.experiment import run_experiment
+    from riskplan.experiments.predictors import method_label
+    from riskplan.experiments.replay import pictures_folder, replay_episode
+    from riskplan.viz.animation import write_episode_pictures
+
+    _, cfg, run_dir = job
+    kept = []
+    row = run_experiment(cfg, run_dir, show_progress=False, detail_seeds=frozenset({cfg.seed}), on_record=kept.append)
+    if kept:
+        record, render, method = kept[0], cfg.render, method_label(cfg)
+    else:  # resumed: the first episode was simulated earlier
+        replay = replay_episode(run_dir, 0)
+        record, render, method = replay.record, replay.config.render, replay.method
+    return row, write_episode_pictures(record, pictures_folder(run_dir, 0), render, method)
 
 
 @app.command("campaign")
