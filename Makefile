@@ -35,12 +35,17 @@ test-fast: $(STAMP)
 docs: $(STAMP)
 	$(BIN)/python -m mkdocs build --strict
 
+# Each benchmark appends its results to BENCH_JSON; the summary table of the speed targets comes last.
+BENCH_JSON := build/bench.jsonl
 bench: $(STAMP)
-	$(BIN)/python benchmarks/mpcc_solve_time.py --variant exact acados acados_sqp
-	$(BIN)/python benchmarks/mpcc_solve_time.py --scenario stopped_car --variant exact acados acados_sqp
-	$(BIN)/python benchmarks/decision_cycle.py
-	$(BIN)/python benchmarks/closed_loop_speed.py
+	rm -f $(BENCH_JSON)
+	$(BIN)/python benchmarks/mpcc_solve_time.py --variant exact acados acados_sqp --json $(BENCH_JSON)
+	$(BIN)/python benchmarks/mpcc_solve_time.py --scenario stopped_car --variant exact acados acados_sqp --json $(BENCH_JSON)
+	$(BIN)/python benchmarks/decision_cycle.py --json $(BENCH_JSON)
+	$(BIN)/python benchmarks/closed_loop_speed.py --json $(BENCH_JSON)
+	$(BIN)/python benchmarks/closed_loop_speed.py --config configs/simulate_trtp.yaml --backend acados --json $(BENCH_JSON)
 	$(BIN)/python benchmarks/safety_layer_cost.py
+	$(BIN)/python benchmarks/summary.py $(BENCH_JSON)
 
 clean:
 	rm -rf $(VENV) runs site

@@ -8,9 +8,10 @@ planners with the solver options of each ``--variant`` (``acados``: SQP_RTI, ``a
 their solvers are compiled once and cached). Prints the machine, median / p95 / p99 solve times (wall, and CPU time
 of the whole ``plan`` call), iterations, statuses (fallbacks), answering backends, second attempts and PSD-Hessian
 solves, and per variant the ratio of its median / p99 plan() CPU time to the default IPOPT planner's.
+``--json PATH`` appends each planner's plan() CPU time for ``benchmarks/summary.py``.
 
     OMP_NUM_THREADS=1 .venv/bin/python benchmarks/mpcc_solve_time.py [--steps 100] [--scenario left_turn]
-        [--variant exact psd codegen acados acados_sqp ...]
+        [--variant exact psd codegen acados acados_sqp ...] [--json build/bench.jsonl]
 """
 
 from __future__ import annotations
@@ -23,6 +24,7 @@ from collections import Counter
 from pathlib import Path
 
 import numpy as np
+from breakdown import quantiles, write_result
 
 from riskplan.maps.lane_graph import arc_lengths
 from riskplan.maps.reference_path import ReferencePath
@@ -200,6 +202,7 @@ def main() -> None:
     parser.add_argument("--variant", nargs="*", choices=tuple(VARIANTS), default=["exact", "primal-warm-only"],
                         help="solver options replayed after the default planner")
     parser.add_argument("--codegen", action="store_true", help="also time the generated-C solver (gcc, cached)")
+    parser.add_argument("--json", type=Path, help="append the results as JSON lines to this file")
     args = parser.parse_args()
     variants = args.variant + (["codegen"] if args.codegen and "codegen" not in args.variant else [])
     print(machine())
@@ -214,6 +217,12 @@ def main() -> None:
           f"speed {ego_path[:, 4].min():.1f}..{ego_path[:, 4].max():.1f} m/s, N={config.N}, "
           f"{config.max_agents * config.max_modes} slots, {len(config.ego_circles)} ego circles")
     med, p99 = summary("default", plans)
+
+    def record(name: str, timed: list) -> None:
+        write_result(args.json, "mpcc_solve_time", scenario=args.scenario, variant=name, machine=machine(),
+                     plan_cpu_ms=quantiles([1e3 * p.meta["cpu_s"] for p in timed[1:]]))
+
+    record("default", plans)
     for name in variants:
         start = time.perf_counter()
         solver = SolverOptions.model_validate({**config.solver.model_dump(), **VARIANTS[name]})
@@ -221,6 +230,7 @@ def main() -> None:
         built = time.perf_counter() - start
         other = replay(planner, inputs)
         other_med, other_p99 = summary(name, other)
+        record(name, other)
         gaps = np.array([float(np.abs(a.states - b.states).max()) for a, b in zip(plans, other)])
         print(f"    build {built:.1f} s, plan() CPU ratio to default: median {other_med / med:.3f}x, "
               f"p99 {other_p99 / p99:.3f}x; plan difference median {np.median(gaps):.1e}, max {gaps.max():.1e}")
