@@ -38,14 +38,16 @@ def world_to_frame(points: np.ndarray, origin: np.ndarray) -> np.ndarray:
 
 
 def frame_to_world(points: np.ndarray, origin: np.ndarray) -> np.ndarray:
-    """Inverse of ``world_to_frame`` for one ``[3]`` origin."""
+    """Inverse of ``world_to_frame``: one ``[3]`` origin, or one per leading index broadcast against the points
+    (e.g. ``[K, 1, 3]`` for ``[K, T, 3]`` poses: each row the same numbers as its own ``[3]`` origin gives)."""
     points = np.asarray(points, dtype=float)  # float32 input would otherwise be rotated in float32 (1e-4 m at 1 km)
-    c, s = np.cos(origin[2]), np.sin(origin[2])
+    origin = np.asarray(origin)
+    c, s = np.cos(origin[..., 2]), np.sin(origin[..., 2])
     out = points.copy()
-    out[..., 0] = origin[0] + c * points[..., 0] - s * points[..., 1]
-    out[..., 1] = origin[1] + s * points[..., 0] + c * points[..., 1]
+    out[..., 0] = origin[..., 0] + c * points[..., 0] - s * points[..., 1]
+    out[..., 1] = origin[..., 1] + s * points[..., 0] + c * points[..., 1]
     if points.shape[-1] > 2:
-        out[..., 2] = wrap_angle(points[..., 2] + origin[2])
+        out[..., 2] = wrap_angle(points[..., 2] + origin[..., 2])
     return out
 
 

@@ -129,9 +129,10 @@ def _resample(pieces: LanePieces, regions: "_Regions", points: int) -> np.ndarra
     u = np.clip((s - regions.node_dist[node]) / np.maximum(pieces.length[piece], 1e-9) * m, 0.0, m)
     i0 = np.minimum(u.astype(int), m - 1)
     frac = (u - i0)[..., None]
-    # Flat indices: one gather each instead of 2-D fancy indexing. Yaw is left unwrapped (callers change frames).
-    start = pieces.poses.reshape(-1, 3)[piece * pieces.piece_points + i0]
-    return start + frac * pieces.pose_steps.reshape(-1, 3)[piece * m + i0]
+    # Flat indices: one gather each (``np.take``: several times faster than fancy indexing on rows, the same
+    # values). Yaw is left unwrapped (callers change frames).
+    start = np.take(pieces.poses.reshape(-1, 3), piece * pieces.piece_points + i0, axis=0)
+    return start + frac * np.take(pieces.pose_steps.reshape(-1, 3), piece * m + i0, axis=0)
 
 
 def _holders(parent: np.ndarray, dist: np.ndarray, ends: np.ndarray, s: np.ndarray, max_depth: int) -> np.ndarray:
@@ -145,9 +146,9 @@ def _holders(parent: np.ndarray, dist: np.ndarray, ends: np.ndarray, s: np.ndarr
     node = np.broadcast_to(ends[:, None], s.shape)
     climb = node
     for jump in reversed(jumps):  # ``climb`` starts beyond s (or is the end node): stop at the shallowest such
-        nxt = jump[climb]
-        climb = np.where(dist[nxt] > s, nxt, climb)
-    return np.where(dist[node] > s, up[climb], node)
+        nxt = jump.take(climb)  # take: fancy indexing is slower, on the broadcast first ``climb`` most of all
+        climb = np.where(dist.take(nxt) > s, nxt, climb)
+    return np.where(dist.take(node) > s, up.take(climb), node)
 
 
 def _empty_paths(origin: np.ndarray, d_min: float, d_max: float, points: int) -> PathSet:

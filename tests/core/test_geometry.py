@@ -69,3 +69,22 @@ def test_offset_along_on_arrays_is_the_stacked_formula_bit_for_bit():
     for d in rng.uniform(-3, 5, 50):
         stacked = xy + d * np.stack([np.cos(yaw), np.sin(yaw)], axis=-1)
         assert np.stack(offset_along(xy[..., 0], xy[..., 1], yaw, d), axis=-1).tobytes() == stacked.tobytes()
+
+
+def test_frame_to_world_per_row_origins_give_each_rows_own_bits():
+    """Origins broadcast per leading index (the predictor maps every agent's modes back at once): each row the
+    same bits as its own ``[3]`` origin, the single-origin formula written out here, and a hand-worked case."""
+    rng = np.random.default_rng(2)
+    points = np.column_stack([rng.uniform(-50, 50, (300, 2)), rng.uniform(-4, 4, 300)]).reshape(30, 10, 3)
+    origins = np.column_stack([rng.uniform(-1e3, 1e3, (30, 2)), rng.uniform(-np.pi, np.pi, 30)])
+    batched = frame_to_world(points, origins[:, None, :])
+    for k, (x0, y0, yaw) in enumerate(origins):
+        c, s = np.cos(yaw), np.sin(yaw)
+        p = points[k]
+        expected = np.stack([x0 + c * p[:, 0] - s * p[:, 1], y0 + s * p[:, 0] + c * p[:, 1],
+                             (p[:, 2] + yaw + np.pi) % (2 * np.pi) - np.pi], axis=1)
+        assert np.array_equal(batched[k], expected)
+        assert np.array_equal(batched[k], frame_to_world(p, origins[k]))
+    hand = frame_to_world(np.array([[[3.0, 0.0, 0.0]], [[0.0, 2.0, np.pi / 2]]]),
+                          np.array([[[1.0, 2.0, np.pi / 2]], [[0.0, 0.0, 0.0]]]))
+    np.testing.assert_allclose(hand, [[[1.0, 5.0, -np.pi / 2 * 3 + 2 * np.pi]], [[0.0, 2.0, np.pi / 2]]], atol=1e-12)

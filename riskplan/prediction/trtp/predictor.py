@@ -15,6 +15,7 @@ from pathlib import Path
 import numpy as np
 
 from riskplan.data.sample import Sample
+from riskplan.geometry import frame_to_world
 from riskplan.prediction.base import AgentPrediction, Scene
 from riskplan.prediction.constant_velocity import StepTimes, constant_velocity_poses
 from riskplan.prediction.trtp.checkpoint import load_checkpoint
@@ -94,17 +95,32 @@ class TRTPPredictor:
             traj, probs = merge_near_duplicates(traj, probs, self.decode.merge_radius_m)
         return traj, probs
 
+    @staticmethod
+    def _to_world(trajectories: dict[str, np.ndarray], samples: dict[str, Sample]) -> dict[str, np.ndarray]:
+        """Each agent's modes ``[K, T, 3]`` from its Sample's frame to the world: all agents in one transform (the
+        same numbers as one ``Sample.to_world`` each, at a fraction of the numpy calls)."""
+        if not trajectories:
+            return {}
+        ids = list(trajectories)
+        counts = [len(trajectories[agent_id]) for agent_id in ids]
+        origins = np.repeat(np.stack([samples[agent_id].origin for agent_id in ids]), counts, axis=0)[:, None, :]
+        world = frame_to_world(np.concatenate([trajectories[agent_id] for agent_id in ids]), origins)
+        return dict(zip(ids, np.split(world, np.cumsum(counts)[:-1])))
+
     def predict(self, scene: Scene) -> dict[str, AgentPrediction]:
         samples = self._samples(scene)
         ids = [agent_id for agent_id, s in samples.items() if s.num_paths > 0]
         results = dict(zip(ids, predict_samples(self.network, [samples[agent_id] for agent_id in ids])))
+        decoded = {agent_id: self._decoded(*results[agent_id], samples[agent_id])
+                   for agent_id in scene.others() if agent_id in results}
+        world = self._to_world({agent_id: traj for agent_id, (traj, _) in decoded.items()
+                                if agent_id not in scene.samples}, samples)
         out = {}
         for agent_id in scene.others():
-            if agent_id in results:
-                traj, probs = self._decoded(*results[agent_id], samples[agent_id])
-                if agent_id not in scene.samples:
-                    traj = samples[agent_id].to_world(traj)
-                out[agent_id] = AgentPrediction(agent_id, traj, probs, self.dt, {"source": "trtp"})
+            if agent_id in decoded:
+                traj, probs = decoded[agent_id]
+                out[agent_id] = AgentPrediction(agent_id, world.get(agent_id, traj), probs, self.dt,
+                                                {"source": "trtp"})
             else:
                 steps = scene.future_steps(agent_id, self.sample_config.future_steps)
                 cv = constant_velocity_poses(np.nan_to_num(scene.agents[agent_id].current), self.dt, steps,
