@@ -10,9 +10,11 @@ machine and the median / p95 / p99 of the cycle and of its parts (predict, plan,
 parameters), as wall and process CPU time. Then the same scenes again with the parts timed (``breakdown.PartTimers``,
 process CPU time): TRTP's sample building (history resampling, neighbours, candidate paths: lane pieces, start
 pieces, reach trees and regions, resampling, frames; sample assembly), its batching and traced forward and the
-mapping back; the plan's risk parameters, the solver call, acados's own ``time_tot`` (wall, as acados reports it)
-and the Python around it. ``--cprofile N`` also prints the N functions with the most own time in a profiled pass;
-``--json PATH`` appends the results for ``benchmarks/summary.py``.
+mapping back; the plan's risk parameters, the acados solver call, acados's own ``time_tot`` (wall, as acados
+reports it, on the steps acados answers), IPOPT's solve (the backend, or acados's fallback) and the Python around
+them. ``--cprofile N`` also
+prints the N functions with the most own time in a profiled pass; ``--json PATH`` appends the results for
+``benchmarks/summary.py``.
 
     OMP_NUM_THREADS=1 .venv/bin/python benchmarks/decision_cycle.py [--steps 100] [--backend ipopt acados]
         [--cprofile 25] [--json build/bench.jsonl]
@@ -43,6 +45,7 @@ from riskplan.data.recording import Recording
 from riskplan.maps.reference_path import ReferencePath
 from riskplan.planning.mpcc.acados import AcadosMPCC
 from riskplan.planning.mpcc.config import SolverOptions
+from riskplan.planning.mpcc.ipopt import IpoptMPCC
 from riskplan.planning.mpcc.planner import MPCCPlanner
 from riskplan.prediction.base import AgentTrack, Scene
 from riskplan.prediction.trtp.inference import TracedTRTP
@@ -64,7 +67,8 @@ PARTS = {
     "batching": (inference, "collate"),
     "traced forward": (TracedTRTP, "__call__"),
     "risk parameters": (planner_module, "risk_parameters"),
-    "solver call": (AcadosMPCC, "solve"),
+    "acados solver call": (AcadosMPCC, "solve"),
+    "IPOPT solve (backend or fallback)": (IpoptMPCC, "solve"),
 }
 
 
@@ -159,7 +163,8 @@ def breakdown(predictor: TRTPPredictor, planner: MPCCPlanner, scenes: list[Scene
     get = lambda name: parts.get(name, zero)  # noqa: E731
     parts["mapping back"] = get("predict") - get("samples") - get("network")
     parts["forward: the rest (tensors to numpy)"] = get("network") - get("batching") - get("traced forward")
-    parts["python around the solve"] = get("plan") - get("risk parameters") - get("acados time_tot")
+    parts["python around the solve"] = (get("plan") - get("risk parameters") - get("acados time_tot")
+                                        - get("IPOPT solve (backend or fallback)"))
     parts["cycle"] = get("predict") + get("plan")
     return parts
 
@@ -169,7 +174,8 @@ BREAKDOWN_ROWS = (  # (indent, part) in print order; parts the backend does not 
     (3, "candidate paths"), (4, "lane pieces (cached per map)"), (4, "start pieces"), (4, "reach trees and regions"),
     (4, "path resampling"), (4, "paths to the agent frame"), (3, "sample assembly"), (2, "network"), (3, "batching"),
     (3, "traced forward"), (3, "forward: the rest (tensors to numpy)"), (2, "mapping back"), (1, "plan"),
-    (2, "risk parameters"), (2, "solver call"), (2, "acados time_tot"), (2, "python around the solve"),
+    (2, "risk parameters"), (2, "acados solver call"), (2, "acados time_tot"), (2, "IPOPT solve (backend or fallback)"),
+    (2, "python around the solve"),
 )
 
 
@@ -217,7 +223,8 @@ def main() -> None:
         parts = " | ".join(f"{k} {'/'.join(f'{q:.1f}' for q in quantiles(v))}" for k, v in times.items())
         print(f"{backend:7s} p50/p95/p99 ms: {parts} | {dict(statuses)} {dict(answered)}")
         split = breakdown(predictor, planner, scenes, args.speed_limit)
-        rows = [("  " * indent + name, split[name]) for indent, name in BREAKDOWN_ROWS if split[name].any()]
+        rows = [("  " * indent + name, split[name]) for indent, name in BREAKDOWN_ROWS
+                if name in split and split[name].any()]
         print_table(rows, f"{backend}: where the cycle goes (CPU ms)")
         if args.cprofile:
             profile(predictor, planner, scenes, args.speed_limit, args.cprofile)

@@ -22,6 +22,8 @@ TARGETS = {  # row -> (description, test on the measured (median, p95, p99) or f
 
 def last_results(path: Path) -> dict[tuple, dict]:
     """The benchmarks' JSON lines keyed by (benchmark, its distinguishing fields); later lines replace earlier."""
+    if not path.is_file():
+        raise SystemExit(f"no benchmark results at {path} (the benchmarks write them with --json)")
     out: dict[tuple, dict] = {}
     for line in path.read_text().splitlines():
         if line.strip():
@@ -65,9 +67,10 @@ def main() -> None:
     results = last_results(args.results)
     table = rows(results)
     machines = [r["machine"] for r in results.values() if "machine" in r]
-    widths = [max(len(r[i]) for r in table + [("what", "median / p95 / p99 ms", "target", "met")]) for i in range(4)]
+    lines = [("what", "measured (median / p95 / p99 ms)", "target", "met"), *table]
+    widths = [max(len(line[i]) for line in lines) for i in range(4)]
     print("\nSpeed summary (process CPU time unless marked wall; one thread)")
-    for line in [("what", "median / p95 / p99 ms", "target", "met"), *table]:
+    for line in lines:
         print("  ".join(cell.ljust(width) for cell, width in zip(line, widths)))
     print(machines[-1] if machines else "")
 
