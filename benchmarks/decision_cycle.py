@@ -12,9 +12,8 @@ process CPU time): TRTP's sample building (history resampling, neighbours, candi
 pieces, reach trees and regions, resampling, frames; sample assembly), its batching and traced forward and the
 mapping back; the plan's risk parameters, the acados solver call, acados's own ``time_tot`` (wall, as acados
 reports it, on the steps acados answers), IPOPT's solve (the backend, or acados's fallback) and the Python around
-them. ``--cprofile N`` also
-prints the N functions with the most own time in a profiled pass; ``--json PATH`` appends the results for
-``benchmarks/summary.py``.
+them. ``--cprofile N`` also prints the N functions with the most own time in a profiled pass; ``--json PATH``
+appends the results for ``benchmarks/summary.py``.
 
     OMP_NUM_THREADS=1 .venv/bin/python benchmarks/decision_cycle.py [--steps 100] [--backend ipopt acados]
         [--cprofile 25] [--json build/bench.jsonl]
