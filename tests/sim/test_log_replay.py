@@ -1,0 +1,85 @@
+"""The log-replay world on a recording the test writes (``log_fixture``): the expert ego reproduces the log exactly
+in both worlds; a reactive car brakes for an ego standing in its path where the non-reactive one runs into it."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from log_fixture import LENGTH, LOC, logged_xy, make_root
+
+from riskplan.data.interaction import load_recording
+from riskplan.sim.log_replay import LogReplayWorld
+from riskplan.sim.log_scenario import LogScenario
+from riskplan.sim.traffic import EGO_ID
+
+
+@pytest.fixture(scope="module")
+def recording(tmp_path_factory):
+    return load_recording(make_root(tmp_path_factory.mktemp("log")), LOC, "000")
+
+
+def scenario(start_s: float = 2.0, duration_s: float = 8.0) -> LogScenario:
+    return LogScenario(location=LOC, recording="000", ego_id="1", start_s=start_s, duration_s=duration_s)
+
+
+@pytest.mark.parametrize("mode", ["non_reactive", "reactive"])
+def test_expert_ego_reproduces_the_log(recording, mode):
+    world = LogReplayWorld(recording, scenario(), mode=mode, ego_controller="log")
+    assert world.ego_route == ["101", "102"]
+    result = None
+    while result is None or not result.done:
+        t = 2.0 + world.t
+        boxes = {b.id: b for b in world.vehicles()}
+        assert sorted(boxes) == ["2", "3"]
+        for tid, box in boxes.items():
+            assert (box.x, box.y) == pytest.approx(logged_xy(int(tid), t), abs=1e-6)
+        ego = world.ego_box()
+        assert (ego.x, ego.y, ego.v) == pytest.approx((*logged_xy(1, t), 10.0), abs=1e-6)
+        result = world.step(np.array([0.0, -5.0]))  # ignored: the log drives the ego
+    assert result.collision is None and result.reached_goal
+    assert result.t == pytest.approx(8.0)
+
+
+def test_predictor_sees_only_the_past(recording):
+    world = LogReplayWorld(recording, scenario(), ego_controller="log")
+    for _ in range(10):
+        world.step(np.zeros(2))
+    scene = world.scene(history_s=2.0)
+    assert scene.ego_id == EGO_ID and set(scene.agents) == {EGO_ID, "2", "3"}
+    track = scene.agents["3"]
+    assert track.times[0] == pytest.approx(0.5 - 2.0) and track.times[-1] == pytest.approx(0.5)
+    assert len(track.times) == 41  # every 0.05 s from 2 s ago up to now, the log before the start included
+    assert track.states[0, 0] == pytest.approx(logged_xy(3, 2.0 + 0.5 - 2.0)[0], abs=1e-6)
+
+
+def _stop_and_wait(world: LogReplayWorld, steps: int = 160):
+    """The planner-driven ego brakes as hard as it may and stands; returns the step results."""
+    results = []
+    for _ in range(steps):
+        results.append(world.step(np.array([0.0, -10.0])))
+        if results[-1].collision is not None:
+            break
+    return results
+
+
+def test_reactive_car_brakes_for_a_standing_ego(recording):
+    world = LogReplayWorld(recording, scenario(start_s=0.0), mode="reactive")
+    results = _stop_and_wait(world)
+    assert all(r.collision is None for r in results)
+    ego, boxes = world.ego_box(), {b.id: b for b in world.vehicles()}
+    follower = boxes["3"]
+    assert ego.v == 0.0 and follower.v < 0.2  # creeping up to IDM's minimum gap behind the ego
+    gap = ego.x - follower.x - LENGTH
+    assert 1.0 <= gap < 2.0  # IDM's 1 m minimum gap (reached from above)
+    assert (boxes["2"].x, boxes["2"].y) == pytest.approx(logged_xy(2, world.t), abs=1e-6)  # never blocked
+
+
+def test_non_reactive_car_runs_into_a_standing_ego(recording):
+    world = LogReplayWorld(recording, scenario(start_s=0.0), mode="non_reactive")
+    hit = _stop_and_wait(world)[-1].collision
+    assert hit is not None and hit.other_id == "3"
+    assert hit.kind == "ego_stopped" and hit.at_fault is False
+    # car 3's front (25 m behind at 10 m/s) reaches the standing ego's rear: the ego stopped after 10/6 s
+    ego_rear = 50.0 + 10.0 ** 2 / (2 * 6.0) - LENGTH / 2  # relative; 6 m/s^2 is the ego's hardest braking
+    t_hit = (ego_rear - LENGTH / 2 - 25.0) / 10.0
+    assert world.t == pytest.approx(t_hit, abs=0.1)
