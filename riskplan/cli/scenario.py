@@ -82,3 +82,26 @@ def show(
 
     spec = load_scenario(scenario)
     typer.echo(f"wrote {plot_scenario(spec, out or Path(f'{spec.name}.png'))}")
+
+
+@scenario_app.command("from-log")
+def from_log(
+    data: Path = typer.Option(..., "--data", help="The INTERACTION dataset folder (maps/, recorded_trackfiles/)."),
+    locations: list[str] = typer.Option(..., "--location", "-l", help="Location to search (repeatable), e.g. "
+                                        "DR_USA_Intersection_EP0."),
+    out: Path = typer.Option(..., "--out", "-o", help="YAML file to write the scenarios to."),
+    duration: float = typer.Option(8.0, "--duration", min=1.0, help="Seconds per scenario."),
+    lead: float = typer.Option(3.0, "--lead", min=0.0, help="Seconds from a scenario's start to the ego's meeting."),
+) -> None:
+    """Closed-loop scenarios from recordings: every recorded car whose path another car crosses or joins within a
+    few seconds is an ego (riskplan.sim.log_scenario.meetings); writes recording, ego track, start and duration of
+    each (split test: the dataset's validation recordings; tune: the rest)."""
+    from collections import Counter
+
+    from riskplan.sim.log_scenario import scenarios_from_dataset, write_scenarios
+
+    scenarios = scenarios_from_dataset(data, locations, duration, lead)
+    counts = Counter((s.location, s.split) for s in scenarios)
+    for (location, split), n in sorted(counts.items()):
+        typer.echo(f"{location} {split}: {n}")
+    typer.echo(f"wrote {write_scenarios(scenarios, out)} ({len(scenarios)} scenarios)")
