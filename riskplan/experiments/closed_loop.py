@@ -2,7 +2,8 @@
 
 Each step: look at the scene, predict (every ``predictor.period_s``; in between the last prediction is aged to
 the current time), plan from the ego's state, apply the plan's first control, record. The episode ends at the
-goal, at a collision, or at the scenario's time limit. ``ClosedLoop`` runs episodes; the rest are its parts.
+goal, at a collision, or at the scenario's time limit. ``EpisodeDriver`` drives one in any world
+(``riskplan.sim.world.World``), ``ClosedLoop`` runs SUMO episodes; the rest are their parts.
 """
 
 from __future__ import annotations
@@ -22,6 +23,7 @@ from riskplan.planning.safety import BoxSet, SafetyFilter, boxes_overlap
 from riskplan.prediction.base import AgentPrediction, Predictor
 from riskplan.sim.collision import VehicleBox, box_gap, centre_distance
 from riskplan.sim.scenario import ScenarioSpec, load_scenario
+from riskplan.sim.world import World
 
 
 def aged(prediction: AgentPrediction, age: float) -> AgentPrediction:
@@ -97,13 +99,13 @@ def scenario_spec(config: SimulationConfig) -> ScenarioSpec:
     return load_scenario(config.scenario, overrides)
 
 
-class ClosedLoop:
-    """Runs episodes of one config. The predictor and the planner (whose NLP takes seconds to build) are kept
-    across episodes; the planner is rebuilt only when the reference path changes and is reset every episode."""
+class EpisodeDriver:
+    """Drives episodes of one config in a world (``riskplan.sim.world.World``). The predictor and the planner
+    (whose NLP takes seconds to build) are kept across episodes; the planner is rebuilt only when the reference path
+    changes and is reset every episode."""
 
     def __init__(self, config: SimulationConfig, predictor: Predictor | None = None):
         self.config = config
-        self.spec = scenario_spec(config)
         self.predictor = predictor if predictor is not None else make_predictor(config.predictor)
         self._planner: Planner | None = None
         self._planner_key: bytes | None = None
@@ -119,45 +121,57 @@ class ClosedLoop:
         self._planner.reset()
         return self._planner
 
+    def drive(self, sim: World, scenario: str, seed: int, keep_details: bool = False) -> EpisodeRecord:
+        """One episode in ``sim`` until it is done (recorded as ``scenario``, ``seed``). The record always holds
+        what the metrics need; ``keep_details`` adds per-step plans, risk fields, boxes and predictions."""
+        config = self.config
+        planner = self._planner_for(sim)
+        schedule = PredictionSchedule(self.predictor, config.predictor.period_s, sim.dt)
+        steps: list[StepRecord] = []
+        while True:
+            t, ego, progress = sim.t, np.array(sim.ego_state, dtype=float), sim.progress()
+            ego_box, boxes = sim.ego_box(), list(sim.vehicles())
+            predictions, predict_time = schedule.predictions(t, lambda: sim.scene(config.history_s))
+            start = time.perf_counter()
+            observed = {b.id: AgentState(b.length, b.width, b.v, b.x, b.y, b.yaw) for b in boxes}
+            plan = planner.plan(ego, predictions, sim.speed_limit(progress), observed)
+            planner_time = time.perf_counter() - start
+            control = np.array(plan.controls[0, :2], dtype=float)
+            steps.append(StepRecord(
+                t=t, ego_state=ego, ego_box=ego_box, control=control, status=plan.status,
+                solve_time_s=plan.solve_time_s, planner_time_s=planner_time, predict_time_s=predict_time,
+                min_distance=nearest_gap(ego_box, boxes), ttc_s=time_to_collision(ego_box, boxes),
+                theta=float(progress), backend=plan.meta.get("backend"),
+                plan_states=plan.states if keep_details else None,
+                risk_params=plan.risk_params if keep_details else None, vehicles=boxes if keep_details else None,
+                predictions=predictions if keep_details else None,
+            ))  # fmt: skip
+            result = sim.step(control)
+            if result.done:
+                break
+        outcome = "collision" if result.collision else "success" if result.reached_goal else "timeout"
+        return EpisodeRecord(
+            scenario=scenario, predictor=self.predictor.name, seed=seed, outcome=outcome,
+            t_end=float(result.t), final_ego_state=np.array(sim.ego_state, dtype=float),
+            final_min_distance=nearest_gap(sim.ego_box(), list(sim.vehicles())), steps=steps,
+            collision=result.collision, lane_graph=sim.lane_graph, reference=sim.reference,
+            goal_theta=float(sim.goal_theta), risk_config=getattr(self.config.planner, "risk", None),
+            insertions=sim.insertions(),
+        )  # fmt: skip
+
+
+class ClosedLoop(EpisodeDriver):
+    """Runs SUMO episodes of one config (its scenario, traffic drawn from each episode's seed)."""
+
+    def __init__(self, config: SimulationConfig, predictor: Predictor | None = None):
+        self.spec = scenario_spec(config)
+        super().__init__(config, predictor)
+
     def run(self, seed: int, keep_details: bool = False) -> EpisodeRecord:
-        """Simulate one episode with traffic seed ``seed``. The record always holds what the metrics need;
-        ``keep_details`` adds per-step plans, risk fields, boxes and predictions for pictures."""
+        """Simulate one episode with traffic seed ``seed`` (``drive``)."""
         from riskplan.sim.sumo_sim import SumoSimulation
 
-        config = self.config
         if hasattr(self.predictor, "begin_episode"):  # e.g. the replay oracle records the ego-less run first
             self.predictor.begin_episode(self.spec, seed)
-        with SumoSimulation(self.spec, seed, ego_controller=config.ego_controller) as sim:
-            planner = self._planner_for(sim)
-            schedule = PredictionSchedule(self.predictor, config.predictor.period_s, sim.dt)
-            steps: list[StepRecord] = []
-            while True:
-                t, ego, progress = sim.t, np.array(sim.ego_state, dtype=float), sim.progress()
-                ego_box, boxes = sim.ego_box(), list(sim.vehicles())
-                predictions, predict_time = schedule.predictions(t, lambda: sim.scene(config.history_s))
-                start = time.perf_counter()
-                observed = {b.id: AgentState(b.length, b.width, b.v, b.x, b.y, b.yaw) for b in boxes}
-                plan = planner.plan(ego, predictions, sim.speed_limit(progress), observed)
-                planner_time = time.perf_counter() - start
-                control = np.array(plan.controls[0, :2], dtype=float)
-                steps.append(StepRecord(
-                    t=t, ego_state=ego, ego_box=ego_box, control=control, status=plan.status,
-                    solve_time_s=plan.solve_time_s, planner_time_s=planner_time, predict_time_s=predict_time,
-                    min_distance=nearest_gap(ego_box, boxes), ttc_s=time_to_collision(ego_box, boxes),
-                    theta=float(progress), backend=plan.meta.get("backend"),
-                    plan_states=plan.states if keep_details else None,
-                    risk_params=plan.risk_params if keep_details else None, vehicles=boxes if keep_details else None,
-                    predictions=predictions if keep_details else None,
-                ))  # fmt: skip
-                result = sim.step(control)
-                if result.done:
-                    break
-            outcome = "collision" if result.collision else "success" if result.reached_goal else "timeout"
-            return EpisodeRecord(
-                scenario=self.spec.name, predictor=self.predictor.name, seed=seed, outcome=outcome,
-                t_end=float(result.t), final_ego_state=np.array(sim.ego_state, dtype=float),
-                final_min_distance=nearest_gap(sim.ego_box(), list(sim.vehicles())), steps=steps,
-                collision=result.collision, lane_graph=sim.lane_graph, reference=sim.reference,
-                goal_theta=float(sim.goal_theta), risk_config=getattr(self.config.planner, "risk", None),
-                insertions=sim.insertions(),
-            )  # fmt: skip
+        with SumoSimulation(self.spec, seed, ego_controller=self.config.ego_controller) as sim:
+            return self.drive(sim, self.spec.name, seed, keep_details)
