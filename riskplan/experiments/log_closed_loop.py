@@ -9,12 +9,15 @@ import json
 from functools import lru_cache
 from pathlib import Path
 
+import numpy as np
+
 from riskplan.config import StrictModel
 from riskplan.data.interaction import load_recording
 from riskplan.data.recording import Recording
 from riskplan.experiments.closed_loop import EpisodeDriver
 from riskplan.experiments.config import SimulationConfig
 from riskplan.experiments.metrics import EpisodeMetrics, episode_metrics
+from riskplan.experiments.nuplan_score import NuplanScores, driven_progress, nuplan_scores
 from riskplan.experiments.predictors import method_label
 from riskplan.experiments.records import EpisodeRecord
 from riskplan.planning.sumo_driver import SumoDriverConfig
@@ -63,6 +66,8 @@ class LogEpisode(StrictModel):
     scenario: LogScenario
     world: str
     metrics: EpisodeMetrics
+    nuplan: NuplanScores
+    expert_progress_m: float
 
 
 def append_episode(out: Path, episode: LogEpisode) -> None:
@@ -71,8 +76,14 @@ def append_episode(out: Path, episode: LogEpisode) -> None:
         f.write(json.dumps(episode.model_dump(mode="json")) + "\n")
 
 
-def log_episode(loop: LogClosedLoop, scenario: LogScenario) -> tuple[LogEpisode, EpisodeRecord, LogReplayWorld]:
-    """Run ``scenario`` and its metrics line."""
+def log_episode(loop: LogClosedLoop, scenario: LogScenario,
+                expert_progress_m: float | None = None) -> tuple[LogEpisode, EpisodeRecord]:
+    """Run ``scenario``: its metrics and nuPlan scores against the expert's progress (m along the same reference;
+    None: this is the expert, which then scores against itself)."""
     record, world = loop.run(scenario)
     metrics = episode_metrics(record, method_label(loop.config))
-    return LogEpisode(scenario=scenario, world=loop.mode, metrics=metrics), record, world
+    expert = driven_progress(record) if expert_progress_m is None else expert_progress_m
+    limits = np.array([world.speed_limit(s.theta) for s in record.steps])
+    scores = nuplan_scores(record, expert, limits, world.lane_graph)
+    return LogEpisode(scenario=scenario, world=loop.mode, metrics=metrics, nuplan=scores,
+                      expert_progress_m=expert), record

@@ -27,17 +27,20 @@ def root(tmp_path_factory):
 @pytest.mark.parametrize("mode", ["non_reactive", "reactive"])
 def test_expert_drives_its_log_to_the_goal(root, mode):
     loop = LogClosedLoop(expert_config(SimulationConfig()), root, mode)
-    episode, record, _ = log_episode(loop, SCENARIO)
+    episode, record = log_episode(loop, SCENARIO)
     m = episode.metrics
     assert m.method == EXPERT_METHOD and m.outcome == "success" and m.time_s == pytest.approx(8.0)
     assert m.distance_m == pytest.approx(80.0, abs=1e-6)  # 10 m/s for 8 s
     assert m.steps == 160 and m.collision is None and m.comfortable
+    # on its lane's centre, at 10 m/s under the 50 km/h default limit, nothing within 0.95 s: a perfect score
+    assert episode.nuplan.score == 1.0 and episode.expert_progress_m == pytest.approx(80.0, abs=0.5)
 
 
 def test_a_planner_episode_is_recorded_like_a_sumo_one(root):
     config = load_config(SimulationConfig, None, {"planner": {"name": "pdm_closed"}})
-    episode, record, _ = log_episode(LogClosedLoop(config, root, "reactive"), SCENARIO)
+    episode, record = log_episode(LogClosedLoop(config, root, "reactive"), SCENARIO, expert_progress_m=80.0)
     m = episode.metrics
     assert m.method == "CSP + PDM-Closed" and m.scenario == SCENARIO.name
     assert m.outcome in ("success", "timeout") and m.collision is None
     assert m.distance_m > 40.0 and len(record.steps) == m.steps
+    assert 0.0 < episode.nuplan.progress <= 1.0 and episode.nuplan.no_at_fault_collision == 1.0
