@@ -7,6 +7,7 @@ from riskplan.cli import simulate  # simulate, render, demo, campaign
 from riskplan.cli import train
 from riskplan.cli import eval_prediction
 from riskplan.cli import data  # data build, data info
-from riskplan.cli import scenario  # scenario new, list, show
+from riskplan.cli import scenario  # scenario new, list, show, from-log
+from riskplan.cli import log_replay  # simulate-log
 
 __all__ = ["app", "main"]

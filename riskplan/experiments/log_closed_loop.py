@@ -87,3 +87,48 @@ def log_episode(loop: LogClosedLoop, scenario: LogScenario,
     scores = nuplan_scores(record, expert, limits, world.lane_graph)
     return LogEpisode(scenario=scenario, world=loop.mode, metrics=metrics, nuplan=scores,
                       expert_progress_m=expert), record
+
+
+def run_log_scenarios(config: SimulationConfig, data_root: Path, scenarios: list[LogScenario],
+                      worlds: list[ReplayMode], out: Path, on_episode=None) -> list[LogEpisode]:
+    """Every scenario in every world, the expert first (its progress is the planner's yardstick), then the config's
+    planner; each episode appended to ``out/episodes.jsonl`` and passed to ``on_episode``. A scenario whose ego
+    route cannot be built from the map is skipped (UserError message passed on as a string)."""
+    from riskplan.errors import UserError
+
+    episodes = []
+    for mode in worlds:
+        expert, planner = LogClosedLoop(expert_config(config), data_root, mode), LogClosedLoop(config, data_root, mode)
+        for scenario in scenarios:
+            try:
+                reference, _ = log_episode(expert, scenario)
+            except UserError as exc:
+                if on_episode:
+                    on_episode(f"skipped {scenario.name}: {exc}")
+                continue
+            planned, _ = log_episode(planner, scenario, reference.expert_progress_m)
+            for episode in (reference, planned):
+                append_episode(out, episode)
+                episodes.append(episode)
+                if on_episode:
+                    on_episode(episode)
+    return episodes
+
+
+SCORE_COLUMNS = ("no_at_fault_collision", "drivable_area", "driving_direction", "making_progress", "progress", "ttc",
+                 "speed_limit", "comfort", "score")
+
+
+def score_rows(episodes: list[LogEpisode]) -> list[dict]:
+    """One row per (method, world): episodes, successes, collisions and the mean of every score part."""
+    groups: dict[tuple[str, str], list[LogEpisode]] = {}
+    for e in episodes:
+        groups.setdefault((e.metrics.method, e.world), []).append(e)
+    rows = []
+    for (method, world), group in groups.items():
+        row = {"method": method, "world": world, "episodes": len(group),
+               "success": sum(e.metrics.success for e in group),
+               "collisions": sum(e.metrics.collision is not None for e in group)}
+        row.update({c: float(np.mean([getattr(e.nuplan, c) for e in group])) for c in SCORE_COLUMNS})
+        rows.append(row)
+    return rows

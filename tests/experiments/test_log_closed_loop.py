@@ -44,3 +44,24 @@ def test_a_planner_episode_is_recorded_like_a_sumo_one(root):
     assert m.outcome in ("success", "timeout") and m.collision is None
     assert m.distance_m > 40.0 and len(record.steps) == m.steps
     assert 0.0 < episode.nuplan.progress <= 1.0 and episode.nuplan.no_at_fault_collision == 1.0
+
+
+def test_simulate_log_command_runs_the_expert_and_the_planner(root, tmp_path):
+    from typer.testing import CliRunner
+
+    from riskplan.cli import app
+    from riskplan.errors import UserError
+    from riskplan.sim.log_scenario import write_scenarios
+
+    scenarios = write_scenarios([SCENARIO.model_copy(update={"split": "test"})], tmp_path / "scenarios.yaml")
+    (tmp_path / "pdm.yaml").write_text("planner:\n  name: pdm_closed\n")
+    result = CliRunner().invoke(app, ["simulate-log", "--scenarios", str(scenarios), "--data", str(root), "--out",
+                                      str(tmp_path / "run"), "--world", "non_reactive", "--config",
+                                      str(tmp_path / "pdm.yaml")])
+    assert result.exit_code == 0, result.output
+    lines = (tmp_path / "run" / "episodes.jsonl").read_text().splitlines()
+    assert len(lines) == 2 and EXPERT_METHOD in lines[0] and "CSP + PDM-Closed" in lines[1]
+    assert "nuPlan scores" in result.output
+    bad = CliRunner().invoke(app, ["simulate-log", "--scenarios", str(scenarios), "--data", str(root), "--out",
+                                   str(tmp_path / "run"), "--world", "sideways"])
+    assert isinstance(bad.exception, UserError) and "unknown world" in str(bad.exception)
