@@ -171,14 +171,15 @@ class LogReplayWorld:
         if not (self._ego_log.covers(self._frame0) and self._ego_log.covers(end_frame)):
             raise UserError(f"track {scenario.ego_id} is not recorded over {scenario.start_s:.1f} s + "
                             f"{scenario.duration_s:.1f} s of {recording.scene_id}")
+        self.lane_graph = recording.lane_graph
+        self.ego_route = ego_route(self.lane_graph, self._ego_log, self._frame0, end_frame)
         track = self._ego_log.track
-        ego = EgoSpec(lane="", length=track.length, width=track.width, wheelbase=0.6 * track.length,
+        ego = EgoSpec(lane=self.ego_route[0], length=track.length, width=track.width, wheelbase=0.6 * track.length,
                       rear_overhang=0.2 * track.length, max_speed=MAX_SPEED_M_S)
         self.spec = LogEpisodeSpec(scenario.name, ego, scenario.duration_s + EXTRA_TIME_S)
         self.wheelbase, self.ego_length, self.ego_width = ego.wheelbase, ego.length, ego.width
-        self.lane_graph = recording.lane_graph
-        self.ego_route = ego_route(self.lane_graph, self._ego_log, self._frame0, end_frame)
         self._state = self._ego_log_state(self._frame0, delta=0.0)
+        self._theta: float | None = None  # the ego's progress along the reference, once there is one
         self._build_reference(self._ego_log_state(end_frame, delta=0.0))
         others = {tid: t for tid, t in recording.tracks.items() if tid != scenario.ego_id}
         self._logs = {tid: LoggedPath(t) for tid, t in others.items() if t.valid.any()}
@@ -221,8 +222,7 @@ class LogReplayWorld:
     def _project(self, x: float, y: float) -> float:
         """Arc length of the reference point closest to (x, y) (near the last progress once there is one)."""
         ref = self.reference
-        guess = getattr(self, "_theta", None)
-        i = int(np.searchsorted(ref.theta, ref.project(float(x), float(y), theta_guess=guess)))
+        i = int(np.searchsorted(ref.theta, ref.project(float(x), float(y), theta_guess=self._theta)))
         lo, hi = max(i - 2, 0), min(i + 3, len(ref.theta))
         _, xs, ys, _ = ref.columns
         return float(ref.theta[lo] + project_on_polyline(xs[lo:hi], ys[lo:hi], float(x), float(y)))
