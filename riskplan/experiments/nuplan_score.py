@@ -112,9 +112,13 @@ def combined_score(multipliers: list[float], scores: dict[str, float]) -> float:
 
 
 def driven_progress(record: EpisodeRecord) -> float:
-    """How far the ego got along its reference (m): the farthest arc length minus the first."""
+    """How far the ego got along its reference (m): from its first arc length to the goal's when it reached the
+    goal (the step that got there has no record of its own), else to the farthest recorded."""
     thetas = [s.theta for s in record.steps if math.isfinite(s.theta)]
-    return max(thetas) - thetas[0] if thetas else 0.0
+    if not thetas:
+        return 0.0
+    end = record.goal_theta if record.outcome == "success" and record.goal_theta is not None else max(thetas)
+    return end - thetas[0]
 
 
 def nuplan_scores(record: EpisodeRecord, expert_progress_m: float, speed_limits: np.ndarray,

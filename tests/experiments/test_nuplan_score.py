@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -12,14 +13,17 @@ from riskplan.experiments.nuplan_score import (
     at_fault_multiplier,
     combined_score,
     drivable_area_multiplier,
+    driven_progress,
     driving_direction_multiplier,
     lane_progress,
     progress_score,
     speed_limit_score,
     ttc_score,
 )
+from riskplan.experiments.records import EpisodeRecord
 from riskplan.maps.lane_graph import Lane, LaneGraph
 from riskplan.sim.collision import Collision
+from tests.experiments.records_fixture import straight_record
 
 
 def test_combined_score_is_multipliers_times_weighted_average():
@@ -80,3 +84,11 @@ def test_lane_progress_counts_only_driving_against_every_lane_near():
     assert lane_progress(graph, westward) == pytest.approx([-1.0, -1.0])
     between = westward + [0.0, 1.75]  # both lanes within 3 m: the westbound one is driven along
     assert lane_progress(graph, between) == pytest.approx([1.0, 1.0])
+
+
+def test_driven_progress_ends_at_the_goal_when_reached():
+    steps = [replace(s, theta=1.0 + i) for i, s in enumerate(straight_record().steps)]  # theta 1, 2, 3
+    reached = EpisodeRecord(**{**straight_record().__dict__, "steps": steps, "goal_theta": 3.6})
+    assert driven_progress(reached) == pytest.approx(2.6)  # 1 -> the goal at 3.6
+    stopped = EpisodeRecord(**{**reached.__dict__, "outcome": "timeout"})
+    assert driven_progress(stopped) == pytest.approx(2.0)  # 1 -> the farthest recorded, 3
