@@ -17,7 +17,11 @@ from riskplan.data.recording import Recording
 from riskplan.experiments.closed_loop import EpisodeDriver
 from riskplan.experiments.config import SimulationConfig
 from riskplan.experiments.metrics import EpisodeMetrics, episode_metrics
-from riskplan.experiments.nuplan_score import NuplanScores, driven_progress, nuplan_scores
+from riskplan.experiments.nuplan_score import (
+    NuplanScores,
+    driven_progress,
+    nuplan_scores,
+)
 from riskplan.experiments.predictors import method_label
 from riskplan.experiments.records import EpisodeRecord
 from riskplan.planning.sumo_driver import SumoDriverConfig

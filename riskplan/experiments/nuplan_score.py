@@ -11,7 +11,11 @@ import math
 import numpy as np
 import shapely
 
-from riskplan.experiments.metrics import TTC_THRESHOLD_S, ResultModel, comfort_violations
+from riskplan.experiments.metrics import (
+    TTC_THRESHOLD_S,
+    ResultModel,
+    comfort_violations,
+)
 from riskplan.experiments.records import EpisodeRecord
 from riskplan.maps.lane_graph import LaneGraph
 from riskplan.sim.collision import Collision

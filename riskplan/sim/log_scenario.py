@@ -133,8 +133,12 @@ def scenarios_from_dataset(root: Path, locations: list[str], duration_s: float =
                            lead_s: float = LEAD_S) -> list[LogScenario]:
     """The scenarios (``scenarios_of``) of every recording of ``locations`` in the dataset at ``root``; the
     dataset's validation recordings give split ``test``, the rest ``tune``."""
-    from riskplan.data.interaction import (VALIDATION_LIST, load_recording, read_validation_list,
-                                           recordings_of)
+    from riskplan.data.interaction import (
+        VALIDATION_LIST,
+        load_recording,
+        read_validation_list,
+        recordings_of,
+    )
 
     validation = read_validation_list(root / "recorded_trackfiles" / VALIDATION_LIST)
     out = []

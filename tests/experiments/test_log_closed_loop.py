@@ -3,18 +3,18 @@ drives its log to the goal; a planner's episode gives the same records as a SUMO
 
 from __future__ import annotations
 
-import sys
-from pathlib import Path
-
 import pytest
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "sim"))
-from log_fixture import LOC, make_root  # noqa: E402
-
-from riskplan.config import load_config  # noqa: E402
-from riskplan.experiments.config import SimulationConfig  # noqa: E402
-from riskplan.experiments.log_closed_loop import EXPERT_METHOD, LogClosedLoop, expert_config, log_episode  # noqa: E402
-from riskplan.sim.log_scenario import LogScenario  # noqa: E402
+from riskplan.config import load_config
+from riskplan.experiments.config import SimulationConfig
+from riskplan.experiments.log_closed_loop import (
+    EXPERT_METHOD,
+    LogClosedLoop,
+    expert_config,
+    log_episode,
+)
+from riskplan.sim.log_scenario import LogScenario
+from tests.sim.log_fixture import LOC, make_root
 
 SCENARIO = LogScenario(location=LOC, recording="000", ego_id="1", start_s=2.0, duration_s=8.0)
 
@@ -27,7 +27,7 @@ def root(tmp_path_factory):
 @pytest.mark.parametrize("mode", ["non_reactive", "reactive"])
 def test_expert_drives_its_log_to_the_goal(root, mode):
     loop = LogClosedLoop(expert_config(SimulationConfig()), root, mode)
-    episode, record = log_episode(loop, SCENARIO)
+    episode, _ = log_episode(loop, SCENARIO)
     m = episode.metrics
     assert m.method == EXPERT_METHOD and m.outcome == "success" and m.time_s == pytest.approx(8.0)
     assert m.distance_m == pytest.approx(80.0, abs=1e-6)  # 10 m/s for 8 s

@@ -11,7 +11,7 @@ from typer.testing import CliRunner
 from riskplan.cli import app
 from riskplan.data.interaction import load_recording
 from riskplan.errors import UserError
-from riskplan.sim.log_scenario import Meeting, read_scenarios, meetings, scenarios_of
+from riskplan.sim.log_scenario import Meeting, meetings, read_scenarios, scenarios_of
 
 
 @pytest.fixture(scope="module")
