@@ -26,18 +26,17 @@ from typing import Literal
 
 import numpy as np
 
-from riskplan.data.interaction import lane_of_point
 from riskplan.data.recording import Recording, Track
 from riskplan.errors import UserError
 from riskplan.geometry import offset_along, wrap_angle
-from riskplan.maps.lane_graph import LaneGraph, arc_lengths
+from riskplan.maps.lane_graph import arc_lengths
 from riskplan.maps.reference_path import ReferencePath, project_on_polyline
 from riskplan.planning.bicycle import rk4_step
 from riskplan.planning.pdm_closed import IDMParameters, idm_acceleration
 from riskplan.prediction.base import AgentTrack, Scene
 from riskplan.sim.collision import Collision, VehicleBox, find_collision
 from riskplan.sim.fault import classify_collision
-from riskplan.sim.log_scenario import LogScenario
+from riskplan.sim.log_scenario import LogScenario, ego_route, route_explains_log
 from riskplan.sim.scenario import EgoSpec
 from riskplan.sim.traffic import EGO_ID, Insertion
 
@@ -52,7 +51,6 @@ LOOKAHEAD_M = 50.0
 PATH_MARGIN_M = 0.3
 MAX_SPEED_M_S = 20.0  # the ego's own cap above the lanes' limits
 STRADDLE_M = 1.0  # the ego's rear axle this far from its route's centreline straddles the lane's edge
-ROUTE_GAP_LANES = 3  # matched lanes farther apart than this many successors are matching noise, not the route
 IDM = IDMParameters()
 
 
@@ -129,29 +127,6 @@ class ReactiveCar:
     v: float = 0.0
 
 
-def ego_route(graph: LaneGraph, path: LoggedPath, first: int, last: int) -> list[str]:
-    """The lanes the ego's log drove from frame ``first`` to ``last``: the matched lanes (``lane_of_point``) in
-    order, joined through the lanes between them; a matched lane more than ``ROUTE_GAP_LANES`` lanes from the last
-    one, or behind it, is matching noise (crossing lanelets overlap in junctions) and skipped."""
-    route: list[str] = []
-    for frame in range(first, last + 1):
-        lane = lane_of_point(graph, *path.state(frame)[:3])
-        if lane is None or lane in route:
-            continue
-        if not route:
-            route.append(lane)
-            continue
-        try:
-            link = graph.route(route[-1], lane)
-        except UserError:
-            continue
-        if len(link) - 1 <= ROUTE_GAP_LANES:
-            route.extend(link[1:])
-    if not route:
-        raise UserError(f"track {path.track.agent_id} lies on no lane of map {graph.name!r}")
-    return route
-
-
 class LogReplayWorld:
     """One episode of a log scenario; see the module docstring. Same attributes and methods as
     ``SumoSimulation`` for the closed loop and the planner's context (``riskplan.sim.world.World``)."""
@@ -172,7 +147,10 @@ class LogReplayWorld:
             raise UserError(f"track {scenario.ego_id} is not recorded over {scenario.start_s:.1f} s + "
                             f"{scenario.duration_s:.1f} s of {recording.scene_id}")
         self.lane_graph = recording.lane_graph
-        self.ego_route = ego_route(self.lane_graph, self._ego_log, self._frame0, end_frame)
+        self.ego_route = ego_route(self.lane_graph, self._ego_log.track, self._frame0, end_frame)
+        if not route_explains_log(self.lane_graph, self.ego_route, self._ego_log.track, self._frame0, end_frame):
+            raise UserError(f"track {scenario.ego_id} of {recording.scene_id}: its route {'-'.join(self.ego_route)} "
+                            "misses part of the path it drove")
         track = self._ego_log.track
         ego = EgoSpec(lane=self.ego_route[0], length=track.length, width=track.width, wheelbase=0.6 * track.length,
                       rear_overhang=0.2 * track.length, max_speed=MAX_SPEED_M_S)

@@ -10,11 +10,13 @@ import numpy as np
 import yaml
 from pydantic import Field, ValidationError
 from scipy.spatial import cKDTree
+from shapely.geometry import LineString, Point
 
 from riskplan.config import StrictModel
-from riskplan.data.recording import Recording
+from riskplan.data.interaction import lane_of_point
+from riskplan.data.recording import Recording, Track
 from riskplan.errors import UserError
-from riskplan.maps.lane_graph import arc_lengths
+from riskplan.maps.lane_graph import LaneGraph, arc_lengths
 
 
 class LogScenario(StrictModel):
@@ -32,6 +34,55 @@ class LogScenario(StrictModel):
     @property
     def name(self) -> str:
         return f"{self.location}/{self.recording}/{self.ego_id}@{self.start_s:.1f}"
+
+
+# ----------------------------------------------------------------------------------------------- the ego's route
+ROUTE_GAP_LANES = 3  # matched lanes farther apart than this many successors are matching noise, not the route
+ROUTE_MISMATCH_M = 5.0  # the route may miss the log's driven distance by this much (or 20 %)
+
+
+def branches(graph: LaneGraph, a: str, b: str) -> bool:
+    """Whether lanes ``a`` and ``b`` leave the same place (a shared predecessor, or starts within 1 m): the
+    branches of a junction entry, which overlap where they begin."""
+    la, lb = graph[a], graph[b]
+    return bool(set(la.predecessors) & set(lb.predecessors)) or bool(
+        np.linalg.norm(la.centerline[0] - lb.centerline[0]) < 1.0)
+
+
+def ego_route(graph: LaneGraph, track: Track, first: int, last: int) -> list[str]:
+    """The lanes a car's log drove from frame ``first`` to ``last``: the matched lanes (``lane_of_point``) in
+    order, joined through the lanes between them. A matched lane that is a branch beside the last one (``branches``)
+    replaces it: the log took that branch. Any other matched lane more than ``ROUTE_GAP_LANES`` lanes from the last
+    one, or behind it, is matching noise (crossing lanelets overlap in junctions) and skipped."""
+    route: list[str] = []
+    for frame in range(first, last + 1):
+        lane = lane_of_point(graph, *track.states[frame, :3])
+        if lane is None or lane in route:
+            continue
+        if not route:
+            route.append(lane)
+            continue
+        try:
+            link = graph.route(route[-1], lane)
+        except UserError:
+            link = None
+        if link is not None and len(link) - 1 <= ROUTE_GAP_LANES:
+            route.extend(link[1:])
+        elif branches(graph, route[-1], lane):
+            route[-1] = lane
+    if not route:
+        raise UserError(f"track {track.agent_id} lies on no lane of map {graph.name!r}")
+    return route
+
+
+def route_explains_log(graph: LaneGraph, route: list[str], track: Track, first: int, last: int) -> bool:
+    """Whether the route covers the log: from frame ``first`` to ``last`` the car's position advances along the
+    route's centreline by what it drove, within ``ROUTE_MISMATCH_M`` or 20 % (else matching missed a lane)."""
+    line = LineString(graph.route_centerline(route))
+    xy = track.states[first : last + 1, :2]
+    driven = float(arc_lengths(xy)[-1]) if len(xy) > 1 else 0.0
+    along = line.project(Point(xy[-1])) - line.project(Point(xy[0]))
+    return abs(along - driven) <= max(ROUTE_MISMATCH_M, 0.2 * driven)
 
 
 # ------------------------------------------------------------------------------------------- the interaction filter
@@ -111,8 +162,8 @@ def meetings(recording: Recording) -> list[Meeting]:
 def scenarios_of(recording: Recording, location: str, number: str, split: str, duration_s: float = DURATION_S,
                  lead_s: float = LEAD_S) -> list[LogScenario]:
     """One scenario per car that meets another (``meetings``): it is the ego from ``lead_s`` before its earliest
-    meeting for ``duration_s``, where its track covers that whole window and it drives at least
-    ``MIN_DRIVEN_M``."""
+    meeting for ``duration_s``, where its track covers that whole window, it drives at least ``MIN_DRIVEN_M`` and
+    its route (``ego_route``) explains its log (``route_explains_log``)."""
     paths = _car_paths(recording)
     first: dict[str, float] = {}
     for m in meetings(recording):
@@ -123,6 +174,13 @@ def scenarios_of(recording: Recording, location: str, number: str, split: str, d
         start, end = int(round((meet_s - lead_s) / recording.dt)), int(round((meet_s - lead_s + duration_s) /
                                                                              recording.dt))
         if start < frames[0] or end > frames[-1] or s[end - frames[0]] - s[start - frames[0]] < MIN_DRIVEN_M:
+            continue
+        track = recording.tracks[ego_id]
+        try:
+            route = ego_route(recording.lane_graph, track, start, end)
+        except UserError:
+            continue
+        if not route_explains_log(recording.lane_graph, route, track, start, end):
             continue
         out.append(LogScenario(location=location, recording=number, ego_id=ego_id,
                                start_s=round(start * recording.dt, 3), duration_s=duration_s, split=split))

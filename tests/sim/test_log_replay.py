@@ -7,9 +7,12 @@ import numpy as np
 import pytest
 from log_fixture import LENGTH, LOC, logged_xy, make_root
 
-from riskplan.data.interaction import load_recording
+from riskplan.data.interaction import lane_of_point, load_recording
+from riskplan.data.recording import Recording, Track
+from riskplan.errors import UserError
+from riskplan.maps.lane_graph import Lane, LaneGraph
 from riskplan.sim.log_replay import LogReplayWorld
-from riskplan.sim.log_scenario import LogScenario
+from riskplan.sim.log_scenario import LogScenario, ego_route
 from riskplan.sim.traffic import EGO_ID
 
 
@@ -83,3 +86,31 @@ def test_non_reactive_car_runs_into_a_standing_ego(recording):
     ego_rear = 50.0 + 10.0 ** 2 / (2 * 6.0) - LENGTH / 2  # relative; 6 m/s^2 is the ego's hardest braking
     t_hit = (ego_rear - LENGTH / 2 - 25.0) / 10.0
     assert world.t == pytest.approx(t_hit, abs=0.1)
+
+
+def test_route_takes_the_branch_the_log_drove():
+    """Lanes ``s`` (straight on) and ``l`` (45 degrees left) both leave the end of ``a`` at (10, 0). The car's first
+    pose there, (10.2, 0.1) heading 0.6 rad, lies 0.07 m from ``l`` (0.19 rad off) and 0.1 m from ``s`` (0.6 rad
+    off): it matches ``l``; then it drives straight on along y = 0, on ``s`` only."""
+    a = Lane(id="a", centerline=np.array([[0.0, 0.0], [10.0, 0.0]]), successors=["s", "l"])
+    s = Lane(id="s", centerline=np.array([[10.0, 0.0], [40.0, 0.0]]))
+    left = Lane(id="l", centerline=np.array([[10.0, 0.0], [20.0, 10.0]]))
+    graph = LaneGraph([a, s, left])
+    states = np.zeros((21, 6))
+    states[:, 0], states[:, 3] = 10.2 + np.arange(21), 10.0
+    states[0, 1:3] = 0.1, 0.6
+    assert lane_of_point(graph, *states[0, :3]) == "l"
+    assert ego_route(graph, Track("9", states, np.ones(21, bool)), 0, 20) == ["s"]
+
+
+def test_a_route_that_misses_the_log_is_a_user_error():
+    """Lane ``a`` runs east from (0, 0) to (10, 0) and nothing follows it; the car drives east to (10, 0) and then
+    20 m north: it gets 10 m along a's centreline (the last point projects on a's end), but it drove 30 m."""
+    graph = LaneGraph([Lane(id="a", centerline=np.array([[0.0, 0.0], [10.0, 0.0]]))])
+    xy = np.r_[np.c_[np.arange(0.0, 10.0), np.zeros(10)], np.c_[np.full(21, 10.0), np.arange(0.0, 21.0)]]
+    states = np.zeros((len(xy), 6))
+    states[:, :2], states[:, 3] = xy, 10.0
+    states[10:, 2] = np.pi / 2
+    recording = Recording("r", "test", 0.1, graph, {"9": Track("9", states, np.ones(len(xy), bool))})
+    with pytest.raises(UserError, match="misses part of the path"):
+        LogReplayWorld(recording, LogScenario(location="x", recording="r", ego_id="9", start_s=0.0, duration_s=3.0))
