@@ -1,4 +1,5 @@
-"""Simulation: scenario specs, SUMO closed loop around an externally driven ego, our own collision check.
+"""Simulation: scenario specs, SUMO closed loop around an externally driven ego, recorded traffic replayed around
+it (``log_replay``), our own collision check.
 
 ``riskplan.sim.sumo_sim`` (which imports libsumo) is not imported here, so loading scenarios stays light.
 """
