@@ -1,5 +1,6 @@
 """The "human driver" reference: SUMO's own car-following (Krauss) and junction model drives the ego along the same
-route and obeys right of way (speed mode 31). The planner side only reports what SUMO did; the closed loop's config
+route (continued past the goal lane where that lane is too short to hold the car at the goal) and obeys right of
+way (speed mode 31). The planner side only reports what SUMO did; the closed loop's config
 (``SimulationConfig.ego_controller``) then starts the simulator with ``ego_controller="sumo"``, so that ``step``
 ignores the control (``riskplan.sim.sumo_sim``)."""
 

@@ -18,7 +18,7 @@ from shapely.geometry import LineString, Point
 
 from riskplan.errors import UserError
 from riskplan.geometry import offset_along, wrap_angle
-from riskplan.maps.lane_graph import arc_lengths
+from riskplan.maps.lane_graph import LaneGraph, arc_lengths
 from riskplan.maps.reference_path import ReferencePath, project_on_polyline
 from riskplan.maps.sumo_adapter import load_sumo_net, route_edges
 from riskplan.planning.bicycle import rk4_step
@@ -36,10 +36,24 @@ RIGHT_OF_WAY_BIT = 8  # yield to foes approaching the junction (vehicles already
 REFERENCE_BACKOFF = 5.0  # the reference path starts this many metres behind the ego's rear axle
 MAX_HISTORY_S = 10.0
 LEADER_LOOKAHEAD = 100.0  # m: how far ahead a vehicle looks for the ego as its leader
+ARRIVAL_MARGIN = 1.0  # m: the SUMO driver's route runs on at least this far past its front bumper at the goal
 # SUMO options of an episode beyond net, routes, step and seed: SUMO's own collision handling and teleporting off
 # (our collision check judges contacts), no logs.
 EPISODE_FLAGS = ("--collision.action", "none", "--time-to-teleport", "-1", "--no-step-log", "true", "--no-warnings",
                  "true", "--duration-log.disable", "true")
+
+
+def lanes_beyond(lane_graph: LaneGraph, lane_id: str, length: float) -> list[str]:
+    """The lanes after ``lane_id``, straightest on at every fork, until they add ``length`` m or more (fewer where
+    the road ends; none for ``length <= 0``)."""
+    lanes, lane, added = [], lane_graph[lane_id], 0.0
+    while added < length and lane.successors:
+        yaw = lane.pose_at(lane.length)[2]
+        lane = min((lane_graph[lid] for lid in lane.successors),
+                   key=lambda nxt: abs(float(wrap_angle(nxt.pose_at(nxt.length)[2] - yaw))))
+        lanes.append(lane.id)
+        added += lane.length
+    return lanes
 
 
 class TrackHistory:
@@ -154,8 +168,16 @@ class SumoSimulation:
         _, xs, ys, _ = ref.columns
         return float(ref.theta[lo] + project_on_polyline(xs[lo:hi], ys[lo:hi], float(x), float(y)))
 
+    def _sumo_driver_edges(self) -> list[str]:
+        """The SUMO driver's route: the ego's edges, continued past the goal lane where that lane ends before the
+        ego's front bumper does at the goal (SUMO removes a vehicle once its front passes its route's end, and the
+        goal is judged at the rear axle; the road's end at the map's edge is the limit)."""
+        goal, front = self.lane_graph[self.spec.goal.lane], self.ego_length - self.spec.ego.rear_overhang
+        short_by = self.spec.goal.distance + front + ARRIVAL_MARGIN - goal.length
+        return route_edges([*self.ego_route, *lanes_beyond(self.lane_graph, goal.id, short_by)])
+
     def _start_sumo(self, ego_front_s: float) -> None:
-        edges = self._ego_edges
+        edges = self._sumo_driver_edges() if self.sumo_drives_ego else self._ego_edges
         first_lane_speed = {v.edges[0]: self.lane_graph[f"{v.edges[0]}_0"].speed_limit for v in self.traffic}
         routes = Path(self._tmp.name) / "episode.rou.xml"
         routes.write_text(route_file_xml(self.spec, edges, ego_front_s, self.traffic, first_lane_speed))
@@ -309,8 +331,11 @@ class SumoSimulation:
 
     def _read_sumo_ego(self) -> np.ndarray:
         """Take the SUMO-driven ego's new pose and speed as our state (rear axle; steering from the yaw rate);
-        returns the control ``[delta_dot, a]`` that happened. A vehicle that left the network keeps its state."""
+        returns the control ``[delta_dot, a]`` that happened. Once it has left the network at its route's end (a
+        road that ends at the map's edge), it drives on straight at its speed, as the road would lead it on."""
         if EGO_ID not in libsumo.vehicle.getIDList():
+            x, y, yaw, delta, v = self._state
+            self._state = np.array([*offset_along(x, y, yaw, v * self.dt), yaw, delta, v])
             return np.zeros(2)
         old = self._state
         fx, fy = libsumo.vehicle.getPosition(EGO_ID)
