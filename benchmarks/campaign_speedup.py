@@ -1,4 +1,4 @@
-"""Wall time of one campaign with 1 worker and with 2 (issue 10's speed-up target, >= 1.8x on 2 cores): the same
+"""Wall time of one campaign with 1 worker and with 2 (the speed-up target, >= 1.8x on 2 cores): the same
 methods, scenarios and tuning seeds, each into a fresh folder, back to back in one command, after a warm-up run
 that compiles the solvers and numba kernels. Run it on an otherwise idle machine: the ratio is only meaningful
 when both runs have the cores to themselves (the load average is printed before and after). Each wall time is split

@@ -1,4 +1,4 @@
-# Which parts of the safety work matter (issue 9), on TUNING seeds 1000-1029 only, CSP + MPCC: the full planner,
+# Which parts of the safety work matter, on TUNING seeds 1000-1029 only, CSP + MPCC: the full planner,
 # then each part switched off in turn.
 name: ablation
 scenarios: [left_turn]

@@ -1,5 +1,5 @@
-# The safety layer's approach to its stop point (safety.approach_accel, session 10) against the creeping stop it
-# replaced (approach_accel: 0, the behaviour up to session 9), on the paper's scenarios and their dense variants
+# The safety layer's approach to its stop point (safety.approach_accel) against the creeping stop it
+# replaced (approach_accel: 0), on the paper's scenarios and their dense variants
 # (riskplan campaign --config configs/campaign_approach.yaml). Found and chosen on tuning seeds 1000+ only.
 name: approach
 scenarios: [left_turn, merge, left_turn_dense, merge_dense]

@@ -1,4 +1,4 @@
-# Dense variants of the paper's scenarios (issue 9: twice the traffic, oncoming cars up to 14 m/s), reporting seeds.
+# Dense variants of the paper's scenarios (twice the traffic, oncoming cars up to 14 m/s), reporting seeds.
 name: dense
 scenarios: [left_turn_dense, merge_dense]
 seed: 0

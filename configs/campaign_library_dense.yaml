@@ -1,5 +1,5 @@
 # Dense variants of the scenario library (riskplan campaign --config configs/campaign_library_dense.yaml): twice the
-# vehicles of each library scenario (issue 9's test of unseen, denser traffic), the paper's method and its ablation
+# vehicles of each library scenario (a test of unseen, denser traffic), the paper's method and its ablation
 # on the reporting seeds 0-99. Nothing was tuned on these scenarios.
 name: library_dense
 scenarios: [roundabout_dense, on_ramp_dense, town04_left_turn_dense, town01_merge_dense]

@@ -12,7 +12,7 @@ methods:
     config: simulate_trtp.yaml
   - label: CSP + MPCC            # the paper's ablation: constant-speed prediction, same planner
     config: simulate_csp.yaml
-  - label: TRTP + MPCC (IPOPT)   # the same two with the reference solver (issue 11: acados must match it)
+  - label: TRTP + MPCC (IPOPT)   # the same two with the reference solver (acados must match it)
     config: simulate_trtp.yaml
     overrides: {planner: {solver: {backend: ipopt}}}
   - label: CSP + MPCC (IPOPT)

@@ -80,7 +80,7 @@ def _plot_reliability(scores, config, out_dir: Path) -> Path | None:
 
 
 def _write_offroad_breakdown(samples, scores, eval_data, out: Path) -> None:
-    """``offroad_breakdown.md``: where each path-based method's off-road modes leave the road (issue 13)."""
+    """``offroad_breakdown.md``: where each path-based method's off-road modes leave the road."""
     from riskplan.experiments.prediction_eval.offroad_breakdown import breakdown, markdown
 
     results = {s.name: breakdown(samples, s.predictions, eval_data.lane_graphs) for s in scores

@@ -1,7 +1,7 @@
 """Safety layer over any planner: the chosen plan is checked against every kept predicted mode with the oriented-box
 test at each horizon step; a plan that meets a predicted vehicle is replaced by a reference-following fallback.
 
-The soft risk cost of the MPCC cannot tell "yield now, go later" from "never go" (issue 9); this layer adds the hard
+The soft risk cost of the MPCC cannot tell "yield now, go later" from "never go"; this layer adds the hard
 part. Per step:
 
 1. ``BoxSet`` of the predictions: each agent's modes with probability >= ``probability_floor`` (and its likeliest;

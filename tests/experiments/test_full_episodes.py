@@ -1,4 +1,4 @@
-"""Whole episodes to the goal (issue 9): the shipped planner (configs/simulate_csp.yaml: CSP + MPCC + safety layer)
+"""Whole episodes to the goal: the shipped planner (configs/simulate_csp.yaml: CSP + MPCC + safety layer)
 in the paper's two scenarios, a dense variant, the roundabout and the on-ramp (its route changes lanes into a gap of
 the main-road platoon), on fixed reporting seeds, reaches the goal without touching anyone; every recorded gap is
 checked against shapely on the recorded boxes."""

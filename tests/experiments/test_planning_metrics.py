@@ -1,4 +1,4 @@
-"""The metrics a planning researcher expects (issue 10): constant-velocity TTC and nuPlan's comfort bounds, each
+"""The metrics a planning researcher expects: constant-velocity TTC and nuPlan's comfort bounds, each
 against a hand-worked case."""
 
 import math

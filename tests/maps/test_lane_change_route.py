@@ -1,4 +1,4 @@
-"""Routes that change lanes (issue 12): the on-ramp's acceleration lane ends, so the ego's route steps sideways
+"""Routes that change lanes: the on-ramp's acceleration lane ends, so the ego's route steps sideways
 onto the main road's right lane, and its centerline moves across smoothly (a quintic smoothstep: zero lateral
 slope at both ends, peak slope 15/8 x offset / length)."""
 

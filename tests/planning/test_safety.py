@@ -1,4 +1,4 @@
-"""Safety layer (issue 9): the separating-axis box test against shapely, the plan check, the stop-before-conflict
+"""Safety layer: the separating-axis box test against shapely, the plan check, the stop-before-conflict
 fallback on a hand-made reference and prediction, and the closed MPCC + safety loop against a crossing vehicle with
 right of way (a bicycle plant; every step checked with shapely polygons, independently of the layer's own test)."""
 

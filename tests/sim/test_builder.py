@@ -1,4 +1,4 @@
-"""The scenario builder (issue 12): approaches and conflict points found from the net, traffic that really meets
+"""The scenario builder: approaches and conflict points found from the net, traffic that really meets
 the ego (checked in SUMO runs of the written scenario, not with the builder's own arithmetic), one-line errors."""
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""One OpenDRIVE import for every user (issue 12): junction shapes kept, traffic lights switched off, bad maps a
+"""One OpenDRIVE import for every user: junction shapes kept, traffic lights switched off, bad maps a
 one-line error."""
 
 from __future__ import annotations

@@ -110,7 +110,7 @@ def test_tree_holds_every_node_starting_before_its_bound():
 
 def test_cached_trees_die_with_their_map():
     """The reach cache must not keep a map alive: the closed loop loads a new lane graph every episode, and a
-    strong reference from the cached trees to their pieces leaked one map per episode (issue 10's memory growth)."""
+    strong reference from the cached trees to their pieces leaked one map per episode (memory grew over a campaign)."""
     import gc
     import weakref
 

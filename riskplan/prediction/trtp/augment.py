@@ -2,8 +2,8 @@
 
 In SUMO every vehicle drives on its lane's centreline, so a network trained on it never sees a target offset from
 the lane its candidate paths start on, and on real maps (where cars stand 1-3 m beside the mapped centreline) it
-keeps that offset for the whole horizon until the road narrows or bends (issue 13's off-road breakdown). This
-shifts the target sideways by ``delta`` at the current instant and lets its true future return to the original
+keeps that offset for the whole horizon until the road narrows or bends (eval-prediction's off-road breakdown).
+This shifts the target sideways by ``delta`` at the current instant and lets its true future return to the original
 (centreline) trajectory like a lane change of random duration, so the network learns to close the offset.
 
 In the target's frame (x ahead, y left) the target stays at the origin with its history unchanged; the scene (paths,

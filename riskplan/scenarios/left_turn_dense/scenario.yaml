@@ -1,4 +1,4 @@
-# Dense variant of left_turn (issue 9: the two paper scenarios alone are too easy to overfit): the same junction
+# Dense variant of left_turn (the two paper scenarios alone are too easy to overfit): the same junction
 # and ego, 7 vehicles instead of 3, oncoming traffic up to 14 m/s and a second wave that arrives while the ego waits.
 description: ego from the south turns left (west) across a platoon of fast oncoming cars and two cars from each side
 net: ../left_turn/left_turn.net.xml

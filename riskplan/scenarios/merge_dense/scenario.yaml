@@ -1,4 +1,4 @@
-# Dense variant of merge (issue 9): the same T-junction and parked ego, 12 vehicles instead of 6: a longer,
+# Dense variant of merge: the same T-junction and parked ego, 12 vehicles instead of 6: a longer,
 # tighter main-road platoon behind the aggressive car, a late second platoon and more westbound traffic.
 description: ego parked on the minor road merges right into dense eastbound traffic
 net: ../merge/merge.net.xml

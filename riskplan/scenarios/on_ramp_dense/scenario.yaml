@@ -1,4 +1,4 @@
-# Dense variant of `on_ramp` (issue 9: at least twice the vehicles, faster traffic): every group doubled, its
+# Dense variant of `on_ramp` (at least twice the vehicles, faster traffic): every group doubled, its
 # fastest speed +1 m/s. Same net, ego and goal.
 description: 'ego from the on-ramp changes from the ending acceleration lane into a gap of a main-road platoon (dense: twice
   the vehicles)'

@@ -1,4 +1,4 @@
-# Dense variant of `roundabout` (issue 9: twice the vehicles, faster traffic): the same circulating pair, two
+# Dense variant of `roundabout` (twice the vehicles, faster traffic): the same circulating pair, two
 # cars from the east and four from the west, fastest speeds +1 m/s. Same net, ego and goal.
 description: 'ego from the south enters the ring behind or ahead of circulating cars and leaves to the north (dense: twice
   the vehicles)'
