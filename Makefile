@@ -23,7 +23,7 @@ $(STAMP): pyproject.toml
 venv: $(STAMP)
 
 demo: $(STAMP)
-	$(BIN)/riskplan demo --out runs/demo
+	$(BIN)/riskplan demo --out runs/demo --config configs/simulate_trtp.yaml
 
 test: $(STAMP)
 	$(BIN)/python -m pytest -q

@@ -20,7 +20,8 @@ import numpy as np  # noqa: E402
 import shapely  # noqa: E402
 from matplotlib.artist import Artist  # noqa: E402
 from matplotlib.axes import Axes  # noqa: E402
-from matplotlib.colors import LinearSegmentedColormap  # noqa: E402
+from matplotlib.collections import LineCollection  # noqa: E402
+from matplotlib.colors import LinearSegmentedColormap, to_rgba_array  # noqa: E402
 from matplotlib.lines import Line2D  # noqa: E402
 from matplotlib.patches import Polygon as PolygonPatch  # noqa: E402
 
@@ -170,6 +171,19 @@ def _box_artists(ax: Axes, box: VehicleBox, face: str, edge: str, zorder: float,
     return [patch, *front]
 
 
+def _prediction_artists(ax: Axes, trajectories: np.ndarray, probabilities: np.ndarray) -> list[Artist]:
+    """An agent's modes ``[K, T, 2+]`` as one line collection and one scatter of their end points, each mode's
+    opacity growing with its probability relative to the most likely one (two artists, not two per mode: a frame
+    of a TRTP episode holds hundreds of modes)."""
+    top = probabilities.max()
+    alpha = 0.15 + 0.85 * probabilities / top if top > 0 else np.full(len(probabilities), 0.5)
+    colours = np.tile(to_rgba_array(PREDICTION), (len(probabilities), 1))
+    colours[:, 3] = alpha
+    lines = LineCollection([traj[:, :2] for traj in trajectories], colors=colours, linewidths=1.2, zorder=2)
+    ends = ax.scatter(trajectories[:, -1, 0], trajectories[:, -1, 1], s=8, c=colours, zorder=2)
+    return [ax.add_collection(lines), ends]
+
+
 def draw_step(ax: Axes, record: EpisodeRecord, index: int, render: RenderConfig, view: View,
               label: str | None = None) -> list[Artist]:  # fmt: skip
     """Everything of step ``index`` on top of the map: risk heat map, predictions, vehicles, ego and its plan."""
@@ -181,11 +195,7 @@ def draw_step(ax: Axes, record: EpisodeRecord, index: int, render: RenderConfig,
         artists.append(ax.imshow(field, origin="lower", extent=(view.x0, view.x1, view.y0, view.y1), cmap=RISK_CMAP,
                                  vmin=0.0, vmax=RISK_MAX, interpolation="bilinear", zorder=0.5))  # fmt: skip
     for prediction in (step.predictions or {}).values():
-        top = prediction.probabilities.max()
-        for traj, p in zip(prediction.trajectories, prediction.probabilities):
-            alpha = float(0.15 + 0.85 * p / top) if top > 0 else 0.5
-            artists += ax.plot(traj[:, 0], traj[:, 1], color=PREDICTION, lw=1.2, alpha=alpha, zorder=2)
-            artists.append(ax.scatter(traj[-1, 0], traj[-1, 1], s=8, color=PREDICTION, alpha=alpha, zorder=2))
+        artists += _prediction_artists(ax, prediction.trajectories, prediction.probabilities)
     for box in step.vehicles or []:
         artists += _box_artists(ax, box, OTHER, OTHER_EDGE, 3)
         if view.x0 <= box.x <= view.x1 and view.y0 <= box.y <= view.y1:
