@@ -39,6 +39,7 @@ from riskplan.sim.fault import classify_collision
 from riskplan.sim.log_scenario import LogScenario, ego_route, route_explains_log
 from riskplan.sim.scenario import EgoSpec
 from riskplan.sim.traffic import EGO_ID, Insertion
+from riskplan.sim.world import StepResult, feasible_control
 
 ReplayMode = Literal["non_reactive", "reactive"]
 REPLAY_MODES: tuple[ReplayMode, ...] = ("non_reactive", "reactive")
@@ -64,20 +65,6 @@ class LogEpisodeSpec:
     ego: EgoSpec
     time_limit: float
     dt: float = STEP_S
-
-
-@dataclass(frozen=True)
-class LogStepResult:
-    """What one step ended in (as ``SumoSimulation``'s ``StepResult``)."""
-
-    t: float
-    collision: Collision | None
-    reached_goal: bool
-    timed_out: bool
-
-    @property
-    def done(self) -> bool:
-        return self.collision is not None or self.reached_goal or self.timed_out
 
 
 class LoggedPath:
@@ -232,11 +219,8 @@ class LogReplayWorld:
         """``[delta_dot, a]`` clipped to the bounds and so that steering and speed stay within theirs over the step
         (as ``SumoSimulation.effective_control``)."""
         e = self.spec.ego
-        lo, hi = self.control_bounds
-        delta, v = self._state[3], self._state[4]
-        lo = np.maximum(lo, [(-e.max_steer - delta) / self.dt, (0.0 - v) / self.dt])
-        hi = np.minimum(hi, [(e.max_steer - delta) / self.dt, (e.max_speed - v) / self.dt])
-        return np.clip(np.asarray(control, dtype=float), lo, np.maximum(lo, hi))
+        return feasible_control(control, self._state, self.dt, self.control_bounds, (-e.max_steer, e.max_steer),
+                                (0.0, e.max_speed))
 
     def speed_limit(self, theta: float | np.ndarray) -> float | np.ndarray:
         idx = np.searchsorted(self._lane_breaks, np.asarray(theta, dtype=float), side="right")
@@ -275,7 +259,7 @@ class LogReplayWorld:
         return Scene(t=self.t, agents=agents, lane_graph=self.lane_graph, ego_id=EGO_ID)
 
     # ----- stepping -----------------------------------------------------------------------------------------------
-    def step(self, control: np.ndarray) -> LogStepResult:
+    def step(self, control: np.ndarray) -> StepResult:
         """Apply ``[delta_dot, a]`` for one step (ignored when the log drives the ego), move every agent, check
         collision and goal."""
         self._step += 1
@@ -294,7 +278,7 @@ class LogReplayWorld:
         self._update_agents()
         self._record_ego(float(u[1]))
         self._theta = self._project(*self._state[:2])
-        return LogStepResult(t=self.t, collision=self._judged(find_collision(self.ego_box(), self._boxes)),
+        return StepResult(t=self.t, collision=self._judged(find_collision(self.ego_box(), self._boxes)),
                              reached_goal=self._theta >= self.goal_theta,
                              timed_out=self.t >= self.spec.time_limit - 1e-9)
 

@@ -9,7 +9,7 @@ conversions are ``riskplan.sumo``'s. libsumo is a process-wide singleton: one ``
 from __future__ import annotations
 
 import tempfile
-from dataclasses import dataclass, replace
+from dataclasses import replace
 from pathlib import Path
 
 import libsumo
@@ -27,8 +27,22 @@ from riskplan.sim.collision import Collision, VehicleBox, find_collision
 from riskplan.sim.ego_controller import EGO_CONTROLLERS, EgoController
 from riskplan.sim.fault import RightOfWay, classify_collision
 from riskplan.sim.scenario import ScenarioSpec
-from riskplan.sim.traffic import EGO_ID, INSERTION_TOLERANCE_S, Insertion, TrafficVehicle, draw_traffic, route_file_xml
-from riskplan.sumo import start_sumo, sumo_angle, vehicle_size, vehicle_state, yaw_from_sumo
+from riskplan.sim.traffic import (
+    EGO_ID,
+    INSERTION_TOLERANCE_S,
+    Insertion,
+    TrafficVehicle,
+    draw_traffic,
+    route_file_xml,
+)
+from riskplan.sim.world import StepResult, feasible_control
+from riskplan.sumo import (
+    start_sumo,
+    sumo_angle,
+    vehicle_size,
+    vehicle_state,
+    yaw_from_sumo,
+)
 
 SPEED_MODE_DEFAULT = 31  # every check on: safe speed, max accel/decel, right of way, red lights
 SAFE_SPEED_BIT = 1  # keep a safe speed w.r.t. leaders and junction foes
@@ -77,20 +91,6 @@ class TrackHistory:
         """A copy of the kept rows with ``t >= t0``."""
         kept = self._rows[max(0, self._n - self.capacity) : self._n]
         return kept[np.searchsorted(kept[:, 0], t0, side="left") :].copy()
-
-
-@dataclass(frozen=True)
-class StepResult:
-    """What one step ended in; ``done`` once the ego collided, reached its goal or ran out of time."""
-
-    t: float
-    collision: Collision | None
-    reached_goal: bool
-    timed_out: bool
-
-    @property
-    def done(self) -> bool:
-        return self.collision is not None or self.reached_goal or self.timed_out
 
 
 class SumoSimulation:
@@ -224,12 +224,8 @@ class SumoSimulation:
     def effective_control(self, control: np.ndarray) -> np.ndarray:
         """``[delta_dot, a]`` clipped to the control bounds and so that steering and speed stay within the state
         bounds over the step (no reversing: RK4 would otherwise move a standing car backwards under braking)."""
-        lo, hi = self.control_bounds
-        (d_lo, d_hi), (v_lo, v_hi) = self.state_bounds["delta"], self.state_bounds["v"]
-        delta, v = self._state[3], self._state[4]
-        lo = np.maximum(lo, [(d_lo - delta) / self.dt, (v_lo - v) / self.dt])
-        hi = np.minimum(hi, [(d_hi - delta) / self.dt, (v_hi - v) / self.dt])
-        return np.clip(np.asarray(control, dtype=float), lo, np.maximum(lo, hi))
+        return feasible_control(control, self._state, self.dt, self.control_bounds, self.state_bounds["delta"],
+                                self.state_bounds["v"])
 
     def speed_limit(self, theta: float | np.ndarray) -> float | np.ndarray:
         """Speed limit (m/s) of the route lane at arc length ``theta`` of the reference, capped by the ego's."""

@@ -6,6 +6,7 @@ two worlds. Frames: world metres, yaw rad CCW from +x; ego state ``[x, y, yaw, d
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from typing import Protocol
 
 import numpy as np
@@ -17,15 +18,31 @@ from riskplan.sim.collision import Collision, VehicleBox
 from riskplan.sim.traffic import Insertion
 
 
-class StepOutcome(Protocol):
-    """What one step ended in (``riskplan.sim.sumo_sim.StepResult``)."""
+@dataclass(frozen=True)
+class StepResult:
+    """What one step ended in; ``done`` once the ego collided, reached its goal or ran out of time."""
 
     t: float
     collision: Collision | None
     reached_goal: bool
+    timed_out: bool
 
     @property
-    def done(self) -> bool: ...
+    def done(self) -> bool:
+        return self.collision is not None or self.reached_goal or self.timed_out
+
+
+def feasible_control(control: np.ndarray, state: np.ndarray, dt: float, control_bounds: tuple[np.ndarray, np.ndarray],
+                     steer_bounds: tuple[float, float], speed_bounds: tuple[float, float]) -> np.ndarray:
+    """``[delta_dot, a]`` clipped to ``control_bounds`` and so that the steering ``state[3]`` and the speed
+    ``state[4]`` stay within their bounds over one step of ``dt`` s (no reversing: RK4 would otherwise move a
+    standing car backwards under braking). The plant's rule in every world."""
+    lo, hi = control_bounds
+    (d_lo, d_hi), (v_lo, v_hi) = steer_bounds, speed_bounds
+    delta, v = state[3], state[4]
+    lo = np.maximum(lo, [(d_lo - delta) / dt, (v_lo - v) / dt])
+    hi = np.minimum(hi, [(d_hi - delta) / dt, (v_hi - v) / dt])
+    return np.clip(np.asarray(control, dtype=float), lo, np.maximum(lo, hi))
 
 
 class World(Protocol):
@@ -57,4 +74,4 @@ class World(Protocol):
 
     def insertions(self) -> list[Insertion]: ...
 
-    def step(self, control: np.ndarray) -> StepOutcome: ...
+    def step(self, control: np.ndarray) -> StepResult: ...
