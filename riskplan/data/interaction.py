@@ -29,6 +29,7 @@ from pydantic import Field, model_validator
 
 from riskplan.config import deep_merge
 from riskplan.data.build import BuildJob, DatasetConfig, recordings_job
+from riskplan.data.kinematics import causal_rates
 from riskplan.data.recording import Recording, Track
 from riskplan.errors import UserError
 from riskplan.geometry import wrap_angle
@@ -107,11 +108,6 @@ def _by_track(rows: list[dict[str, str]]) -> dict[str, np.ndarray]:
     return {tid: np.array(idx) for tid, idx in out.items()}
 
 
-def _rate(values: np.ndarray, times: np.ndarray) -> np.ndarray:
-    """Time derivative of one track's values over its own time stamps (0 for a one-row track)."""
-    return np.gradient(values, times) if len(values) > 1 else np.zeros(len(values))
-
-
 def _pedestrian_yaw(vx: np.ndarray, vy: np.ndarray) -> np.ndarray:
     """Heading of the velocity, held from the last frame faster than ``HEADING_SPEED_M_S`` (0 before any)."""
     yaw = np.arctan2(vy, vx)
@@ -136,8 +132,7 @@ def read_tracks(path: Path, pedestrians: bool = False) -> dict[str, tuple[np.nda
         vx, vy = values["vx"][idx], values["vy"][idx]
         yaw = _pedestrian_yaw(vx, vy) if pedestrians else wrap_angle(values["psi_rad"][idx])
         speed = np.hypot(vx, vy)
-        states = np.stack([values["x"][idx], values["y"][idx], yaw, speed, _rate(speed, times),
-                           _rate(np.unwrap(yaw), times)], axis=1)  # fmt: skip
+        states = np.stack([values["x"][idx], values["y"][idx], yaw, speed, *causal_rates(times, yaw, speed)], axis=1)
         if pedestrians:
             track = Track(tid, states, np.ones(len(idx), bool), PEDESTRIAN_SIZE_M, PEDESTRIAN_SIZE_M, "pedestrian")
         else:

@@ -90,8 +90,10 @@ def _finite(value: float, fallback: float = 0.0) -> float:
 def annotation_states(helper, annotations: list[dict]) -> np.ndarray:
     """States ``[N, 6]`` (x, y, yaw, v, a, yaw_rate) of consecutive annotations of one instance, oldest first.
 
-    v, a and yaw rate are the devkit's backward differences; where it has none (the instance's first annotation)
-    v falls back to the forward difference to the next annotation, a and yaw rate to 0."""
+    v, a and yaw rate are the devkit's backward differences over the previous annotation (0.5 s before: the
+    project's causal estimator, ``riskplan.data.kinematics``, at 2 Hz). Where it has none (the instance's first
+    annotation) v falls back to the distance to the next annotation of ``annotations`` over the time to it (0 when
+    it is the last one: the future is never read), a and yaw rate to 0."""
     out = np.zeros((len(annotations), 6))
     for i, ann in enumerate(annotations):
         inst, st = ann["instance_token"], ann["sample_token"]
@@ -101,7 +103,7 @@ def annotation_states(helper, annotations: list[dict]) -> np.ndarray:
         out[i, 4] = _finite(helper.get_acceleration_for_agent(inst, st))
         out[i, 5] = _finite(helper.get_heading_change_rate_for_agent(inst, st))
     for i in np.flatnonzero(np.isnan(out[:, 3])):
-        nxt = helper.data.get("sample_annotation", annotations[i]["next"]) if annotations[i]["next"] else None
+        nxt = annotations[i + 1] if i + 1 < len(annotations) else None
         if nxt is None:
             out[i, 3] = 0.0
             continue

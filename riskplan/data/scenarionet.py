@@ -15,6 +15,7 @@ from typing import Any
 import numpy as np
 
 from riskplan.data.build import DatasetConfig, recordings_job
+from riskplan.data.kinematics import causal_rates_by_run
 from riskplan.data.lane_cleanup import clean_lane_graph
 from riskplan.data.recording import Recording, Track
 from riskplan.errors import UserError
@@ -71,21 +72,6 @@ def load_scenario(path: str | Path) -> dict:
     return data
 
 
-def _rates(values: np.ndarray, valid: np.ndarray, dt: float, angle: bool = False) -> np.ndarray:
-    """Time derivative of ``values`` over each contiguous valid run (central differences; 0 on 1-step runs)."""
-    out = np.zeros(len(values))
-    idx = np.flatnonzero(valid)
-    if len(idx) == 0:
-        return out
-    breaks = np.flatnonzero(np.diff(idx) > 1) + 1
-    for run in np.split(idx, breaks):
-        if len(run) < 2:
-            continue
-        v = np.unwrap(values[run]) if angle else values[run]
-        out[run] = np.gradient(v, dt)
-    return out
-
-
 def _track(agent_id: str, raw: dict, step: int, dt: float) -> Track | None:
     """One ScenarioNet track on the (sub)sampled grid, or None for static/unknown object types."""
     kind = TRACK_KINDS.get(str(raw.get("type")))
@@ -107,7 +93,8 @@ def _track(agent_id: str, raw: dict, step: int, dt: float) -> Track | None:
         return None
     speed = np.linalg.norm(vel, axis=1)
     yaw = wrap_angle(heading)
-    states = np.stack([pos[:, 0], pos[:, 1], yaw, speed, _rates(speed, valid, dt), _rates(yaw, valid, dt, True)], 1)
+    states = np.stack([pos[:, 0], pos[:, 1], yaw, speed, *causal_rates_by_run(np.arange(len(yaw)) * dt, yaw, speed,
+                                                                               valid)], 1)
     states[~valid] = 0.0
     first = int(np.flatnonzero(valid)[0])
     # Some converters swap the ego's length and width: a vehicle box is longer than wide.

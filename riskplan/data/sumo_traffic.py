@@ -18,6 +18,7 @@ import numpy as np
 from pydantic import Field, model_validator
 
 from riskplan.config import StrictModel
+from riskplan.data.kinematics import causal_rates
 from riskplan.data.build import DatasetConfig, recordings_job
 from riskplan.data.lane_cleanup import clean_lane_graph
 from riskplan.data.recording import Recording, Track
@@ -163,8 +164,8 @@ class TrafficRecorder:
         self.step += 1
 
     def tracks(self, dt: float, start: int = 0, stop: int | None = None, min_steps: int = 2) -> dict[str, Track]:
-        """Tracks on the step grid ``[start, stop)`` (relative time 0 at ``start``), with yaw rate from the yaw
-        history; tracks with fewer than ``min_steps`` valid steps are dropped."""
+        """Tracks on the step grid ``[start, stop)`` (relative time 0 at ``start``), acceleration and yaw rate by the
+        causal estimator (``riskplan.data.kinematics``); tracks with fewer than ``min_steps`` valid steps are dropped."""
         stop = self.step if stop is None else stop
         n = stop - start
         out: dict[str, Track] = {}
@@ -174,23 +175,17 @@ class TrafficRecorder:
             keep = (steps >= start) & (steps < stop)
             if keep.sum() < min_steps:
                 continue
-            yaw_rate = _yaw_rate(steps, arr[:, 3], dt)
+            accel, yaw_rate = causal_rates(steps * dt, arr[:, 3], arr[:, 4])
             states = np.zeros((n, 6))
             valid = np.zeros(n, dtype=bool)
             idx = steps[keep] - start
-            states[idx, :5] = arr[keep, 1:6]
+            states[idx, :4] = arr[keep, 1:5]
+            states[idx, 4] = accel[keep]
             states[idx, 5] = yaw_rate[keep]
             valid[idx] = True
             length, width = self.sizes[tid]
             out[tid] = Track(tid, states, valid, length=length, width=width, kind="vehicle")
         return out
-
-
-def _yaw_rate(steps: np.ndarray, yaw: np.ndarray, dt: float) -> np.ndarray:
-    """Yaw rate (rad/s) by central differences of the unwrapped yaw; rows are consecutive steps of one track."""
-    if len(yaw) < 2:
-        return np.zeros_like(yaw)
-    return np.gradient(np.unwrap(yaw), steps * dt)
 
 
 def random_route(net, start_edge, rng: np.random.Generator, num_edges: int, vclass: str = "passenger") -> list[str]:

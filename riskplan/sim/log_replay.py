@@ -26,6 +26,7 @@ from typing import Literal
 
 import numpy as np
 
+from riskplan.data.kinematics import RATE_WINDOW_S
 from riskplan.data.recording import Recording, Track
 from riskplan.errors import UserError
 from riskplan.geometry import offset_along, wrap_angle
@@ -33,13 +34,13 @@ from riskplan.maps.lane_graph import arc_lengths
 from riskplan.maps.reference_path import ReferencePath, project_on_polyline
 from riskplan.planning.bicycle import rk4_step
 from riskplan.planning.pdm_closed import IDMParameters, idm_acceleration
-from riskplan.prediction.base import AgentTrack, Scene
+from riskplan.prediction.base import Scene
 from riskplan.sim.collision import Collision, VehicleBox, find_collision
 from riskplan.sim.fault import classify_collision
 from riskplan.sim.log_scenario import LogScenario, ego_route, route_explains_log
 from riskplan.sim.scenario import EgoSpec
 from riskplan.sim.traffic import EGO_ID, Insertion
-from riskplan.sim.world import StepResult, feasible_control
+from riskplan.sim.world import StepResult, feasible_control, observed_track
 
 ReplayMode = Literal["non_reactive", "reactive"]
 REPLAY_MODES: tuple[ReplayMode, ...] = ("non_reactive", "reactive")
@@ -157,7 +158,7 @@ class LogReplayWorld:
         self._prefill_history()
         self._theta = self._project(*self._state[:2])
         self._update_agents()
-        self._record_ego(0.0)
+        self._record_ego()
 
     # ----- set-up -------------------------------------------------------------------------------------------------
     def _ego_log_state(self, frame: float, delta: float) -> np.ndarray:
@@ -199,7 +200,7 @@ class LogReplayWorld:
             frame = self._frame(k)
             for tid, path in [(EGO_ID, self._ego_log), *self._logs.items()]:
                 if path.covers(frame):
-                    self._history.setdefault(tid, []).append([k * self.dt, *path.state(frame)])
+                    self._history.setdefault(tid, []).append([k * self.dt, *path.state(frame)[:4]])
 
     def _frame(self, step: int) -> float:
         return self._frame0 + step / self._substeps
@@ -254,8 +255,8 @@ class LogReplayWorld:
         sizes.update({b.id: (b.length, b.width) for b in self._boxes})
         for vid, (length, width) in sizes.items():
             rows = np.array(self._history[vid])
-            rows = rows[rows[:, 0] >= since]
-            agents[vid] = AgentTrack(vid, rows[:, 0], rows[:, 1:], length=length, width=width)
+            rows = rows[rows[:, 0] >= since - RATE_WINDOW_S]
+            agents[vid] = observed_track(vid, rows, since, length, width)
         return Scene(t=self.t, agents=agents, lane_graph=self.lane_graph, ego_id=EGO_ID)
 
     # ----- stepping -----------------------------------------------------------------------------------------------
@@ -267,7 +268,6 @@ class LogReplayWorld:
         if self.ego_controller == "log":
             old = self._state
             self._state = self._ego_log_state(self._frame(self._step), delta=float(old[3]))
-            u = (self._state[[3, 4]] - old[[3, 4]]) / self.dt
         else:
             u = self.effective_control(control)
             new = rk4_step(self._state, u, self.dt, self.wheelbase)
@@ -276,7 +276,7 @@ class LogReplayWorld:
             new[2] = wrap_angle(new[2])
             self._state = new
         self._update_agents()
-        self._record_ego(float(u[1]))
+        self._record_ego()
         self._theta = self._project(*self._state[:2])
         return StepResult(t=self.t, collision=self._judged(find_collision(self.ego_box(), self._boxes)),
                              reached_goal=self._theta >= self.goal_theta,
@@ -296,7 +296,7 @@ class LogReplayWorld:
             x, y, yaw, v = state[:4]
             boxes.append(VehicleBox(tid, float(x), float(y), float(yaw), float(v), path.track.length,
                                     path.track.width))
-            self._history.setdefault(tid, []).append([self.t, *state])
+            self._history.setdefault(tid, []).append([self.t, *state[:4]])
         self._boxes = boxes
 
     def _unlogged_obstacles(self) -> list[VehicleBox]:
@@ -362,11 +362,9 @@ class LogReplayWorld:
                     best, v_lead = gap, max(box.v * float(np.cos(box.yaw - path.yaw[j])), 0.0)
         return best, v_lead
 
-    def _record_ego(self, accel: float) -> None:
+    def _record_ego(self) -> None:
         box = self.ego_box()
-        _, _, yaw, delta, v = self._state
-        self._history.setdefault(EGO_ID, []).append(
-            [self.t, box.x, box.y, yaw, v, accel, v * np.tan(delta) / self.wheelbase])
+        self._history.setdefault(EGO_ID, []).append([self.t, box.x, box.y, box.yaw, box.v])
 
     def _judged(self, collision: Collision | None) -> Collision | None:
         """``collision`` with nuPlan's at-fault verdict; a side hit is the ego's fault when it straddles its lane

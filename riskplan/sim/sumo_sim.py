@@ -16,13 +16,14 @@ import libsumo
 import numpy as np
 from shapely.geometry import LineString, Point
 
+from riskplan.data.kinematics import RATE_WINDOW_S
 from riskplan.errors import UserError
 from riskplan.geometry import offset_along, wrap_angle
 from riskplan.maps.lane_graph import LaneGraph, arc_lengths
 from riskplan.maps.reference_path import ReferencePath, project_on_polyline
 from riskplan.maps.sumo_adapter import load_sumo_net, route_edges
 from riskplan.planning.bicycle import rk4_step
-from riskplan.prediction.base import AgentTrack, Scene
+from riskplan.prediction.base import Scene
 from riskplan.sim.collision import Collision, VehicleBox, find_collision
 from riskplan.sim.ego_controller import EGO_CONTROLLERS, EgoController
 from riskplan.sim.fault import RightOfWay, classify_collision
@@ -35,7 +36,7 @@ from riskplan.sim.traffic import (
     draw_traffic,
     route_file_xml,
 )
-from riskplan.sim.world import StepResult, feasible_control
+from riskplan.sim.world import StepResult, feasible_control, observed_track
 from riskplan.sumo import (
     start_sumo,
     sumo_angle,
@@ -83,9 +84,6 @@ class TrackHistory:
             self._n = self.capacity - 1
         self._rows[self._n] = row
         self._n += 1
-
-    def last(self) -> np.ndarray:
-        return self._rows[self._n - 1]
 
     def since(self, t0: float) -> np.ndarray:
         """A copy of the kept rows with ``t >= t0``."""
@@ -200,7 +198,7 @@ class SumoSimulation:
         self._t0 = libsumo.simulation.getTime()
         self.t = 0.0
         self._note_insertions()
-        self._record(np.zeros(2))
+        self._record()
         self._apply_behaviour()
 
     # ----- queries ------------------------------------------------------------------------------------------------
@@ -257,9 +255,8 @@ class SumoSimulation:
         """Tracks (last ``history_s`` seconds, box centres) of the ego and every vehicle now in the network."""
         agents, since = {}, self.t - history_s - 1e-9
         for vid in [EGO_ID, *(b.id for b in self._boxes)]:
-            rows = self._history[vid].since(since)
-            length, width = self._sizes[vid]
-            agents[vid] = AgentTrack(vid, rows[:, 0], rows[:, 1:], length=length, width=width)
+            rows = self._history[vid].since(since - RATE_WINDOW_S)
+            agents[vid] = observed_track(vid, rows, since, *self._sizes[vid])
         return Scene(t=self.t, agents=agents, lane_graph=self.lane_graph, ego_id=EGO_ID)
 
     # ----- stepping -----------------------------------------------------------------------------------------------
@@ -267,7 +264,7 @@ class SumoSimulation:
         """Apply ``[delta_dot, a]`` for one step (clipped to the bounds), advance SUMO, check collision and goal."""
         if self.sumo_drives_ego:
             libsumo.simulationStep()
-            u = self._read_sumo_ego()
+            self._read_sumo_ego()
         else:
             u = self.effective_control(control)
             new = rk4_step(self._state, u, self.dt, self.wheelbase)
@@ -281,7 +278,7 @@ class SumoSimulation:
             self._set_ego_speed()
         self.t = round(libsumo.simulation.getTime() - self._t0, 9)
         self._note_insertions()
-        self._record(u)
+        self._record()
         self._apply_behaviour()
         self._theta = self.progress()
         return StepResult(
@@ -325,14 +322,14 @@ class SumoSimulation:
         fault = classify_collision(self.ego_box(), other, self.in_junction(), priority)
         return replace(collision, kind=fault.kind, at_fault=fault.at_fault)
 
-    def _read_sumo_ego(self) -> np.ndarray:
-        """Take the SUMO-driven ego's new pose and speed as our state (rear axle; steering from the yaw rate);
-        returns the control ``[delta_dot, a]`` that happened. Once it has left the network at its route's end (a
-        road that ends at the map's edge), it drives on straight at its speed, as the road would lead it on."""
+    def _read_sumo_ego(self) -> None:
+        """Take the SUMO-driven ego's new pose and speed as our state (rear axle; steering from the yaw rate). Once
+        it has left the network at its route's end (a road that ends at the map's edge), it drives on straight at its
+        speed, as the road would lead it on."""
         if EGO_ID not in libsumo.vehicle.getIDList():
             x, y, yaw, delta, v = self._state
             self._state = np.array([*offset_along(x, y, yaw, v * self.dt), yaw, delta, v])
-            return np.zeros(2)
+            return
         old = self._state
         fx, fy = libsumo.vehicle.getPosition(EGO_ID)
         yaw = yaw_from_sumo(libsumo.vehicle.getAngle(EGO_ID))
@@ -341,7 +338,6 @@ class SumoSimulation:
         yaw_rate = float(wrap_angle(yaw - old[2])) / self.dt
         delta = float(np.arctan(yaw_rate * self.wheelbase / v)) if v > 0.1 else old[3]
         self._state = np.array([*offset_along(fx, fy, yaw, -front), yaw, delta, v])
-        return np.array([(delta - old[3]) / self.dt, (v - old[4]) / self.dt])
 
     def _place_ego(self) -> None:
         """Put the SUMO ego where our bicycle is (front bumper centre, SUMO angle); applied in the next SUMO step."""
@@ -357,11 +353,11 @@ class SumoSimulation:
         if EGO_ID in libsumo.vehicle.getIDList():
             libsumo.vehicle.setPreviousSpeed(EGO_ID, float(self._state[4]))
 
-    def _record(self, ego_control: np.ndarray) -> None:
-        """Append this instant to every history: the ego from our state, traffic from SUMO (front bumper -> centre)."""
+    def _record(self) -> None:
+        """Append this instant to every history (t, box centre, yaw, speed): the ego from our state, traffic from
+        SUMO (front bumper -> centre)."""
         box = self.ego_box()
-        x, y, yaw, delta, v = self._state
-        self._push(EGO_ID, [self.t, box.x, box.y, yaw, v, ego_control[1], v * np.tan(delta) / self.wheelbase])
+        self._push(EGO_ID, [self.t, box.x, box.y, box.yaw, box.v])
         boxes = []
         for vid in libsumo.vehicle.getIDList():
             if vid == EGO_ID:
@@ -369,10 +365,8 @@ class SumoSimulation:
             if vid not in self._sizes:
                 self._sizes[vid] = vehicle_size(vid)
             length, width = self._sizes[vid]
-            cx, cy, yaw, speed, accel = vehicle_state(vid, length)
-            history = self._history.get(vid)
-            yaw_rate = 0.0 if history is None else float(wrap_angle(yaw - history.last()[3])) / self.dt
-            self._push(vid, [self.t, cx, cy, yaw, speed, accel, yaw_rate])
+            cx, cy, yaw, speed, _ = vehicle_state(vid, length)
+            self._push(vid, [self.t, cx, cy, yaw, speed])
             boxes.append(VehicleBox(vid, cx, cy, yaw, speed, length, width))
         self._boxes = boxes
 

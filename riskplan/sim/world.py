@@ -11,9 +11,10 @@ from typing import Protocol
 
 import numpy as np
 
+from riskplan.data.kinematics import causal_rates
 from riskplan.maps.lane_graph import LaneGraph
 from riskplan.maps.reference_path import ReferencePath
-from riskplan.prediction.base import Scene
+from riskplan.prediction.base import AgentTrack, Scene
 from riskplan.sim.collision import Collision, VehicleBox
 from riskplan.sim.traffic import Insertion
 
@@ -75,3 +76,14 @@ class World(Protocol):
     def insertions(self) -> list[Insertion]: ...
 
     def step(self, control: np.ndarray) -> StepResult: ...
+
+
+def observed_track(agent_id: str, rows: np.ndarray, since: float, length: float, width: float) -> AgentTrack:
+    """An agent's ``AgentTrack`` from a world's observation rows ``[n, 5]`` (t, x, y, yaw, v), oldest first, that
+    reach at least ``RATE_WINDOW_S`` before ``since``: acceleration and yaw rate by the causal estimator
+    (``riskplan.data.kinematics``, as every data source), rows before ``since`` dropped."""
+    accel, yaw_rate = causal_rates(rows[:, 0], rows[:, 3], rows[:, 4])
+    keep = rows[:, 0] >= since
+    states = np.column_stack([rows[keep, 1:5], accel[keep], yaw_rate[keep]])
+    return AgentTrack(agent_id, rows[keep, 0], states, length=length, width=width)
+

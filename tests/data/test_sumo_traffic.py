@@ -87,12 +87,12 @@ def test_simulated_recordings_slices_and_derivatives(tiny_grid):
         for tr in r.tracks.values():
             assert tr.states.shape == (120, 6) and tr.valid.sum() >= 5
             s = tr.states
-            both = tr.valid[1:] & tr.valid[:-1]
-            # SUMO's acceleration is the last step's speed change.
-            assert np.allclose((s[1:, 3] - s[:-1, 3])[both] / 0.1, s[1:, 4][both], atol=1e-6)
-            # Yaw rate integrates to the yaw change (trapezoid of central differences, loose).
-            dyaw = np.array([math.remainder(d, 2 * math.pi) for d in np.diff(s[:, 2])])[both]
-            assert np.abs(dyaw / 0.1 - 0.5 * (s[1:, 5] + s[:-1, 5])[both]).max() < 2.0
+            # The causal estimator: differences over the last 0.5 s (5 steps), wherever the track has them.
+            full = np.array([tr.valid[i - 5 : i + 1].all() for i in range(5, 120)])
+            now, back = np.arange(5, 120)[full], np.arange(0, 115)[full]
+            assert np.allclose((s[now, 3] - s[back, 3]) / 0.5, s[now, 4], atol=1e-9)
+            dyaw = np.array([math.remainder(d, 2 * math.pi) for d in s[now, 2] - s[back, 2]])
+            assert np.allclose(dyaw / 0.5, s[now, 5], atol=1e-9)
             assert np.all(np.abs(s[tr.valid, 2]) <= math.pi)
     # Vehicles turn: some track changes heading by more than 60 degrees.
     turned = [np.ptp(np.unwrap(t.states[t.valid, 2])) for r in recs for t in r.tracks.values()]
