@@ -9,6 +9,20 @@ import typer
 from riskplan.cli.app import app
 
 
+TRAINED_ON = {
+    "sumo": "SUMO traffic only (riskplan data build --source sumo)",
+    "interaction": "INTERACTION drone recordings (Zhan et al. 2019, arXiv:1910.03088); for non-commercial research "
+                   "use under the dataset's terms",
+}
+
+
+def trained_on(data: dict, init: Path | None) -> str:
+    """The card's one-line statement of the training data (and the checkpoint fine-tuned from)."""
+    source = str(data.get("source", "unknown"))
+    text = TRAINED_ON.get(source, f"riskplan data build --source {source}")
+    return text + (f", fine-tuned from {init}" if init is not None else "")
+
+
 @app.command("train")
 def train(
     config: Path = typer.Option(
@@ -29,6 +43,10 @@ def train(
         False, "--tensorboard", help="also log losses and validation metrics per epoch to --out/tensorboard "
         "(train.tensorboard; needs the tensorboard package)."
     ),
+    init: Path | None = typer.Option(
+        None, "--init", help="start from this TRTP checkpoint's weights (fine-tuning, e.g. a SUMO-trained model on "
+        "real data); the config's model section must be the one it was trained with."
+    ),
     export: Path | None = typer.Option(
         None, "--export", help="also write the best checkpoint here (no resume state) with a JSON card beside it."
     ),
@@ -48,7 +66,8 @@ def train(
     dataset = load_training_data(data, val_fraction)
     typer.echo(f"train {len(dataset.train)} samples, val {len(dataset.val)} samples ({dataset.description['validation_from']})")
     result = train_trtp(
-        dataset.train, dataset.val, cfg, out, seed, dataset.sample_config, dataset.description, resume=resume
+        dataset.train, dataset.val, cfg, out, seed, dataset.sample_config, dataset.description, resume=resume,
+        init=init,
     )
     summary = {
         "best_checkpoint": str(result.best_path),
@@ -60,17 +79,19 @@ def train(
         "config": cfg.model_dump(mode="json"),
         "seed": seed,
         "data": dataset.description,
+        "init": None if init is None else str(init),
     }
     atomic_write_json(Path(out) / "summary.json", summary, indent=1)
     if export is not None:
         from riskplan.prediction.trtp.checkpoint import export_checkpoint
 
         command = f"riskplan train --config {config} --data {data} --out {out} --seed {seed}"
-        command += (f" --epochs {epochs}" if epochs is not None else "") + f" --export {export}"
+        command += (f" --epochs {epochs}" if epochs is not None else "") + (f" --init {init}" if init else "")
+        command += f" --export {export}"
         from riskplan import __version__
         from riskplan.experiments.results import git_commit, machine_info
 
-        card = {"model": "TRTP", "trained_on": "SUMO traffic only (riskplan data build --source sumo)"} | summary
+        card = {"model": "TRTP", "trained_on": trained_on(dataset.description, init)} | summary
         provenance = {"command": command, "commit": git_commit(), "riskplan_version": __version__,
                       "machine": machine_info()}  # fmt: skip
         card_path = export_checkpoint(result.best_path, export, card | provenance)

@@ -135,3 +135,22 @@ def test_cli_train_on_a_missing_cache_prints_one_line(tmp_path):
     )  # fmt: skip
     assert res.returncode == 2
     assert "not a dataset cache" in res.stderr and "Traceback" not in res.stderr
+
+
+def test_fine_tuning_starts_from_the_given_weights(tmp_path, data):
+    """``init``: zero epochs of change would give the initial checkpoint back, so after training from it the loss
+    starts where the checkpoint ended (far below a fresh model's), and a mismatched model config is refused."""
+    train, val = data
+    cfg = _cfg(3)
+    first = train_trtp(train, val, cfg, tmp_path / "a", 0, SAMPLE_CONFIG, {})
+    start = load_checkpoint(first.best_path).model
+    tuned = train_trtp(train, val, _cfg(1), tmp_path / "b", 5, SAMPLE_CONFIG, {}, init=first.best_path)
+    with (tmp_path / "b" / "log.csv").open() as f:
+        first_epoch_loss = float(next(csv.DictReader(f))["train_loss"])
+    torch.manual_seed(5)
+    fresh = _loss(TRTP(SMALL).eval(), train, cfg)
+    assert first_epoch_loss < 0.8 * fresh
+    assert _loss(load_checkpoint(tuned.best_path).model, val, cfg) <= 1.2 * _loss(start, val, cfg)
+    other = TRTPTrainFile(model=SMALL.model_copy(update={"hidden": 16}), train=cfg.train)
+    with pytest.raises(UserError, match="--init"):
+        train_trtp(train, val, other, tmp_path / "c", 0, SAMPLE_CONFIG, {}, init=first.best_path)

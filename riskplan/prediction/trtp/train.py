@@ -157,9 +157,11 @@ def train_trtp(
     sample_config: dict[str, Any],
     data: dict[str, Any],
     resume: bool = False,
+    init: str | Path | None = None,
 ) -> TrainResult:
     """Train on ``train_samples``, select the best epoch on ``val_samples``; writes ``best.pt``, ``last.pt`` and
-    ``log.csv`` under ``out_dir``. ``resume`` continues from ``last.pt`` there."""
+    ``log.csv`` under ``out_dir``. ``resume`` continues from ``last.pt`` there. ``init``: start from this
+    checkpoint's weights (fine-tuning; its model config must equal ``cfg.model``) instead of the seed's."""
     tc = cfg.train
     torch.set_num_threads(tc.threads)
     out_dir = Path(out_dir)
@@ -180,6 +182,12 @@ def train_trtp(
     device = resolve_device(tc.device)
     torch.manual_seed(seed)
     model = TRTP(cfg.model).to(device)
+    if init is not None:
+        start = load_checkpoint(init)
+        if start.model_config != cfg.model:
+            raise UserError(f"--init: {init} has another model config than {cfg.model.__class__.__name__} of the "
+                            "config: fine-tune with the model section it was trained with")
+        model.load_state_dict(start.model.state_dict())
     optimiser = torch.optim.AdamW(model.parameters(), lr=tc.lr, weight_decay=tc.weight_decay)
     schedule = torch.optim.lr_scheduler.CosineAnnealingLR(optimiser, T_max=tc.epochs, eta_min=tc.lr * tc.min_lr_fraction)
     start_epoch, best_epoch, best_value, best_metrics, seconds, cpu_seconds = 0, -1, math.inf, {}, 0.0, 0.0
