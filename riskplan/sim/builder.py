@@ -171,6 +171,19 @@ def lone_arrival_time(net_path: Path, edges: list[str], depart_pos: float, start
     return None
 
 
+MIN_APPROACH_M = 5.0  # an ego approach shorter than this cannot hold the car (4.5 m) before the junction
+
+
+@dataclass(frozen=True)
+class EgoStart:
+    """The ego's start: the edges from its start edge to the junction, its start lane and its front bumper's
+    position on that lane (m)."""
+
+    edges: list[str]
+    lane: str
+    pos: float
+
+
 @dataclass(frozen=True)
 class JunctionSummary:
     """A junction the builder can build on: SUMO node id, position (m, net frame), the edges arriving at it and
@@ -212,11 +225,13 @@ class ScenarioBuilder:
 
     def manoeuvres(self, node) -> tuple[str, ...]:
         """The manoeuvres ``scenario new`` builds at ``node`` without ``--approach``: the ego's connection for it
-        exists (``ego_connection``) and another approach's path meets it inside the junction (``conflicts``)."""
+        exists (``ego_connection``), its approach holds the ego (``ego_start``) and another approach's path meets
+        it inside the junction (``conflicts``)."""
         out = []
         for manoeuvre in DIRECTIONS:
             try:
                 conn = self.ego_connection(node, manoeuvre)  # type: ignore[arg-type]
+                self.ego_start(conn)
                 lanes = self.lane_graph.route(conn.getFromLane().getID(), conn.getToLane().getID())
             except UserError:
                 continue
@@ -274,24 +289,41 @@ class ScenarioBuilder:
         return min(candidates, key=lambda c: (rank[c.getDirection()], -c.getFrom().getLength(),
                                               c.getFromLane().getIndex()))
 
-    def _upstream(self, edge, need_m: float, lane_index: int) -> tuple[list, int]:
+    def _upstream(self, edge, need_m: float, lane_index: int) -> tuple[list, list[int]]:
         """Edges leading straight into ``edge`` (oldest first, ``edge`` last) until they hold ``need_m`` metres
-        (or the road ends), and the lane index on the first one that leads to ``lane_index`` on ``edge``."""
-        chain, total = [edge], edge.getLength()
+        (or the road ends), and the lane index on each of them that leads to ``lane_index`` on ``edge``."""
+        chain, lanes, total = [edge], [lane_index], edge.getLength()
         while total < need_m:
             feeders = []
             for from_edge, conns in chain[0].getIncoming().items():
                 if from_edge.getFunction() == "internal" or from_edge in chain:
                     continue
                 for conn in conns:
-                    if conn.getToLane().getIndex() == lane_index and conn.getDirection() in ("s", "R", "L"):
+                    if conn.getToLane().getIndex() == lanes[0] and conn.getDirection() in ("s", "R", "L"):
                         feeders.append((from_edge, conn.getFromLane().getIndex()))
             if not feeders:
                 break
             from_edge, lane_index = feeders[0]
             chain.insert(0, from_edge)
+            lanes.insert(0, lane_index)
             total += from_edge.getLength()
-        return chain, lane_index
+        return chain, lanes
+
+    def ego_start(self, conn) -> EgoStart:
+        """Where the ego starts before taking ``conn``: its front bumper ``approach_m`` before the junction, on
+        whichever edge of its approach that point lies, or 1 m into the approach where the road begins closer.
+        A UserError when the approach cannot hold the ego."""
+        chain, lanes = self._upstream(conn.getFrom(), self.options.approach_m + 5.0, conn.getFromLane().getIndex())
+        starts = np.concatenate([[0.0], np.cumsum([e.getLength() for e in chain])])
+        if starts[-1] < MIN_APPROACH_M:
+            raise UserError(f"junction {conn.getFrom().getToNode().getID()!r}: the ego's approach "
+                            f"{' -> '.join(e.getID() for e in chain)} is {starts[-1]:.1f} m long (no edge leads "
+                            f"straight into it), too short to hold the ego ({MIN_APPROACH_M:.0f} m); pick another "
+                            "--approach or junction")  # fmt: skip
+        front = max(starts[-1] - self.options.approach_m, 1.0)  # m from the approach's start
+        first = int(np.searchsorted(starts, front, side="right")) - 1
+        return EgoStart([e.getID() for e in chain[first:]], f"{chain[first].getID()}_{lanes[first]}",
+                        float(front - starts[first]))
 
     # ----- conflicts ------------------------------------------------------------------------------------------
     def conflicts(self, node, ego_conn, ego_line: LineString, ego_start_s: float) -> list[Conflict]:
@@ -324,32 +356,29 @@ class ScenarioBuilder:
         opt = self.options
         node = self.junction(junction_id)
         conn = self.ego_connection(node, manoeuvre, approach)
-        ego_edges, ego_lane_index = self._upstream(conn.getFrom(), opt.approach_m + 5.0, conn.getFromLane().getIndex())
-        start_lane = f"{ego_edges[0].getID()}_{ego_lane_index}"
-        before = sum(e.getLength() for e in ego_edges[1:])
-        front_pos = max(ego_edges[0].getLength() + before - opt.approach_m, 1.0)
+        start = self.ego_start(conn)
         exit_lane = conn.getToLane()
         goal_distance = float(min(opt.goal_m, exit_lane.getLength() - 1.0))
         try:
-            ego_lanes = self.lane_graph.route(start_lane, exit_lane.getID())
+            ego_lanes = self.lane_graph.route(start.lane, exit_lane.getID())
         except UserError:
-            raise UserError(f"junction {junction_id!r}: the {manoeuvre} manoeuvre from {start_lane!r} has no lane "
+            raise UserError(f"junction {junction_id!r}: the {manoeuvre} manoeuvre from {start.lane!r} has no lane "
                             f"route to {exit_lane.getID()!r}") from None
         ego_line = LineString(self.lane_graph.route_centerline(ego_lanes))
-        start_s = ego_line.project(Point(self.lane_graph[start_lane].pose_at(front_pos)[:2]))
+        start_s = ego_line.project(Point(self.lane_graph[start.lane].pose_at(start.pos)[:2]))
         conflicts = self.conflicts(node, conn, ego_line, start_s)
         if not conflicts:
             raise UserError(f"junction {junction_id!r}: no other approach meets the ego's {manoeuvre} path, so there "
                             "is no interaction to build a scenario from")
-        ego_route = ([*(e.getID() for e in ego_edges), conn.getTo().getID()], front_pos)
-        traffic = [self._group(approach_id, [c for c in conflicts if c.approach == approach_id], ego_route)
+        traffic = [self._group(approach_id, [c for c in conflicts if c.approach == approach_id], start,
+                               conn.getTo().getID())
                    for approach_id in dict.fromkeys(c.approach for c in conflicts)]  # fmt: skip
         direction = conn.getDirection()
         scenario = {
             "description": f"ego from {conn.getFrom().getID()} makes a {manoeuvre} ({direction}) at junction "
                            f"{junction_id} into {conn.getTo().getID()}; traffic from {len(traffic)} approaches meets it",
             "net": self.net_path.name,
-            "ego": {"lane": start_lane, "pos": round(front_pos, 2), "speed": opt.ego_speed,
+            "ego": {"lane": start.lane, "pos": round(start.pos, 2), "speed": opt.ego_speed,
                     "max_speed": opt.ego_max_speed},
             "goal": {"lane": exit_lane.getID(), "distance": round(goal_distance, 2)},
             "time_limit": opt.time_limit,
@@ -358,20 +387,19 @@ class ScenarioBuilder:
         }  # fmt: skip
         return scenario, conflicts
 
-    def _group(self, approach_id: str, conflicts: list[Conflict], ego_route: tuple[list[str], float]) -> dict:
+    def _group(self, approach_id: str, conflicts: list[Conflict], ego: EgoStart, ego_exit: str) -> dict:
         """One traffic group on an approach: its conflicting routes, a fixed depart position and a depart-time
         range such that a vehicle at the middle of the speed range reaches the group's first conflict point
         within ``meet_window_s`` of the ego (both arrival times from lone SUMO runs, ``lone_arrival_time``;
-        ``ego_route`` = the ego's edges and start position). Platoons (``vehicles_per_approach`` > 1) start behind
-        the first vehicle on the same edge, an earlier one where that is too short (``platoon_start``), closer
-        together where no edge holds them at the usual spacing (``platoon_spacing``)."""
+        the ego from its start ``ego`` into the edge ``ego_exit``). Platoons (``vehicles_per_approach`` > 1) start
+        behind the first vehicle on the same edge, an earlier one where that is too short (``platoon_start``),
+        closer together where no edge holds them at the usual spacing (``platoon_spacing``)."""
         opt = self.options
         approach = self.net.getEdge(approach_id)
         v_lo, v_hi = (min(f * approach.getSpeed(), opt.max_traffic_speed) for f in opt.speed_fraction)
         v_mid = 0.5 * (v_lo + v_hi)
         first = min(conflicts, key=lambda c: c.ego_distance)
-        ego_edges, ego_pos = ego_route
-        ego_t = lone_arrival_time(self.net_path, ego_edges, ego_pos, opt.ego_speed, first.point,
+        ego_t = lone_arrival_time(self.net_path, [*ego.edges, ego_exit], ego.pos, opt.ego_speed, first.point,
                                   max_speed=opt.ego_max_speed, accel=3.0)
         if ego_t is None:  # the ego's conflict point is on its route: only a broken net gets here
             raise UserError(f"the ego never reaches its conflict point with {approach_id!r} in a lone SUMO run")
