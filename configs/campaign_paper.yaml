@@ -7,6 +7,9 @@ seed: 0
 episodes: 100
 reference: TRTP + MPCC          # every other method is tested against this one
 key_frame_seed: 0
+# Rerun recordings of chosen episodes, runs/<scenario>/<method>/rerun/seed_<n>.rrd (needs rerun-sdk, the viz
+# extra; seeds of the campaign; methods: labels, every method when left out):
+# rerun: {seeds: [0, 3], methods: [TRTP + MPCC, CSP + MPCC]}
 methods:
   - label: TRTP + MPCC           # the paper's method (with riskplan's safety layer)
     config: simulate_trtp.yaml

@@ -229,7 +229,8 @@ def campaign(
     Every (scenario, method) cell is a run folder under OUT/runs/; episodes are appended as they finish, so a rerun
     after a crash only runs what is missing. OUT/report/ holds one table per scenario in the paper's format with the
     planning metrics (markdown + CSV), tests against the reference method, speed-over-time curves, box plots,
-    key frames of one seed per method and the workers' memory.
+    key frames of one seed per method and the workers' memory. A `rerun` block in the file (seeds, methods) adds
+    Rerun recordings of those episodes: OUT/runs/<scenario>/<method>/rerun/seed_<n>.rrd (needs the viz extra).
     """
     from riskplan.experiments.campaign import load_campaign, run_campaign
     from riskplan.parallel import ParallelConfig

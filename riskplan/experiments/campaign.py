@@ -5,13 +5,14 @@ left only the drawing.
 
 Layout of ``OUT``: ``campaign.json`` (the campaign config as last run, version, commit, machine), ``runs/<scenario>/<method>/``
 (``<scenario>``: the library name, or the stem of a scenario given as a path, made distinct; run folders of
-``riskplan simulate``: ``episodes.jsonl`` appended as episodes end, ``run.json``, ``summary.*``, ``free_flow.json``)
-and ``report/``. A rerun skips the episodes already written, so a crash loses at most the episodes in flight and
-the tables come out the same.
+``riskplan simulate``: ``episodes.jsonl`` appended as episodes end, ``run.json``, ``summary.*``, ``free_flow.json``,
+and with the config's ``rerun`` block ``rerun/seed_<n>.rrd``) and ``report/``. A rerun skips the episodes (and
+recordings) already written, so a crash loses at most the episodes in flight and the tables come out the same.
 """
 
 from __future__ import annotations
 
+import importlib.util
 from datetime import datetime, timezone
 from pathlib import Path
 from typing import Any
@@ -23,8 +24,9 @@ import riskplan
 from riskplan.config import StrictModel, build_config, deep_merge, load_config, read_yaml
 from riskplan.errors import UserError
 from riskplan.experiments.config import SimulationConfig, merge_overrides
-from riskplan.experiments.experiment import (FREE_FLOW_FILE, free_flow_time, measure_free_flow, run_episode,
-                                             write_free_flow)
+from riskplan.experiments.episode_log import episode_log
+from riskplan.experiments.experiment import (FREE_FLOW_FILE, closed_loop_for, free_flow_time, measure_free_flow,
+                                             run_episode, write_free_flow)
 from riskplan.experiments.metrics import RunSummary, summarize
 from riskplan.experiments.report import ReportDrawings, key_frame_path, key_frame_png, write_report
 from riskplan.experiments.results import RunFolder, git_commit, machine_info, scenario_names, slug
@@ -43,6 +45,15 @@ class MethodSpec(StrictModel):
                                       "naming another planner replaces the file's)")
 
 
+class RerunRecordings(StrictModel):
+    """Rerun recordings (``.rrd``, ``riskplan.viz.rerun_log``) of chosen episodes of the campaign, each
+    re-simulated from its seed with per-step details kept (as ``riskplan render --rerun`` does); needs the
+    rerun-sdk package (the viz extra)."""
+
+    seeds: list[int] = Field(min_length=1, description="episode seeds to record (seeds of the campaign)")
+    methods: list[str] | None = Field(None, description="labels of the methods to record (default: every one)")
+
+
 class CampaignConfig(StrictModel):
     """Which methods on which scenarios with which seeds; the first method is the one the others are tested
     against unless ``reference`` names another."""
@@ -54,6 +65,7 @@ class CampaignConfig(StrictModel):
     episodes: int = Field(100, ge=1)
     reference: str | None = Field(None, description="label of the method the others are compared with")
     key_frame_seed: int | None = Field(None, description="the seed whose key frames are drawn for every method")
+    rerun: RerunRecordings | None = Field(None, description="write runs/<scenario>/<method>/rerun/seed_<n>.rrd")
 
     @model_validator(mode="after")
     def _check(self) -> "CampaignConfig":
@@ -62,6 +74,14 @@ class CampaignConfig(StrictModel):
             raise ValueError(f"method labels must be unique, got {labels}")
         if self.reference is not None and self.reference not in labels:
             raise ValueError(f"reference {self.reference!r} is not a method label ({', '.join(labels)})")
+        if self.rerun is not None:
+            outside = [seed for seed in self.rerun.seeds if not self.seed <= seed < self.seed + self.episodes]
+            if outside:
+                raise ValueError(f"rerun seeds {outside} are not seeds of the campaign ({self.seed}-"
+                                 f"{self.seed + self.episodes - 1})")
+            unknown = [label for label in self.rerun.methods or [] if label not in labels]
+            if unknown:
+                raise ValueError(f"rerun methods {unknown} are not method labels ({', '.join(labels)})")
         return self
 
     @property
@@ -71,6 +91,12 @@ class CampaignConfig(StrictModel):
     @property
     def seeds(self) -> list[int]:
         return [self.seed + i for i in range(self.episodes)]
+
+    def recorded(self, label: str) -> list[int]:
+        """The seeds whose Rerun recordings method ``label`` writes (none without a ``rerun`` block)."""
+        if self.rerun is None or (self.rerun.methods is not None and label not in self.rerun.methods):
+            return []
+        return self.rerun.seeds
 
     @property
     def frame_seed(self) -> int:
@@ -114,6 +140,9 @@ def load_campaign(path: str | Path, episodes: int | None = None, methods: list[s
 
     path = Path(path)
     campaign = load_config(CampaignConfig, path, None if episodes is None else {"episodes": episodes})
+    if campaign.rerun is not None and importlib.util.find_spec("rerun") is None:
+        raise UserError(f"{path}: key 'rerun': Rerun recordings need the rerun-sdk package (the viz extra: "
+                        "pip install -e '.[viz]')")
     if methods:
         campaign = only_methods(campaign, methods)
     cells: dict[tuple[str, str], SimulationConfig] = {}
@@ -133,8 +162,21 @@ def load_campaign(path: str | Path, episodes: int | None = None, methods: list[s
     return campaign, cells
 
 
+def rerun_path(folder: RunFolder, seed: int) -> Path:
+    """Where a cell keeps the Rerun recording of episode ``seed``."""
+    return folder.path / "rerun" / f"seed_{seed}.rrd"
+
+
+def rerun_rrd(config: SimulationConfig, seed: int, drawings: ReportDrawings) -> bytes:
+    """The Rerun recording of episode ``seed`` of ``config`` (re-simulated with details kept) as ``.rrd`` bytes,
+    so that a worker process or a Ray worker on another machine can send it back."""
+    record = closed_loop_for(config).run(seed, keep_details=True)
+    return drawings.rerun_recording(episode_log(record, config.render))
+
+
 def _job(cells: dict[tuple[str, str], SimulationConfig], drawings: ReportDrawings):
-    """A job ``(kind, scenario, label, seed)``: an ``episode``, the cell's ``free_flow`` run or its ``key_frames``."""
+    """A job ``(kind, scenario, label, seed)``: an ``episode``, the cell's ``free_flow`` run, its ``key_frames`` or
+    the ``rerun`` recording of an episode."""
     def run(job: tuple[str, str, str, int]):
         kind, scenario, label, seed = job
         config = cells[(scenario, label)]
@@ -142,6 +184,8 @@ def _job(cells: dict[tuple[str, str], SimulationConfig], drawings: ReportDrawing
             return run_episode(config, seed)
         if kind == "free_flow":
             return measure_free_flow(config)
+        if kind == "rerun":
+            return rerun_rrd(config, seed, drawings)
         return key_frame_png(config, seed, label, drawings)
 
     return run
@@ -184,6 +228,8 @@ def _run(campaign: CampaignConfig, cells: dict[tuple[str, str], SimulationConfig
              if not (f.path / FREE_FLOW_FILE).is_file()]
     jobs += [("key_frames", s, m, campaign.frame_seed) for (s, m) in folders
              if not key_frame_path(out / "report", names[s], m, campaign.frame_seed).is_file()]
+    jobs += [("rerun", s, m, seed) for (s, m), f in folders.items() for seed in campaign.recorded(m)
+             if not rerun_path(f, seed).is_file()]
     total = len(cells) * campaign.episodes + len(jobs) - sum(job[0] == "episode" for job in jobs)
     columns = [TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TextColumn("{task.fields[last]}"),
                TimeElapsedColumn(), TimeRemainingColumn()]  # fmt: skip
@@ -197,6 +243,11 @@ def _run(campaign: CampaignConfig, cells: dict[tuple[str, str], SimulationConfig
             elif kind == "free_flow":
                 write_free_flow(folder, result)
                 last = "free flow"
+            elif kind == "rerun":
+                path = rerun_path(folder, seed)
+                path.parent.mkdir(parents=True, exist_ok=True)
+                atomic_write_bytes(path, result)
+                last = f"Rerun recording of seed {seed}"
             else:
                 path = key_frame_path(out / "report", names[scenario], label, seed)
                 path.parent.mkdir(parents=True, exist_ok=True)

@@ -36,6 +36,9 @@ class ReportDrawings(Protocol):
                   gaps: dict[str, list[float]]) -> Path:
         """Write box plots of times to goal and closest gaps per method label to ``path``."""
 
+    def rerun_recording(self, episode: dict) -> bytes:
+        """An episode as plain arrays (``riskplan.experiments.episode_log``) as Rerun ``.rrd`` bytes."""
+
 
 EXTRA_HEADER = ["method", "progress", "min TTC (s)", "TTC < 0.95 s", "comfortable", "planner ms (median / p95 / p99)"]
 

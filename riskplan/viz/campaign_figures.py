@@ -1,6 +1,7 @@
-"""The figures of a campaign report: speed over time and box plots per scenario, and one episode's key-frame strip
-as PNG bytes (drawn where the episode ran, so that a worker on another machine can send it back). They take the
-numbers and records that ``riskplan.experiments.report`` hands them; the module is its ``ReportDrawings``."""
+"""The figures of a campaign report: speed over time and box plots per scenario, one episode's key-frame strip
+as PNG bytes and an episode's Rerun recording as ``.rrd`` bytes (made where the episode ran, so that a worker on
+another machine can send them back). They take the numbers and records that ``riskplan.experiments.report`` hands
+them; the module is its ``ReportDrawings``."""
 
 from __future__ import annotations
 
@@ -11,6 +12,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from riskplan.viz.frames import key_frame_strip
+from riskplan.viz.rerun_log import EpisodeLog, write_rrd
 from riskplan.viz.style import in_default_style
 
 if TYPE_CHECKING:  # the records and options come in as data; viz needs no experiments code
@@ -22,6 +24,12 @@ def key_frames(record: EpisodeRecord, render: RenderConfig, label: str) -> bytes
     """The key-frame strip of an episode record (made with ``keep_details=True``) as PNG bytes."""
     with tempfile.TemporaryDirectory() as tmp:
         return key_frame_strip(record, Path(tmp) / "strip.png", render, label).read_bytes()
+
+
+def rerun_recording(episode: EpisodeLog) -> bytes:
+    """An episode (``EpisodeLog``) as a Rerun recording, ``.rrd`` bytes."""
+    with tempfile.TemporaryDirectory() as tmp:
+        return write_rrd(episode, Path(tmp) / "episode.rrd").read_bytes()
 
 
 @in_default_style
