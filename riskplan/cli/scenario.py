@@ -48,6 +48,8 @@ def new(
 def junctions(
     map_path: Path = typer.Option(..., "--map", help="Road network: an OpenDRIVE .xodr (imported as `scenario new` "
                                   "imports it) or a SUMO .net.xml."),
+    figure: Optional[Path] = typer.Option(None, "--figure", help="Also draw the map with every listed junction "
+                                          "marked with its id (PNG)."),
 ) -> None:
     """The junctions `scenario new` can build on: id (its --junction), position, the edges arriving there (its
     --approach) and the manoeuvres it builds (its --manoeuvre); junctions with traffic lights are left out."""
@@ -61,7 +63,8 @@ def junctions(
     from riskplan.sumo.netconvert import convert_network
 
     with tempfile.TemporaryDirectory(prefix="riskplan_junctions_") as tmp:
-        found = ScenarioBuilder(convert_network(map_path, Path(tmp) / "map.net.xml")).junctions()
+        builder = ScenarioBuilder(convert_network(map_path, Path(tmp) / "map.net.xml"))
+        found = builder.junctions()
     if not found:
         raise UserError(f"{map_path.name} has no junction of three or more roads, without traffic lights, where a "
                         "manoeuvre meets other traffic")
@@ -69,6 +72,11 @@ def junctions(
     for j in found:
         table.add_row(j.id, f"{j.x:.1f}", f"{j.y:.1f}", " ".join(j.approaches), " ".join(j.manoeuvres))
     Console(width=160).print(table)
+    if figure is not None:
+        from riskplan.viz.junction_plot import plot_junctions
+
+        path = plot_junctions(builder.lane_graph, found, figure, f"junctions of {map_path.name}")
+        typer.echo(f"wrote {path}")
 
 
 @scenario_app.command("list")

@@ -189,3 +189,25 @@ def test_a_platoon_that_fits_nowhere_is_one_line(cross_net, tmp_path):
                        options=BuilderOptions(vehicles_per_approach=7))
     assert "\n" not in str(caught.value)
     assert not (tmp_path / "seven").exists()
+
+
+def test_junctions_command_draws_every_junction_with_its_id(split_approach_net, tmp_path, monkeypatch):
+    import matplotlib.pyplot as plt
+    from PIL import Image
+    from typer.testing import CliRunner
+
+    from riskplan.cli import app
+
+    figures = []
+    close = plt.close
+    monkeypatch.setattr(plt, "close", lambda fig: (figures.append(fig), close(fig)))
+    out = tmp_path / "maps" / "junctions.png"
+    result = CliRunner().invoke(app, ["scenario", "junctions", "--map", str(split_approach_net), "--figure", str(out)])
+    assert result.exit_code == 0, result.output
+    assert f"wrote {out}" in result.output
+    labels = [(t.get_text(), t.xy) for t in figures[0].axes[0].texts]
+    assert labels == [("C", (0.0, 0.0))]  # the one junction, at its node (W1, W2 join two roads only)
+    x0, x1 = figures[0].axes[0].get_xlim()
+    assert x0 == pytest.approx(-210.0, abs=1.0) and x1 == pytest.approx(110.0, abs=1.0)  # arms to x = -200, 100
+    width, height = Image.open(out).size
+    assert width > 500 and height > 300
