@@ -147,24 +147,28 @@ class PDMClosedPlanner(StatelessPlanner):
         return no_collision * drivable * weighted, first_hit
 
     def _drivable(self, states: np.ndarray) -> np.ndarray:
-        """Every corner of the ego box, shrunk by the tolerance, on the drivable area at every step ``[C]``. A
-        corner past the end of the route (beyond the line across the reference at its ``length``, the rear axle
-        within a car length of it) counts as on the road: where a route ends at the map's edge, on a short exit lane, the map is cut there, and a
-        proposal that drives through the goal would otherwise leave "the road" within the horizon and score 0."""
-        graph = self.context.lane_graph
+        """Every corner of the ego box, shrunk by the tolerance, on the drivable area at every step ``[C]``. Where
+        the route ends at the map's edge (its last lane leads nowhere), a corner past that end (beyond the line
+        across the reference at its ``length``, the rear axle within a car length of it) counts as on the road:
+        the map is cut there, and on a short exit lane every proposal that drives through the goal would
+        otherwise leave "the road" within the horizon and score 0."""
+        ctx = self.context
+        graph = ctx.lane_graph
         if graph is None:
             return np.ones(len(states), bool)
         tol = self.config.drivable_tolerance_m
-        boxes = ego_boxes(states, self.context.ego, 0.0, 0.0)
+        boxes = ego_boxes(states, ctx.ego, 0.0, 0.0)
         c, s = np.cos(boxes.yaw), np.sin(boxes.yaw)
         hl, hw = np.maximum(boxes.half_length - tol, 0.0), np.maximum(boxes.half_width - tol, 0.0)
         corners = np.stack([boxes.centres + np.stack([sl * hl * c - sw * hw * s, sl * hl * s + sw * hw * c], axis=-1)
                             for sl in (1, -1) for sw in (1, -1)], axis=2)  # [C, S, 4, 2]
-        ref = self.context.reference
-        end_x, end_y, end_phi = ref.evaluate(ref.length)
-        near_end = states[:, :, 5] >= ref.length - self.context.ego.length  # [C, S]: the rear axle near the end
-        past_end = near_end[..., None] & ((corners - [end_x, end_y]) @ [np.cos(end_phi), np.sin(end_phi)] > 0.0)
-        return (graph.on_road(corners) | past_end).all(axis=(1, 2))
+        on_road = graph.on_road(corners)
+        if ctx.route and not graph[ctx.route[-1]].successors:
+            ref = ctx.reference
+            end_x, end_y, end_phi = ref.evaluate(ref.length)
+            near_end = states[:, :, 5] >= ref.length - ctx.ego.length  # [C, S]
+            on_road |= near_end[..., None] & ((corners - [end_x, end_y]) @ [np.cos(end_phi), np.sin(end_phi)] > 0.0)
+        return on_road.all(axis=(1, 2))
 
     def _ttc_violation(self, states: np.ndarray, others: BoxSet, speeds: np.ndarray) -> np.ndarray:
         """Whether, at some step with the ego moving, the ego and a vehicle projected at constant velocity meet
