@@ -27,6 +27,7 @@ rerun: {seeds: [1001]}
 DT = 0.05  # the scenarios' step (ScenarioSpec's default, not set by left_turn)
 
 
+@pytest.mark.slow
 def test_a_campaign_writes_the_rerun_recording_of_a_chosen_seed_and_skips_it_when_there(tmp_path):
     pytest.importorskip("rerun")
     from riskplan.experiments.closed_loop import ClosedLoop
