@@ -7,5 +7,6 @@
 protocol: riskplan        # riskplan: 2 Hz, 2 s history, 6 s future | interpret: 10 Hz, 1 s history, 3 s future
 locations: []             # empty: every location found under recorded_trackfiles/
 val_fraction: 0.15        # of each location's training recordings, drawn by the seed (the validation list is test)
-holdout_location: null    # e.g. DR_USA_Roundabout_FT: all its recordings in split 'holdout' (an unseen map)
-samples: {}               # overrides of the protocol's window settings (riskplan.data.windows.SampleConfig)
+holdout_location: DR_DEU_Roundabout_OF  # all its recordings in split 'holdout': a map no model saw (null: none)
+samples:                  # overrides of the protocol's window settings (riskplan.data.windows.SampleConfig)
+  stride: 2.0             # a window per target every 2 s (the protocol's 1 s doubles the cache for little new)
