@@ -216,7 +216,10 @@ def campaign(
                                 "(example: configs/campaign_paper.yaml)."),
     out: Optional[Path] = typer.Option(None, "--out", "-o", help="Campaign folder. (default: runs/campaign_<name>)"),
     episodes: Optional[int] = typer.Option(None, "--episodes", "-n", min=1, help="Episodes per cell, replacing the "
-                                           "file's (a larger number extends a finished campaign)."),
+                                           "file's (a larger number extends a finished campaign); of a replay "
+                                           "campaign: the number of scenarios, replacing its `limit`."),
+    data: Optional[Path] = typer.Option(None, "--data", help="Replay campaigns: the recorded dataset's folder "
+                                        "(INTERACTION release layout), replacing the campaign's `data`."),
     workers: int = WORKERS,
     ray_address: Optional[str] = RAY_ADDRESS,
     methods: Optional[str] = typer.Option(None, "--methods", help="Only these methods: labels, comma-separated "
@@ -224,20 +227,36 @@ def campaign(
     quiet: bool = typer.Option(False, "--quiet", "-q", help="No progress bar."),
     repair: bool = REPAIR,
 ) -> None:
-    """Run a comparison campaign (methods x scenarios x seeds) and write its report.
+    """Run a comparison campaign (methods x scenarios x seeds) and write its report. A campaign naming
+    `log_scenarios` is a replay campaign instead: methods x recorded scenarios x replay worlds, nuPlan's scores
+    (riskplan.experiments.log_campaign; example: configs/campaign_replay.yaml, with --data).
 
     Every (scenario, method) cell is a run folder under OUT/runs/; episodes are appended as they finish, so a rerun
     after a crash only runs what is missing. OUT/report/ holds one table per scenario in the paper's format with the
     planning metrics (markdown + CSV), tests against the reference method, speed-over-time curves, box plots,
     key frames of one seed per method and the workers' memory.
     """
+    from riskplan.errors import UserError
     from riskplan.experiments.campaign import load_campaign, run_campaign
+    from riskplan.experiments.log_campaign import is_log_campaign, load_log_campaign, run_log_campaign
     from riskplan.parallel import ParallelConfig
     from riskplan.viz import campaign_figures
 
     labels = [methods] if methods else None  # split against the campaign's own labels (they may hold commas)
+    parallel = ParallelConfig(workers=workers, ray_address=ray_address)
+    if is_log_campaign(config):
+        if repair:
+            raise UserError("--repair is for SUMO campaigns: delete an unreadable line of a replay campaign's "
+                            "episodes.jsonl instead (its episode then runs again)")
+        data_root = None if data is None else str(data)
+        name = load_log_campaign(config, data_root, episodes, labels)[0].name
+        out = out or Path("runs") / f"campaign_{name}"
+        run_log_campaign(config, out, data_root, episodes, parallel, show_progress=not quiet, methods=labels)
+        typer.echo(f"report in {out / 'report' / 'report.md'}")
+        return
+    if data is not None:
+        raise UserError(f"--data is for replay campaigns (a campaign with `log_scenarios`); {config} is none")
     name = load_campaign(config, episodes, labels)[0].name  # every cell validated: bad input fails before anything runs
     out = out or Path("runs") / f"campaign_{name}"
-    run_campaign(config, out, campaign_figures, ParallelConfig(workers=workers, ray_address=ray_address),
-                 show_progress=not quiet, episodes=episodes, methods=labels, repair=repair)
+    run_campaign(config, out, campaign_figures, parallel, show_progress=not quiet, episodes=episodes, methods=labels, repair=repair)
     typer.echo(f"report in {out / 'report' / 'report.md'}")

@@ -43,20 +43,17 @@ class MethodSpec(StrictModel):
                                       "naming another planner replaces the file's)")
 
 
-class CampaignConfig(StrictModel):
-    """Which methods on which scenarios with which seeds; the first method is the one the others are tested
-    against unless ``reference`` names another."""
+class MethodsCampaign(StrictModel):
+    """The methods of a campaign, each a label and a SimulationConfig; the first is the one the others are tested
+    against unless ``reference`` names another. Base of the SUMO campaign (``CampaignConfig``) and the replay
+    campaign (``riskplan.experiments.log_campaign``)."""
 
     name: str = "campaign"
-    scenarios: list[str] = Field(min_length=1)
     methods: list[MethodSpec] = Field(min_length=1)
-    seed: int = Field(0, ge=0, description="seed of the first episode; episode i uses seed + i")
-    episodes: int = Field(100, ge=1)
     reference: str | None = Field(None, description="label of the method the others are compared with")
-    key_frame_seed: int | None = Field(None, description="the seed whose key frames are drawn for every method")
 
     @model_validator(mode="after")
-    def _check(self) -> "CampaignConfig":
+    def _check(self) -> "MethodsCampaign":
         labels = [m.label for m in self.methods]
         if len(set(labels)) != len(labels):
             raise ValueError(f"method labels must be unique, got {labels}")
@@ -67,6 +64,15 @@ class CampaignConfig(StrictModel):
     @property
     def reference_label(self) -> str:
         return self.reference or self.methods[0].label
+
+
+class CampaignConfig(MethodsCampaign):
+    """Which methods on which SUMO scenarios with which seeds."""
+
+    scenarios: list[str] = Field(min_length=1)
+    seed: int = Field(0, ge=0, description="seed of the first episode; episode i uses seed + i")
+    episodes: int = Field(100, ge=1)
+    key_frame_seed: int | None = Field(None, description="the seed whose key frames are drawn for every method")
 
     @property
     def seeds(self) -> list[int]:
@@ -89,7 +95,7 @@ def split_labels(text: str, known: list[str]) -> list[str]:
     return [label for label in labels if label]
 
 
-def only_methods(campaign: CampaignConfig, labels: list[str]) -> CampaignConfig:
+def only_methods(campaign: MethodsCampaign, labels: list[str]) -> MethodsCampaign:
     """The campaign restricted to the methods ``labels`` (each item comma-separated labels, see ``split_labels``;
     the reference stays when kept, else the first kept one is the reference); an unknown label is a UserError."""
     known = [m.label for m in campaign.methods]
@@ -120,17 +126,31 @@ def load_campaign(path: str | Path, episodes: int | None = None, methods: list[s
     for scenario in campaign.scenarios:
         load_scenario(scenario)
     for method in campaign.methods:
-        base: dict[str, Any] = {}
-        if method.config is not None:
-            file = Path(method.config)
-            file = file if file.is_absolute() or file.is_file() else path.parent / file
-            base = read_yaml(file)
+        base = method_data(path, method)
         for scenario in campaign.scenarios:
-            data = deep_merge(merge_overrides(base, method.overrides), {
+            data = deep_merge(base, {
                 "scenario": scenario, "seed": campaign.seed, "episodes": campaign.episodes, "method": method.label})
             cells[(scenario, method.label)] = build_config(SimulationConfig, data, f"{path}: method {method.label!r}")
         make_predictor(cells[(campaign.scenarios[0], method.label)].predictor)  # missing checkpoints fail here
     return campaign, cells
+
+
+def method_data(campaign_path: Path, method: MethodSpec) -> dict[str, Any]:
+    """The SimulationConfig data of ``method``: its YAML file (as given, else relative to the campaign file's
+    folder) with its overrides merged over it (``merge_overrides``)."""
+    base: dict[str, Any] = {}
+    if method.config is not None:
+        file = Path(method.config)
+        file = file if file.is_absolute() or file.is_file() else campaign_path.parent / file
+        base = read_yaml(file)
+    return merge_overrides(base, method.overrides)
+
+
+def progress_bar(show: bool) -> Progress:
+    """The campaigns' progress bar: done of total, the last job's words, elapsed and remaining time."""
+    columns = [TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TextColumn("{task.fields[last]}"),
+               TimeElapsedColumn(), TimeRemainingColumn()]  # fmt: skip
+    return Progress(*columns, disable=not show)
 
 
 def _job(cells: dict[tuple[str, str], SimulationConfig], drawings: ReportDrawings):
@@ -173,7 +193,7 @@ def cell_folders(out: Path, campaign: CampaignConfig, cells: dict[tuple[str, str
 def _run(campaign: CampaignConfig, cells: dict[tuple[str, str], SimulationConfig],
          folders: dict[tuple[str, str], RunFolder], out: Path, drawings: ReportDrawings, parallel: ParallelConfig,
          show_progress: bool, repair: bool) -> dict[tuple[str, str], RunSummary]:
-    _write_campaign_file(out, campaign)
+    write_campaign_file(out, campaign)
     for key, folder in folders.items():
         folder.start(cells[key], repair)
     names = scenario_names(campaign.scenarios)
@@ -185,9 +205,7 @@ def _run(campaign: CampaignConfig, cells: dict[tuple[str, str], SimulationConfig
     jobs += [("key_frames", s, m, campaign.frame_seed) for (s, m) in folders
              if not key_frame_path(out / "report", names[s], m, campaign.frame_seed).is_file()]
     total = len(cells) * campaign.episodes + len(jobs) - sum(job[0] == "episode" for job in jobs)
-    columns = [TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TextColumn("{task.fields[last]}"),
-               TimeElapsedColumn(), TimeRemainingColumn()]  # fmt: skip
-    with Progress(*columns, disable=not show_progress) as progress:
+    with progress_bar(show_progress) as progress:
         task = progress.add_task(campaign.name, total=total, completed=total - len(jobs), last="")
         for (kind, scenario, label, seed), result in run_jobs(_job(cells, drawings), jobs, parallel):
             folder = folders[(scenario, label)]
@@ -212,7 +230,7 @@ def _run(campaign: CampaignConfig, cells: dict[tuple[str, str], SimulationConfig
     return summaries
 
 
-def _write_campaign_file(out: Path, campaign: CampaignConfig) -> None:
+def write_campaign_file(out: Path, campaign: StrictModel) -> None:
     """``campaign.json``: the campaign as last run. Methods or scenarios may be added to a campaign folder later
     (their cells run, the others resume); a cell whose config changed is refused by its run folder."""
     make_output_folder(out)

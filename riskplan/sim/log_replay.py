@@ -79,9 +79,10 @@ class LoggedPath:
         self.s = arc_lengths(self.states[:, :2]) if len(frames) > 1 else np.zeros(len(frames))
         self.yaw = np.unwrap(self.states[:, 2]) if len(frames) else np.zeros(0)
         self.top_speed = max(float(self.states[:, 3].max()) if len(frames) else 0.0, 1.0)
+        self._span = (float(frames[0]), float(frames[-1])) if len(frames) else (np.inf, -np.inf)
 
     def covers(self, frame: float) -> bool:
-        return len(self.frames) > 0 and self.frames[0] <= frame <= self.frames[-1]
+        return self._span[0] <= frame <= self._span[1]
 
     def state(self, frame: float) -> np.ndarray:
         """The logged state ``[6]`` at a (fractional) frame inside the log."""

@@ -114,3 +114,44 @@ def test_a_route_that_misses_the_log_is_a_user_error():
     recording = Recording("r", "test", 0.1, graph, {"9": Track("9", states, np.ones(len(xy), bool))})
     with pytest.raises(UserError, match="misses part of the path"):
         LogReplayWorld(recording, LogScenario(location="x", recording="r", ego_id="9", start_s=0.0, duration_s=3.0))
+
+
+def test_reactive_car_rejoins_its_log_where_it_catches_up_with_it():
+    """One lane east along y = 0. The ego's log: 10 m/s from x = 50. Car 3's log: 10 m/s from x = 25 until t = 8 s
+    (x = 105), then 2.5 m/s^2 braking to a stop at x = 125 (t = 12 s), standing there after. The ego brakes to a stop
+    in car 3's way, waits until t = 4 s and drives off at 2 m/s^2 up to 12 m/s: car 3 leaves its log for IDM behind
+    the ego, falls behind its log, follows it under IDM up to where the log stands, and is back on its log from the
+    step it gets there (its box exactly the logged one), never having passed it."""
+    times = np.arange(401) * 0.1
+    tau = np.clip(times - 8.0, 0.0, 4.0)
+    car_x = np.where(times <= 8.0, 25.0 + 10.0 * times, 105.0 + 10.0 * tau - 1.25 * tau**2)
+    car_v = np.where(times <= 8.0, 10.0, 10.0 - 2.5 * tau)
+
+    def track(tid: str, x: np.ndarray, v: np.ndarray) -> Track:
+        states = np.zeros((len(times), 6))
+        states[:, 0], states[:, 3] = x, v
+        states[1:, 4] = np.diff(v) / 0.1
+        return Track(tid, states, np.ones(len(times), bool))
+
+    graph = LaneGraph([Lane(id="a", centerline=np.array([[0.0, 0.0], [600.0, 0.0]]))])
+    tracks = {"1": track("1", 50.0 + 10.0 * times, np.full(len(times), 10.0)), "3": track("3", car_x, car_v)}
+    world = LogReplayWorld(Recording("r", "test", 0.1, graph, tracks),
+                           LogScenario(location="x", recording="r", ego_id="1", start_s=0.0, duration_s=30.0),
+                           mode="reactive")
+    xs, logged, speeds = [], [], []
+    while world.t < 25.0:
+        v = world.ego_state[4]
+        accel = -6.0 if world.t < 4.0 else (2.0 if v < 12.0 else 0.0)
+        assert world.step(np.array([0.0, accel])).collision is None
+        car = {b.id: b for b in world.vehicles()}["3"]
+        xs.append(car.x)
+        speeds.append(car.v)
+        logged.append(float(np.interp(world.t, times, car_x)))
+    off = np.abs(np.array(xs) - np.array(logged)) > 1e-6
+    left = int(np.argmax(off))
+    back = left + int(np.argmin(off[left:]))
+    assert off[left] and left < back and not off[back:].any()  # off the log once, back on it to the end
+    assert logged[back] == pytest.approx(125.0) and speeds[back] == 0.0  # where the log stands
+    assert all(x < log for x, log in zip(xs[left:back], logged[left:back]))  # behind its log while off it
+    assert 125.0 - xs[back - 1] <= speeds[back - 1] * world.dt + 0.01  # caught up within that one step
+    assert logged[back - 1] == pytest.approx(125.0) and xs[back - 1] < 125.0 - 0.1  # the log had stood a while
