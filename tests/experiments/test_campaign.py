@@ -136,7 +136,8 @@ def test_a_method_that_names_another_planner_replaces_the_planner_block_and_merg
     assert base == {"predictor": {"name": "trtp", "period_s": 0.1}, "planner": {"solver": {"backend": "acados"}}}
 
 
-@pytest.mark.parametrize("name", sorted(p.name for p in CONFIGS.glob("campaign_*.yaml")))
+@pytest.mark.parametrize("name", sorted(p.name for p in CONFIGS.glob("campaign_*.yaml")
+                                         if "log_scenarios" not in p.read_text()))  # replay: test_log_campaign.py
 def test_every_shipped_campaign_file_loads_with_valid_methods(name):
     from riskplan.experiments.campaign import load_campaign
 

@@ -157,3 +157,15 @@ def test_a_campaign_without_its_data_is_a_user_error(setup, tmp_path):
         load_log_campaign(campaign)
     with pytest.raises(UserError, match="recorded_trackfiles"):
         load_log_campaign(campaign, data=str(tmp_path))
+
+
+def test_the_shipped_replay_campaign_loads_with_valid_methods(setup):
+    config, configs = load_log_campaign(Path(__file__).parents[2] / "configs" / "campaign_replay.yaml",
+                                        data=str(setup[0]))
+    assert config.split == "test" and config.worlds == list(WORLDS) and config.reference_label == "TRTP + MPCC"
+    trtp = configs["TRTP + MPCC"]
+    assert trtp.predictor.name == "trtp" and trtp.predictor.checkpoint == "riskplan/checkpoints/trtp_sumo.pt"
+    assert configs["CSP + PDM-Closed"].planner.name == "pdm_closed" and configs["CSP + GPIR s-t"].planner.name == \
+        "gpir_st"
+    assert configs["IDM"].planner.offsets_m == (0.0,) and configs["IDM"].planner.speed_fractions == (1.0,)
+    assert configs[EXPERT_METHOD].planner.name == "sumo_driver"
