@@ -14,6 +14,8 @@ episode, appended as its job ends), ``skipped.jsonl`` (scenarios whose route the
 
 from __future__ import annotations
 
+import csv
+import io
 import json
 from collections import defaultdict
 from pathlib import Path
@@ -22,7 +24,7 @@ from typing import Any, Literal
 import numpy as np
 from pydantic import Field, ValidationError, model_validator
 
-from riskplan.config import StrictModel, build_config, deep_merge, load_config
+from riskplan.config import build_config, deep_merge, load_config, read_yaml
 from riskplan.errors import UserError
 from riskplan.experiments.campaign import MethodsCampaign, method_data, only_methods, progress_bar, \
     write_campaign_file
@@ -68,8 +70,6 @@ class LogCampaignConfig(MethodsCampaign):
 
 def is_log_campaign(path: str | Path) -> bool:
     """Whether the campaign YAML at ``path`` is a replay campaign (it names ``log_scenarios``)."""
-    from riskplan.config import read_yaml
-
     return "log_scenarios" in read_yaml(path)
 
 
@@ -252,6 +252,7 @@ def run_log_campaign(path: str | Path, out: str | Path, data: str | None = None,
     out = Path(out)
     check_output_folder(out)
     campaign, configs = load_log_campaign(path, data, scenarios, methods)
+    data_root = check_data_root(campaign.data)
     chosen = chosen_scenarios(campaign)
     cells = cell_folders(out, campaign)
     for (world, label), cell in cells.items():
@@ -275,8 +276,7 @@ def run_log_campaign(path: str | Path, out: str | Path, data: str | None = None,
         total = len(chosen) * len(campaign.worlds) * len(campaign.labels)
         with progress_bar(show_progress) as progress:
             task = progress.add_task(campaign.name, total=total, completed=total - episodes_left, last="")
-            for (scenario, world, _, _), result in run_jobs(_job(configs, check_data_root(campaign.data)), jobs,
-                                                            parallel):
+            for (scenario, world, _, _), result in run_jobs(_job(configs, data_root), jobs, parallel):
                 if isinstance(result, str):
                     with open(out / SKIPPED_FILE, "a") as f:
                         f.write(json.dumps({"scenario": scenario.name, "reason": result}) + "\n")
@@ -329,7 +329,9 @@ def log_row(world: str, method: str, episodes: list[LogEpisode]) -> LogRow:
     def mean(part: str) -> MeanCI:
         return mean_ci([getattr(e.nuplan, part) for e in episodes])
 
-    at_fault = lambda e: e.metrics.collision is not None and bool(e.metrics.collision.at_fault)  # noqa: E731
+    def at_fault(e: LogEpisode) -> bool:
+        return e.metrics.collision is not None and bool(e.metrics.collision.at_fault)
+
     return LogRow(world=world, method=method, scenarios=n, score=mean("score"), at_fault_collision=rate(at_fault),
                   collision=rate(lambda e: e.metrics.collision is not None),
                   drivable_area=rate(lambda e: e.nuplan.drivable_area == 1.0),
@@ -372,14 +374,11 @@ def write_log_report(out: Path, campaign: LogCampaignConfig, episodes: dict[tupl
                      chosen: int, skipped: dict[str, str]) -> dict[str, list[dict]]:
     """``out/report.md`` (a table per world, the causes of zero scores, the skipped scenarios), ``out/<world>.csv``
     and ``out/summary.json`` (the rows); returns the rows per world."""
-    import csv
-    import io
-
     out.mkdir(parents=True, exist_ok=True)
     lines = [f"# Replay campaign {campaign.name}", "",
-             f"Split {campaign.split}: {chosen} scenarios chosen (seed {campaign.seed}), {len(skipped)} of all "
-             f"skipped so far; every row of a world over the scenarios all of its rows have run. Rates: 95 % Wilson "
-             "intervals; means: 95 % t intervals.", ""]
+             f"Split {campaign.split}: {chosen} scenarios chosen (seed {campaign.seed}), {len(skipped)} skipped "
+             "(no route on the map); every row of a world over the scenarios all of its rows have run. Rates: 95 % "
+             "Wilson intervals; means: 95 % t intervals.", ""]
     summary: dict[str, list[dict]] = {}
     for world in campaign.worlds:
         by_label = {label: episodes[(world, label)] for label in campaign.labels}
