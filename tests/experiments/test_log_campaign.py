@@ -74,19 +74,18 @@ def test_campaign_runs_resumes_and_reports_its_episodes(setup, monkeypatch, tmp_
     from riskplan.cli import app
 
     result = CliRunner().invoke(app, ["campaign", "--config", str(campaign), "--data", str(root), "--out", str(out),
-                                      "-q"])
+                                      "--workers", "2", "-q"])  # in two worker processes (not counted here)
     assert result.exit_code == 0, result.output
-    assert len(calls) == 2 * 2 * 3  # the second scenario's 6 episodes, none of the first's again
-    second = _lines(out)
+    second = _lines(out)  # the second scenario's episodes added, the first's not run again
     assert all(len(second[k]) == 2 and second[k][0] == first[k][0] for k in second)
 
     run_log_campaign(campaign, out, str(root), show_progress=False)
-    assert len(calls) == 12  # nothing left to run
+    assert len(calls) == 6 and _lines(out) == second  # nothing left to run
 
     cell = out / "runs" / "reactive" / "idm" / "episodes.jsonl"  # one method episode lost: only it runs again,
     cell.write_text(second[("reactive", "IDM")][0] + "\n")  # against the stored expert's progress
     summary = run_log_campaign(campaign, out, str(root), show_progress=False)
-    assert calls[12:] == ["IDM"]
+    assert calls[6:] == ["IDM"]
     assert json.loads(cell.read_text().splitlines()[1])["expert_progress_m"] == pytest.approx(
         json.loads(second[("reactive", EXPERT_METHOD)][1])["expert_progress_m"])
     assert summary == json.loads((out / "report" / "summary.json").read_text())
