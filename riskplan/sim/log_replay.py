@@ -21,6 +21,7 @@ and from the simulation since.
 
 from __future__ import annotations
 
+import bisect
 from dataclasses import dataclass
 from typing import Literal
 
@@ -254,8 +255,8 @@ class LogReplayWorld:
         sizes = {EGO_ID: (self.ego_length, self.ego_width)}
         sizes.update({b.id: (b.length, b.width) for b in self._boxes})
         for vid, (length, width) in sizes.items():
-            rows = np.array(self._history[vid])
-            rows = rows[rows[:, 0] >= since]
+            history = self._history[vid]  # rows in time order: only the window is made an array
+            rows = np.array(history[bisect.bisect_left(history, since, key=lambda row: row[0]):])
             agents[vid] = AgentTrack(vid, rows[:, 0], rows[:, 1:], length=length, width=width)
         return Scene(t=self.t, agents=agents, lane_graph=self.lane_graph, ego_id=EGO_ID)
 
