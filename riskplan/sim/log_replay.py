@@ -21,6 +21,7 @@ and from the simulation since.
 
 from __future__ import annotations
 
+import bisect
 from dataclasses import dataclass
 from typing import Literal
 
@@ -80,9 +81,10 @@ class LoggedPath:
         self.s = arc_lengths(self.states[:, :2]) if len(frames) > 1 else np.zeros(len(frames))
         self.yaw = np.unwrap(self.states[:, 2]) if len(frames) else np.zeros(0)
         self.top_speed = max(float(self.states[:, 3].max()) if len(frames) else 0.0, 1.0)
+        self._span = (float(frames[0]), float(frames[-1])) if len(frames) else (np.inf, -np.inf)
 
     def covers(self, frame: float) -> bool:
-        return len(self.frames) > 0 and self.frames[0] <= frame <= self.frames[-1]
+        return self._span[0] <= frame <= self._span[1]
 
     def state(self, frame: float) -> np.ndarray:
         """The logged state ``[6]`` at a (fractional) frame inside the log."""
@@ -254,8 +256,8 @@ class LogReplayWorld:
         sizes = {EGO_ID: (self.ego_length, self.ego_width)}
         sizes.update({b.id: (b.length, b.width) for b in self._boxes})
         for vid, (length, width) in sizes.items():
-            rows = np.array(self._history[vid])
-            rows = rows[rows[:, 0] >= since - RATE_WINDOW_S]
+            history = self._history[vid]  # rows in time order: only the window is made an array
+            rows = np.array(history[bisect.bisect_left(history, since - RATE_WINDOW_S, key=lambda row: row[0]):])
             agents[vid] = observed_track(vid, rows, since, length, width)
         return Scene(t=self.t, agents=agents, lane_graph=self.lane_graph, ego_id=EGO_ID)
 
