@@ -3,11 +3,10 @@ MPCC unless ``--config``), the inner MPCC timed separately from the whole step (
 
 Prints the machine and, over all steps, median / p95 / p99 of: the solver call (acados or IPOPT), the MPCC ``plan``
 call (risk parameters + solve), the safety layer's own work (predicted boxes, plan check, fallback rollouts), the
-whole step; and how many steps the layer replaced and how many skipped the planner (yielding, planner consulted every
-4th step).
+whole step; and how many steps the layer replaced.
 
     OMP_NUM_THREADS=1 .venv/bin/python benchmarks/safety_layer_cost.py [--scenario left_turn] [--seeds 1000 1001 ...]
-        [--config configs/simulate_trtp.yaml] [--safety "{far_probability_floor: 0.0}"]
+        [--config configs/simulate_trtp.yaml] [--safety "{p_min: 0.1}"]
 """
 
 from __future__ import annotations

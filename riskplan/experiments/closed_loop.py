@@ -20,7 +20,8 @@ from riskplan.experiments.predictors import make_predictor
 from riskplan.experiments.records import EpisodeRecord, StepRecord
 from riskplan.planning.base import AgentState, Plan, Planner, PlanningContext
 from riskplan.planning.registry import make_planner
-from riskplan.planning.safety import BoxSet, SafetyFilter, boxes_overlap
+from riskplan.planning.decision import DecisionLayer
+from riskplan.planning.safety import BoxSet, boxes_overlap
 from riskplan.prediction.base import AgentPrediction, Predictor
 from riskplan.sim.collision import VehicleBox, box_gap, centre_distance
 from riskplan.sim.scenario import ScenarioSpec, load_scenario
@@ -112,12 +113,12 @@ class EpisodeDriver:
         self._planner_key: bytes | None = None
 
     def planner_for(self, sim) -> Planner:
-        """The planner for this episode's route (built when the route changes), behind the safety layer."""
+        """The planner for this episode's route (built when the route changes), behind the decision layer."""
         context = PlanningContext.from_sim(sim)
         key = context.key()
         if self._planner is None or key != self._planner_key:
             planner = make_planner(self.config.planner, context)
-            self._planner = SafetyFilter(planner, self.config.safety, context)
+            self._planner = DecisionLayer(planner, self.config.safety, context)
             self._planner_key = key
         self._planner.reset()
         return self._planner

@@ -13,7 +13,7 @@ from pydantic import Field, field_validator, model_validator
 from riskplan.config import StrictModel, deep_merge
 from riskplan.planning.mpcc.config import MPCCConfig
 from riskplan.planning.registry import PLANNERS
-from riskplan.planning.safety import SafetyConfig
+from riskplan.planning.decision import DecisionConfig
 from riskplan.sim.ego_controller import EgoController
 
 # The options of any registered planner, told apart by their ``name``.
@@ -27,6 +27,8 @@ class PredictorConfig(StrictModel):
                       "ego-less run of the same seed; a diagnostic) or oracle_route (that run's path at constant "
                       "speed: the true route, not its timing)")
     checkpoint: str | None = Field(None, description="model checkpoint for learned predictors (trtp)")
+    temperature: float = Field(1.0, gt=0.0, description="trtp's mode probabilities become softmax(log p / T): the "
+                               "temperature `riskplan calibrate` fitted for the checkpoint (1: the network's own)")
     period_s: float = Field(0.05, gt=0.0, description="seconds between predictions; 0.05 = every simulation step")
     radius_m: float | None = Field(
         60.0, gt=0.0, description="trtp predicts agents this close to the ego; farther ones get constant velocity"
@@ -61,8 +63,9 @@ class SimulationConfig(StrictModel):
     seed: int = Field(0, ge=0)
     predictor: PredictorConfig = PredictorConfig()
     planner: PlannerConfig = MPCCConfig()
-    safety: SafetyConfig = Field(SafetyConfig(), description="on by default for mpcc, off for the baselines "
-                                 "(they stay as their sources define them) unless safety.enabled is given")
+    safety: DecisionConfig = Field(DecisionConfig(), description="the decision layer: on by default for mpcc, off "
+                                   "for the baselines (they stay as their sources define them) unless "
+                                   "safety.enabled is given")
     method: str | None = Field(None, description="label of the results' method column (default: from predictor, "
                                "planner and safety layer)")
     history_s: float = Field(2.0, gt=0.0, description="seconds of agent history handed to the predictor")

@@ -43,8 +43,8 @@ class PredictorContext:
 
 
 class TRTPPredictorConfig(StrictModel):
-    """Options of the ``trtp`` predictor (the closed loop sets the first three from ``PredictorConfig``, the
-    evaluation the checkpoint and ``decode``)."""
+    """Options of the ``trtp`` predictor (the closed loop sets all but ``decode`` from ``PredictorConfig``, the
+    evaluation the checkpoint, ``decode`` and ``temperature``)."""
 
     checkpoint: str | None = Field(None, description="checkpoint file; None: the shipped one")
     radius_m: float | None = Field(None, gt=0.0, description="predict agents this close to the ego (None: all)")
@@ -138,7 +138,7 @@ def make_predictor(config: PredictorConfig) -> Predictor:
     """The closed loop's predictor ``config.name`` (its options from ``config``); unknown names are a UserError
     listing the known ones."""
     return build_predictor(config.name, checkpoint=config.checkpoint, radius_m=config.radius_m,
-                           full_history=config.full_history)
+                           full_history=config.full_history, temperature=config.temperature)
 
 
 def default_predictor_name() -> str:

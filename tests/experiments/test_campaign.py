@@ -145,11 +145,8 @@ def test_every_shipped_campaign_file_loads_with_valid_methods(name):
     if name == "campaign_paper.yaml":  # TRTP + PDM-Closed: simulate_trtp.yaml with its planner block replaced
         pdm, mpcc = cells[("merge", "TRTP + PDM-Closed")], cells[("merge", "TRTP + MPCC")]
         assert pdm.predictor == mpcc.predictor and pdm.planner.name == "pdm_closed"
-    if name == "campaign_approach.yaml":  # the ablation's two arms differ in the approach alone
-        arms = {m.label: cells[("merge", m.label)] for m in campaign.methods}
-        shipped, creeping = arms["TRTP + MPCC"], arms["TRTP + MPCC, creeping stop"]
-        assert shipped.safety.approach_accel > 0 and creeping.safety.approach_accel == 0
-        assert shipped.model_copy(update={"safety": creeping.safety, "method": creeping.method}) == creeping
+    if name == "campaign_dense.yaml":  # one decision layer for every predictor: no method changes its settings
+        assert len({cells[("merge_dense", m.label)].safety for m in campaign.methods[:3]}) == 1
 
 
 def test_worker_memory_growth_is_measured_from_the_first_episode_of_the_last_cell_a_worker_met():
