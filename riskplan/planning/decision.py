@@ -225,9 +225,9 @@ class DecisionLayer:
         theta0, v0 = float(x0[5]), float(x0[4])
         stop_profile, can_stop = stopping_accelerations(v0, stop_at - theta0, self.N, ctx.Ts, lim.a_min,
                                                         APPROACH_ACCEL, APPROACH_DECEL, speed_limit)
-        if not can_stop:  # past the stop line: still before the conflict it guards, when braking hard stops there
+        if not can_stop:  # past the stop line: braking still stops before the conflict it guards
             stop_profile, can_stop = stopping_accelerations(v0, stop_at + cfg.stop_margin_m - theta0, self.N, ctx.Ts,
-                                                            lim.a_min, APPROACH_ACCEL, APPROACH_DECEL, speed_limit)
+                                                            lim.a_min)
         can_stop = can_stop or v0 < STANDING_SPEED  # a standing ego is not committed
         profiles = np.vstack([stop_profile[None], constant_accelerations(ACCELERATIONS, self.N)])
         states, controls = follow_reference(x0, profiles, ctx.reference, ctx.Ts, ctx.wheelbase, speed_limit,
@@ -241,7 +241,7 @@ class DecisionLayer:
         is_stop = np.arange(len(states)) == 0
         choice = None
         if can_stop:  # YIELD unless a candidate clears every checked mode (COMMIT)
-            stoppable = is_stop | passed | (states[:, -1, 4] ** 2 <= 2 * cfg.comfortable_decel * np.maximum(room, 0))
+            stoppable = is_stop | passed | ((room >= 0) & (states[:, -1, 4] ** 2 <= 2 * cfg.comfortable_decel * room))
             admissible = stoppable & np.isnan(self._junction_stands(states))
             # clear of every stretched box: the most progress (commit when it passes the line); else the stop plan
             # when only the time gap or the margins touch it; else whatever meets no bare box
