@@ -22,12 +22,12 @@ MODELS: dict[str, list[str]] = {
         "riskplan.experiments.config:PredictorConfig",
         "riskplan.experiments.config:RenderConfig",
     ],
-    "Planners (`planner:`) and the safety layer (`safety:`)": [
+    "Planners (`planner:`) and the decision layer (`safety:`)": [
         "riskplan.planning.mpcc.config:MPCCConfig",
         "riskplan.planning.mpcc.config:SolverOptions",
         "riskplan.planning.mpcc.config:AcadosOptions",
         "riskplan.risk.field:RiskFieldConfig",
-        "riskplan.planning.safety:SafetyConfig",
+        "riskplan.planning.decision:DecisionConfig",
         "riskplan.planning.pdm_closed:PDMClosedConfig",
         "riskplan.planning.pdm_closed:IDMParameters",
         "riskplan.planning.gpir_st:GPIRConfig",
