@@ -146,7 +146,8 @@ def test_every_shipped_campaign_file_loads_with_valid_methods(name):
         pdm, mpcc = cells[("merge", "TRTP + PDM-Closed")], cells[("merge", "TRTP + MPCC")]
         assert pdm.predictor == mpcc.predictor and pdm.planner.name == "pdm_closed"
     if name == "campaign_dense.yaml":  # one decision layer for every predictor: no method changes its settings
-        assert len({cells[("merge_dense", m.label)].safety for m in campaign.methods[:3]}) == 1
+        layers = [cells[("merge_dense", m.label)].safety for m in campaign.methods[:3]]
+        assert all(layer == layers[0] for layer in layers) and layers[0].enabled
 
 
 def test_worker_memory_growth_is_measured_from_the_first_episode_of_the_last_cell_a_worker_met():
