@@ -18,9 +18,10 @@ States (``DecisionState``) and transitions, each step, for the planner's plan P:
   every mode). Otherwise -> YIELD, or -> COMMIT when the ego can no longer stop before the stop line.
 - YIELD: the stop plan along the reference, rolling up to the stop line (1 m/s^2 up, 2 m/s^2 down, as a driver
   approaches a stop line) and waiting there. Never inside a junction when it can stop before it: a plan that would
-  stand inside a junction it enters is replaced by the stop before the junction. YIELD is left (-> APPROACH, CRUISE
-  or COMMIT) only when P, or a constant-acceleration candidate, meets no checked mode at all (gap acceptance: no
-  contingency for a waiting ego, whose every creep forward is towards the conflict).
+  stand inside a junction it enters is replaced by the stop before the junction. YIELD is left by the same test as
+  APPROACH's: -> APPROACH when P leaves the contingency stop again (a slowed ego short of its line rolls on), which a
+  standing ego at its line never does (its every creep forward passes the line), so it waits for a P that meets no
+  mode (gap acceptance: -> CRUISE or COMMIT), or for a constant-acceleration candidate that does (-> COMMIT).
 - COMMIT: P (or a candidate) enters a conflict zone; allowed only when it meets no checked mode over the horizon
   (clearing is safe against all of them). Once the ego cannot stop before the stop line it does not stop: the
   candidate clear of every mode with the most progress is driven, a stop inside the zone only when every faster
@@ -153,13 +154,11 @@ class DecisionLayer:
 
     def _accepts(self, states: np.ndarray, scene: Scene, firsts: np.ndarray) -> bool:
         """Whether the plan ``states [S, 6]`` (first meeting stage per checked mode ``firsts [M]``) may be driven:
-        it meets no mode, or (not while yielding) every mode it meets leaves the contingency stop: after the shared
-        segment the ego can still stop before that mode's stop line with ``comfortable_decel``."""
+        it meets no mode, or every mode it meets leaves the contingency stop: after the shared segment the ego can
+        still stop before that mode's stop line with ``comfortable_decel``."""
         met = firsts < self.steps
         if not met.any():
             return True
-        if self.state == DecisionState.YIELD:
-            return False
         k = self.branch_step
         stops = np.where(np.isnan(scene.stop[met]), states[firsts[met], 5] - self.config.stop_margin_m, scene.stop[met])
         room = stops - float(states[k, 5])

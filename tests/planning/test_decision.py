@@ -128,13 +128,25 @@ def test_approach_turns_to_yield_when_the_contingency_stop_is_gone_and_stops_bef
     assert not touches_car(plan, 20.0, -25.0, 10.0)
 
 
-def test_yield_is_left_only_for_a_plan_that_meets_no_checked_mode():
-    """After a yield, the situation the contingency accepted (the late crossing of the approach test) no longer lets
-    the plan pass; an empty road does (-> CRUISE)."""
+def test_yield_turns_to_approach_when_the_contingency_stop_is_back():
+    """After the yield above, the late crossing of the approach test (a stop before it still possible after the
+    shared segment) lets the plan be driven again: YIELD -> APPROACH."""
     layer = DecisionLayer(Straight(), DecisionConfig(), context())
     assert decide(layer, ego_at(0.0, 10.0), crossing(20.0, -25.0, 10.0)).meta["decision"] == "yield"
-    assert decide(layer, ego_at(0.0, 8.0), crossing(30.0, -36.0, 10.0)).meta["decision"] == "yield"
-    plan = decide(layer, ego_at(0.0, 8.0), crossing(200.0, -60.0, 10.0))
+    plan = decide(layer, ego_at(0.0, 8.0), crossing(30.0, -36.0, 10.0))
+    assert plan.status == "solved" and plan.meta["decision"] == "approach"
+
+
+def test_an_ego_waiting_at_its_stop_line_goes_only_when_the_plan_meets_no_mode():
+    """The ego stands at the stop line (rear axle at 13 m) of a car crossing at x = 20 from y = -15 at 6 m/s (on the
+    road from 0.8 s to 2.9 s); the planner accelerates at 2 m/s^2 and would meet it (front + margin at 17.6 + t^2
+    reaches 19.1 at 1.2 s): any creep passes the line, no contingency remains, the ego keeps waiting (YIELD). With
+    the car gone (crossing far away) the plan meets no mode: YIELD -> CRUISE."""
+    layer = DecisionLayer(Straight(acceleration=2.0), DecisionConfig(), context())
+    plan = decide(layer, ego_at(13.0, 0.0), crossing(20.0, -15.0, 6.0))
+    assert plan.status == "yield" and plan.meta["decision"] == "yield"
+    assert plan.states[:, 0].max() <= 13.0 + 1e-6  # not a centimetre forward
+    plan = decide(layer, ego_at(13.0, 0.0), crossing(200.0, -60.0, 10.0))
     assert plan.status == "solved" and plan.meta["decision"] == "cruise"
 
 
