@@ -34,9 +34,9 @@ planned against as standing until it moves again (SUMO drivers wait for an ego o
 What this takes from the planners that do it best:
 
 - Contingency / branch MPC (Alsterda, Brown, Gerdes, ACC 2019; Chen et al., "Interactive multi-modal motion planning
-  with branch model predictive control", RA-L 2022): one shared first
-  segment that can still branch into a safe manoeuvre for each mode. Here the branch is a comfortable stop before
-  each mode's conflict, checked at the end of the shared segment, instead of a second optimisation per mode.
+  with branch model predictive control", RA-L 2022): one shared first segment that can still branch into a safe
+  manoeuvre for each mode. Here the branch is a comfortable stop before each mode's conflict, checked at the end of
+  the shared segment, instead of a second optimisation per mode.
 - PDM-Closed (``riskplan.planning.pdm_closed``): score a few rolled-out candidates (progress, at-fault collision
   as a multiplier that zeroes a candidate) and take the best; the fallback here is such a set (the stop plan and
   constant accelerations along the reference), ranked by progress among those clear of every checked mode.
