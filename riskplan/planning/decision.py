@@ -84,7 +84,7 @@ class DecisionConfig(StrictModel):
     """The decision layer's settings, the same for every predictor (see the module docstring)."""
 
     enabled: bool = Field(True, description="decide over every plan; off: the planner's plan is always driven")
-    p_min: float = Field(0.05, ge=0.0, le=1.0, description="modes at least this likely (calibrated) are checked, "
+    p_min: float = Field(0.1, ge=0.0, le=1.0, description="modes at least this likely (calibrated) are checked, "
                          "each agent's likeliest always; less likely ones act only through the planner's risk cost")
     horizon_s: float = Field(4.0, gt=0.0, description="how far ahead plans are checked [s]")
     time_gap_s: float = Field(0.5, ge=0.0, description="predicted boxes stretched forward by speed * this [s]")

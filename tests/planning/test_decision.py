@@ -173,12 +173,12 @@ def test_a_committed_ego_clears_the_zone_instead_of_stopping_in_it():
     assert not touches_car(plan, 12.0, -26.0, 10.0)
 
 
-@pytest.mark.parametrize("p, expected", [(0.03, "solved"), (0.06, "yield")])
+@pytest.mark.parametrize("p, expected", [(0.08, "solved"), (0.12, "yield")])
 def test_a_mode_below_p_min_is_no_wall(p, expected):
     """The yield situation above with the crossing mode only ``p`` likely (the rest of the car's mass far away):
-    below p_min = 0.05 it acts only through the planner's risk cost and the plan is driven (no conflict: CRUISE);
+    below p_min = 0.1 it acts only through the planner's risk cost and the plan is driven (no conflict: CRUISE);
     above, it is checked and the layer yields."""
-    layer = DecisionLayer(Straight(), DecisionConfig(p_min=0.05), context())
+    layer = DecisionLayer(Straight(), DecisionConfig(), context())
     plan = decide(layer, ego_at(0.0, 10.0), crossing(20.0, -25.0, 10.0, p))
     assert plan.status == expected
     if expected == "solved":
@@ -186,7 +186,7 @@ def test_a_mode_below_p_min_is_no_wall(p, expected):
 
 
 def test_the_layer_never_commits_into_a_mode_it_was_shown():
-    """Random crossings (position, start, speed, probability at least p_min) against random ego speeds and planner
+    """Random crossings (position, start, speed, probability at least p_min = 0.1) against random ego speeds and planner
     accelerations: whenever the layer ends in COMMIT, the driven plan's bare box never meets the crossing mode
     (independent shapely polygons at every checked stage)."""
     rng = np.random.default_rng(5)
@@ -194,7 +194,7 @@ def test_the_layer_never_commits_into_a_mode_it_was_shown():
     for _ in range(60):
         x, y0, speed = rng.uniform(8.0, 40.0), rng.uniform(-40.0, -3.0), rng.uniform(4.0, 12.0)
         layer = DecisionLayer(Straight(rng.choice([-3.0, 0.0, 2.0])), DecisionConfig(), context())
-        plan = decide(layer, ego_at(0.0, rng.uniform(2.0, 10.0)), crossing(x, y0, speed, rng.uniform(0.05, 1.0)))
+        plan = decide(layer, ego_at(0.0, rng.uniform(2.0, 10.0)), crossing(x, y0, speed, rng.uniform(0.1, 1.0)))
         if plan.meta["decision"] == "commit" and plan.status != "unsafe":  # unsafe: nothing avoids contact
             commits += 1
             assert not touches_car(plan, x, y0, speed), (x, y0, speed)
