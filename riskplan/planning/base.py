@@ -17,7 +17,7 @@ from riskplan.maps.reference_path import ReferencePath
 from riskplan.prediction.base import AgentPrediction
 from riskplan.risk.field import RiskParameters
 
-# solved / shifted / brake: the planner itself; yield / commit / unsafe: the safety layer replaced its plan.
+# solved / shifted / brake: the planner itself; yield / commit / unsafe: the decision layer replaced its plan.
 PlanStatus = Literal["solved", "shifted", "brake", "yield", "commit", "unsafe"]
 SOLVER_FALLBACKS = ("shifted", "brake")
 SAFETY_STATUSES = ("yield", "commit", "unsafe")
@@ -116,7 +116,7 @@ class PlanningContext:
 @runtime_checkable
 class Planner(Protocol):
     """Anything that plans from the ego state: ``reset`` at an episode's start, ``plan`` every step, ``adopt`` when
-    the executed plan was another one (a safety fallback), so the planner continues from what really happened."""
+    the executed plan was another one (the decision layer's replacement), so the planner continues from what really happened."""
 
     def reset(self) -> None: ...
 
