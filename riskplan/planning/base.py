@@ -116,7 +116,8 @@ class PlanningContext:
 @runtime_checkable
 class Planner(Protocol):
     """Anything that plans from the ego state: ``reset`` at an episode's start, ``plan`` every step, ``adopt`` when
-    the executed plan was another one (the decision layer's replacement), so the planner continues from what really happened."""
+    the executed plan was another one (the decision layer's replacement), so the planner continues from what really
+    happened."""
 
     def reset(self) -> None: ...
 
