@@ -225,9 +225,9 @@ class DecisionLayer:
         theta0, v0 = float(x0[5]), float(x0[4])
         stop_profile, can_stop = stopping_accelerations(v0, stop_at - theta0, self.N, ctx.Ts, lim.a_min,
                                                         APPROACH_ACCEL, APPROACH_DECEL, speed_limit)
-        if not can_stop:  # past the stop line: braking still stops before the conflict it guards
-            stop_profile, can_stop = stopping_accelerations(v0, stop_at + cfg.stop_margin_m - theta0, self.N, ctx.Ts,
-                                                            lim.a_min)
+        if not can_stop:  # past the stop line: braking at once, hard, still stops before the conflict it guards
+            stop_profile = np.full(self.N, lim.a_min)  # (stopping just at a conflict found 1 m ahead of the ego each
+            can_stop = v0**2 <= 2 * -lim.a_min * (stop_at + cfg.stop_margin_m - theta0)  # step crept on for ever)
         can_stop = can_stop or v0 < STANDING_SPEED  # a standing ego is not committed
         profiles = np.vstack([stop_profile[None], constant_accelerations(ACCELERATIONS, self.N)])
         states, controls = follow_reference(x0, profiles, ctx.reference, ctx.Ts, ctx.wheelbase, speed_limit,
