@@ -4,7 +4,6 @@ them: test_decision.py)."""
 
 import numpy as np
 import pytest
-import shapely
 
 from riskplan.maps.reference_path import ReferencePath
 from riskplan.planning.base import AgentState, EgoGeometry, PlanningContext
