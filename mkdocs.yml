@@ -30,5 +30,6 @@ nav:
       - Overview: results/index.md
       - Closed loop: results/closed-loop.md
       - Prediction: results/prediction.md
+      - Real driving: results/real-driving.md
   - Configuration reference: reference/configuration.md
   - Changelog: changelog.md
