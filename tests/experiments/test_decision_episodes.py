@@ -20,7 +20,7 @@ CONFIG = Path(__file__).resolve().parents[2] / "configs" / "simulate_trtp.yaml"
 pytestmark = pytest.mark.slow
 
 
-@pytest.mark.parametrize(("scenario", "seed"), [("left_turn", 1001), ("merge", 1000)])
+@pytest.mark.parametrize(("scenario", "seed"), [("left_turn", 1001), ("merge", 1001)])
 def test_the_shipped_checkpoint_reaches_the_goal_through_moving_traffic(scenario, seed):
     config = load_config(SimulationConfig, CONFIG, {"scenario": scenario})
     assert config.predictor.name == "trtp" and config.predictor.temperature != 1.0
