@@ -9,8 +9,8 @@ sampling rate: a backward difference over the last ``RATE_WINDOW_S`` seconds,
 with ``t - w`` the latest sample at least ``w`` before ``t`` (0.5 s is a whole number of steps at nuScenes' 2 Hz,
 the recordings' 10 Hz and the simulator's 20 Hz, so every source sees the same quantity; at 2 Hz it is the
 nuScenes devkit's own backward difference). Early in a track, before ``w`` of past exists, the difference spans
-what there is (0 at the first sample). A source without measured speed (nuScenes annotations) takes the speed as
-the distance travelled over the same window. Nothing reads a later sample, so a training window's "now" row
+what there is (0 at the first sample). The nuScenes devkit source, which has no measured speed, takes the devkit's
+own distance over the previous annotation interval (the same window at 2 Hz). Nothing reads a later sample, so a training window's "now" row
 carries exactly the information a running car has.
 """
 
@@ -44,17 +44,6 @@ def backward_rate(times: np.ndarray, values: np.ndarray, window_s: float = RATE_
         diff = wrap_angle(diff)
     span = times - times[j]
     return np.divide(diff, span, out=np.zeros(len(times)), where=span > 0)
-
-
-def backward_speed(times: np.ndarray, x: np.ndarray, y: np.ndarray, window_s: float = RATE_WINDOW_S) -> np.ndarray:
-    """Causal speed ``[T]`` (m/s): the distance from the lookback sample over the time since it (0 at the first)."""
-    times = np.asarray(times, dtype=float)
-    if len(times) == 0:
-        return np.zeros(0)
-    j = lookback_index(times, window_s)
-    dist = np.hypot(np.asarray(x, float) - np.asarray(x, float)[j], np.asarray(y, float) - np.asarray(y, float)[j])
-    span = times - times[j]
-    return np.divide(dist, span, out=np.zeros(len(times)), where=span > 0)
 
 
 def causal_rates(times: np.ndarray, yaw: np.ndarray, speed: np.ndarray,

@@ -146,7 +146,7 @@ class TrafficRecorder:
 
         self._sumo = libsumo
         self.step = 0
-        self.rows: dict[str, list[tuple[int, float, float, float, float, float]]] = {}
+        self.rows: dict[str, list[tuple[int, float, float, float, float]]] = {}
         self.sizes: dict[str, tuple[float, float]] = {}
         self._segment: dict[str, int] = {}
 

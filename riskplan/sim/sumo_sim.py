@@ -365,7 +365,7 @@ class SumoSimulation:
             if vid not in self._sizes:
                 self._sizes[vid] = vehicle_size(vid)
             length, width = self._sizes[vid]
-            cx, cy, yaw, speed, _ = vehicle_state(vid, length)
+            cx, cy, yaw, speed = vehicle_state(vid, length)
             self._push(vid, [self.t, cx, cy, yaw, speed])
             boxes.append(VehicleBox(vid, cx, cy, yaw, speed, length, width))
         self._boxes = boxes

@@ -12,11 +12,11 @@ def vehicle_size(vehicle_id: str) -> tuple[float, float]:
     return float(libsumo.vehicle.getLength(vehicle_id)), float(libsumo.vehicle.getWidth(vehicle_id))
 
 
-def vehicle_state(vehicle_id: str, length: float) -> tuple[float, float, float, float, float]:
-    """``(x, y, yaw, speed, acceleration)`` of a vehicle ``length`` m long in the running simulation: box centre
-    (m), yaw (rad), speed (m/s) and SUMO's acceleration over the last step (m/s^2)."""
+def vehicle_state(vehicle_id: str, length: float) -> tuple[float, float, float, float]:
+    """``(x, y, yaw, speed)`` of a vehicle ``length`` m long in the running simulation: box centre (m), yaw (rad)
+    and speed (m/s); acceleration and yaw rate come from the causal estimator (``riskplan.data.kinematics``)."""
     import libsumo
 
     front_x, front_y = libsumo.vehicle.getPosition(vehicle_id)
     x, y, yaw = pose_from_sumo(front_x, front_y, libsumo.vehicle.getAngle(vehicle_id), length)
-    return x, y, yaw, libsumo.vehicle.getSpeed(vehicle_id), libsumo.vehicle.getAcceleration(vehicle_id)
+    return x, y, yaw, libsumo.vehicle.getSpeed(vehicle_id)

@@ -6,7 +6,6 @@ import pytest
 from riskplan.data.kinematics import (
     RATE_WINDOW_S,
     backward_rate,
-    backward_speed,
     causal_rates,
     causal_rates_by_run,
     lookback_index,
@@ -65,12 +64,6 @@ def test_a_gap_restarts_the_estimate():
     accel, yaw_rate = causal_rates_by_run(t, np.zeros(8), speed, valid)
     assert accel.tolist() == pytest.approx([0.0, 2.0, 0.0, 0.0, 0.0, 2.0, 4.0, 0.0])
     assert not yaw_rate.any()
-
-
-def test_backward_speed_on_a_straight_line():
-    t = np.arange(0.0, 2.01, 0.5)
-    x, y = 3.0 * t, 4.0 * t  # 5 m/s diagonally
-    assert backward_speed(t, x, y) == pytest.approx([0.0, 5.0, 5.0, 5.0, 5.0])
 
 
 def test_observed_track_adds_the_rates_and_drops_rows_before_since():
