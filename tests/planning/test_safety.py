@@ -5,30 +5,12 @@ them: test_decision.py)."""
 import numpy as np
 import pytest
 
-from riskplan.maps.reference_path import ReferencePath
-from riskplan.planning.base import AgentState, EgoGeometry, PlanningContext
+from riskplan.planning.base import AgentState
 from riskplan.planning.safety import BoxSet, boxes_overlap, conflicts, first_conflict_step, kept_modes, predicted_boxes
 from riskplan.planning.tracking import follow_reference
-from riskplan.prediction.base import AgentPrediction
 from riskplan.sim.collision import VehicleBox
 
-EGO = EgoGeometry()
-TS = 0.05
-
-
-def road() -> ReferencePath:
-    return ReferencePath.from_polyline(np.array([[0.0, 0.0], [300.0, 0.0]]))
-
-
-def context(junctions=()) -> PlanningContext:
-    return PlanningContext(reference=road(), Ts=TS, wheelbase=2.7, ego=EGO, junctions=list(junctions))
-
-
-def crossing(x: float, y0: float, speed: float, dt: float = 0.1, steps: int = 60) -> AgentPrediction:
-    """One mode driving north (+y) along x = ``x`` from y0."""
-    t = dt * np.arange(1, steps + 1)
-    poses = np.stack([np.full_like(t, x), y0 + speed * t, np.full_like(t, np.pi / 2)], axis=1)
-    return AgentPrediction("car", poses[None], np.ones(1), dt)
+from crossing_road import EGO, TS, context, crossing
 
 
 def test_separating_axis_test_agrees_with_shapely_on_random_boxes():
