@@ -11,15 +11,14 @@ from typing import Optional
 import typer
 
 from riskplan.cli.app import app
+from riskplan.cli.options import CHECKPOINT, DATA
 
 
 @app.command("calibrate")
 def calibrate(
-    data: Path = typer.Option(..., "--data", help="dataset cache folder (from `riskplan data build`) or dataset root"),
+    data: Path = DATA,
     split: str = typer.Option("val", "--split", help="split to fit the temperature on (never the one scored)"),
-    checkpoint: Optional[Path] = typer.Option(
-        None, "--checkpoint", help="TRTP checkpoint; default: the shipped riskplan/checkpoints/trtp_sumo.pt"
-    ),
+    checkpoint: Optional[Path] = CHECKPOINT,
     out: Optional[Path] = typer.Option(
         None, "--out", help="JSON to write; default: <checkpoint name>.calibration.json beside the checkpoint"
     ),
@@ -28,11 +27,11 @@ def calibrate(
     """Fit the temperature T of TRTP's mode probabilities softmax(log p / T) on --split of --data: the T minimising
     the negative log-likelihood of the mode the training loss targets (the ground-truth path's mode nearest the
     truth)."""
-    from riskplan.cli.eval_prediction import _sha256
     from riskplan.errors import UserError
     from riskplan.experiments.prediction_eval.eval_data import SourceRequest
     from riskplan.experiments.prediction_eval.sources import load_source
     from riskplan.experiments.predictors import DEFAULT_TRTP_CHECKPOINT
+    from riskplan.io import sha256_file
     from riskplan.prediction.trtp.calibration import calibration_set, fit_temperature
     from riskplan.prediction.trtp.predictor import TRTPPredictor
 
@@ -51,7 +50,7 @@ def calibrate(
         "samples_used": len(fit_data.targets),
         "target": "the ground-truth path's mode with the smallest mean L2 error over the valid future steps",
         "data": eval_data.description or {"data": str(data), "split": split},
-        "checkpoint": {"path": str(ckpt), "sha256": _sha256(ckpt)},
+        "checkpoint": {"path": str(ckpt), "sha256": sha256_file(ckpt)},
     }
     path = out if out is not None else ckpt.with_name(f"{ckpt.stem}.calibration.json")
     path.parent.mkdir(parents=True, exist_ok=True)

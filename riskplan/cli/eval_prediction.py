@@ -3,7 +3,6 @@ CSV and JSON tables plus a grid of example pictures and the top mode's reliabili
 
 from __future__ import annotations
 
-import hashlib
 import json
 from pathlib import Path
 from typing import Optional
@@ -11,12 +10,10 @@ from typing import Optional
 import typer
 
 from riskplan.cli.app import app
+from riskplan.cli.options import CHECKPOINT, DATA
+from riskplan.io import sha256_file
 
 PATH_BASED_METHODS = ("TRTP", "CS-paths")  # one mode per candidate path: their off-road modes can be classified
-
-
-def _sha256(path: Path) -> str:
-    return hashlib.sha256(path.read_bytes()).hexdigest()
 
 
 def _read_temperature(path: Path, checkpoint: Path) -> float:
@@ -27,7 +24,7 @@ def _read_temperature(path: Path, checkpoint: Path) -> float:
     if not path.is_file():
         raise UserError(f"calibration file not found: {path} (write one with `riskplan calibrate`)")
     record = json.loads(path.read_text())
-    if record["checkpoint"]["sha256"] != _sha256(checkpoint):
+    if record["checkpoint"]["sha256"] != sha256_file(checkpoint):
         raise UserError(f"{path} was fitted for {record['checkpoint']['path']}, not for {checkpoint}")
     return float(record["temperature"])
 
@@ -91,11 +88,9 @@ def _write_offroad_breakdown(samples, scores, eval_data, out: Path) -> None:
 
 @app.command("eval-prediction")
 def eval_prediction(
-    data: Path = typer.Option(..., "--data", help="dataset cache folder (from `riskplan data build`) or dataset root"),
+    data: Path = DATA,
     split: str = typer.Option("test", "--split", help="split of the dataset to score"),
-    checkpoint: Optional[Path] = typer.Option(
-        None, "--checkpoint", help="TRTP checkpoint; default: the shipped riskplan/checkpoints/trtp_sumo.pt"
-    ),
+    checkpoint: Optional[Path] = CHECKPOINT,
     out: Path = typer.Option(Path("runs/pred_eval"), "--out", help="folder for metrics.md/.csv/.json, "
                                     "offroad_breakdown.md, examples.png and reliability.png"),
     source: str = typer.Option("cache", "--source", help="where the samples come from: cache (a dataset cache) or nuscenes (a dataroot)"),
@@ -155,7 +150,7 @@ def eval_prediction(
         eval_data.predictions = {k: v[:limit] for k, v in eval_data.predictions.items()}
     meta = {"source": eval_data.description, "dt": eval_data.dt, "limit": limit}
     if "trtp" in config.methods:
-        meta["checkpoint"] = {"path": str(ckpt), "sha256": _sha256(ckpt)}
+        meta["checkpoint"] = {"path": str(ckpt), "sha256": sha256_file(ckpt)}
     if temperature is not None:
         meta["calibration"] = {"path": str(calibration), "temperature": temperature}
     _rows, scores, samples = evaluate(eval_data, predictors, config, out, meta)

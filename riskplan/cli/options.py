@@ -1,5 +1,6 @@
-"""Command-line options shared by the commands that run jobs in parallel (``data build``, ``simulate``,
-``campaign``): where the jobs run (``riskplan.parallel.ParallelConfig``)."""
+"""Command-line options shared by several commands: where parallel jobs run (``data build``, ``simulate``,
+``campaign``: ``riskplan.parallel.ParallelConfig``) and which data and TRTP checkpoint a prediction command reads
+(``eval-prediction``, ``calibrate``)."""
 
 from __future__ import annotations
 
@@ -11,3 +12,6 @@ RAY_ADDRESS = typer.Option(None, "--ray-address", help="Run the jobs on this Ray
                            "'local': a Ray instance here with --workers CPUs); needs riskplan[cluster].")
 REPAIR = typer.Option(False, "--repair", help="Move unreadable lines of a run folder's episodes.jsonl to "
                       "episodes.jsonl.bad and run their seeds again.")
+DATA = typer.Option(..., "--data", help="dataset cache folder (from `riskplan data build`) or dataset root")
+CHECKPOINT = typer.Option(None, "--checkpoint", help="TRTP checkpoint; default: the shipped "
+                          "riskplan/checkpoints/trtp_sumo.pt")
